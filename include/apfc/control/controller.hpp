@@ -1,0 +1,80 @@
+// The controller interface: a control law with an internal state z, usable in continuous time
+// (z integrated with the plant in one ODE, as in the paper) and sampled (SampledController).
+//
+// Lifecycle: construct (validates, sizes every buffer, may throw), then evaluate()/update() in the
+// loop: real-time safe (no heap allocation, no exceptions, no I/O), trouble reported as a Status.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "apfc/core/types.hpp"
+#include "apfc/trajectory/reference.hpp"
+
+namespace apfc {
+
+class Controller {
+ public:
+  virtual ~Controller() = default;
+
+  virtual int nq() const = 0;
+  // Number of multipliers r the controller estimates or regulates.
+  virtual int numMultipliers() const = 0;
+  // Length l of theta_hat (0 for a controller without parameter adaptation).
+  virtual int numParameters() const = 0;
+  // Length of the controller's state z.
+  virtual int stateSize() const = 0;
+  // The state at t0 (also resets any event schedule to start at t0).
+  virtual void initialState(double t0, VectorRef z) = 0;
+
+  // Joint torque tau (n) and the state derivative zdot at (t, q, qd, z). Real-time safe.
+  virtual Status evaluate(double t, const VectorCRef& q, const VectorCRef& qd,
+                          const Reference& ref, const VectorCRef& z, VectorRef tau,
+                          VectorRef zdot) noexcept = 0;
+
+  // Discrete changes of z at scheduled instants (e.g. a new Taylor interval).
+  virtual double nextEventTime() const { return std::numeric_limits<double>::infinity(); }
+  virtual void applyEvent(VectorRef /*z*/) noexcept {}
+  // Advances z over a sample of length h with zdot held (sampled mode). Default: explicit Euler.
+  virtual void advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept {
+    z.noalias() += h * zdot;
+  }
+  // Keeps z in its domain after an integration step (e.g. eps >= eps_min).
+  virtual void normalize(VectorRef /*z*/) const noexcept {}
+
+  // Signals of the last evaluate(), for logging: the multiplier estimate lambda_hat (r), the
+  // desired multipliers in effect (r), the parameter estimate (l) read from z, the actuator torque
+  // Gamma = B^-1 tau (n), and extra named scalars.
+  virtual const Vector& lambdaHat() const = 0;
+  virtual const Vector& lambdaDesired() const = 0;
+  virtual void thetaHat(const VectorCRef& z, VectorRef theta_hat) const = 0;
+  virtual const Vector& actuatorTorque() const = 0;
+  virtual std::vector<std::string> signalNames() const { return {}; }
+  virtual void signals(VectorRef /*out*/) const noexcept {}
+};
+
+// Runs a Controller at a fixed sample period: the adaptive laws are integrated over each sample
+// and the torque is held between samples (how it runs on a real arm).
+class SampledController {
+ public:
+  SampledController(Controller& controller, double period);
+
+  // Resets the state to the controller's initial state at t0.
+  void reset(double t0);
+  // One control sample: events due at t, the torque for [t, t + period), the state advanced to
+  // t + period. Real-time safe: no allocation, no exceptions, no I/O.
+  Status update(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
+                VectorRef tau) noexcept;
+
+  const Vector& state() const { return z_; }
+  double period() const { return h_; }
+  Controller& controller() { return c_; }
+
+ private:
+  Controller& c_;
+  double h_;
+  Vector z_, zdot_;
+};
+
+}  // namespace apfc

@@ -1,0 +1,58 @@
+// Forward dynamics of the constrained arm (eq. 15, 17, 19), the simulation's truth:
+//
+//   [ M   J^T ] [ qdd    ]   [ tau - C qd - G - T_d                              ]
+//   [ J   0   ] [ lambda ] = [ -Jdot qd - 2 alpha J qd - beta^2 Phi (Baumgarte) ]
+//
+// solved by the Schur complement: M = L L^T, S = J M^-1 J^T, lambda = S^-1 (J M^-1 (tau - h - T_d)
+// + Jdot qd + stab), qdd = M^-1 (tau - h - T_d - J^T lambda). lambda is the true multiplier: the
+// joint-space force the arm exerts on the environment is f = J^T lambda (eq. 19).
+// Real-time safe after construction.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <memory>
+
+#include "apfc/constraint/constraint.hpp"
+#include "apfc/model/robot_model.hpp"
+#include "apfc/sim/disturbance.hpp"
+
+namespace apfc {
+
+struct DynamicsOptions {
+  double baumgarte_alpha = 0.0;  // velocity stabilisation [1/s], >= 0
+  double baumgarte_beta = 0.0;   // position stabilisation [1/s], >= 0
+  double min_rcond = 1e-12;      // reciprocal condition below which S counts as singular
+};
+
+class ConstrainedDynamics {
+ public:
+  // theta: the plant's true parameters. model, constraint and disturbance must outlive this.
+  ConstrainedDynamics(const RobotModel& model, const Vector& theta,
+                      const HolonomicConstraint& constraint, const Disturbance* disturbance,
+                      const DynamicsOptions& options);
+
+  int nq() const { return n_; }
+  int dim() const { return r_; }
+  // qdd (n) and lambda (r) at (t, q, qd) under joint torque tau. Real-time safe.
+  Status solve(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+               VectorRef qdd, VectorRef lambda) noexcept;
+
+  const RobotModel& model() const { return model_; }
+  const HolonomicConstraint& constraint() const { return constraint_; }
+  const Vector& theta() const { return theta_; }
+
+ private:
+  const RobotModel& model_;
+  Vector theta_;
+  const HolonomicConstraint& constraint_;
+  const Disturbance* dist_;
+  DynamicsOptions opt_;
+  int n_, r_;
+  std::unique_ptr<RobotData> rdata_;
+  std::unique_ptr<ConstraintData> cdata_;
+  Matrix M_, J_, MinvJt_, S_;
+  Vector h_, Td_, rhs_, a_free_, b_, phi_, jdqd_;
+  Eigen::LLT<Matrix> Mllt_, Sllt_;
+};
+
+}  // namespace apfc

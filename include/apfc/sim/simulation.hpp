@@ -1,0 +1,63 @@
+// Closed-loop runs of a Controller on a constrained plant, in the two ways the paper's law can run:
+//
+//   continuous: the plant state (q, qd) and the controller state z in one ODE (as in the paper),
+//               integrated by Boost.Odeint; (q, qd) projected onto the manifold after each step.
+//   sampled:    the controller updates at a fixed period (SampledController), torque held in
+//               between, the plant (any Plant back-end) integrated over each sample.
+//
+// Each output instant appends one row to the log: t, q, dq, qd (desired), dqd, lambda (true),
+// lambda_hat, lambda_d, theta_hat, tau, then Gamma (actuator), phi (|Phi|) and the controller's
+// named signals.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "apfc/control/controller.hpp"
+#include "apfc/sim/constrained_dynamics.hpp"
+#include "apfc/sim/integrator.hpp"
+#include "apfc/sim/log.hpp"
+#include "apfc/sim/plant.hpp"
+#include "apfc/trajectory/constrained_reference.hpp"
+
+namespace apfc {
+
+struct SimulationOptions {
+  enum class Mode { Continuous, Sampled } mode = Mode::Continuous;
+  double t0 = 0.0;           // start time [s]
+  double duration = 20.0;    // [s], > 0
+  double output_dt = 1e-3;   // logging period [s], > 0
+  double control_period = 1e-3;  // sampled mode's controller period [s], > 0
+  IntegratorOptions integrator;  // plant (and, continuous, controller) integration
+  bool project = true;           // project (q, qd) onto the manifold after each step
+  double divergence_bound = 1e6; // |q|, |qd| or |tau| beyond this ends the run (Diverged)
+  // Called now and then with the fraction done (from the loop, not in real-time code).
+  std::function<void(double)> progress;
+};
+
+struct SimulationResult {
+  Status status = Status::Ok;
+  double t_end = 0.0;        // time reached (the failure time if status != Ok)
+  std::string message;       // what went wrong, if anything
+  long steps = 0;            // integrator steps
+  long rejected = 0;         // rejected adaptive steps
+  double min_step = 0.0;     // smallest integrator step taken [s]
+  double wall_time = 0.0;    // [s]
+  long controller_updates = 0;
+  TrajectoryLog log;
+  bool ok() const { return status == Status::Ok; }
+};
+
+// Continuous mode on the analytic plant.
+SimulationResult simulateContinuous(ConstrainedDynamics& dynamics, Controller& controller,
+                                    ConstrainedReference& reference, Reference ref_template,
+                                    const Vector& q0, const Vector& qd0,
+                                    const SimulationOptions& options);
+
+// Sampled mode on any plant. The plant is reset to (q0, qd0) at t0.
+SimulationResult simulateSampled(Plant& plant, Controller& controller,
+                                 ConstrainedReference& reference, Reference ref_template,
+                                 const Vector& q0, const Vector& qd0,
+                                 const SimulationOptions& options);
+
+}  // namespace apfc

@@ -1,0 +1,49 @@
+// Desired joint motion on the constraint manifold from a time law of the independent coordinates
+// (the paper's q2 from eq. 61; the Appendix's q^2 = sigma(q^1)).
+//
+// With q = (q^1 independent, q^2 dependent) and J = [J_1 J_2] (J_2 square, r x r):
+//   Phi(q^1, q^2) = 0                       solved for q^2 by Newton from the previous solution
+//   J_2 qd^2 = -J_1 qd^1                    velocity
+//   J_2 qdd^2 = -J_1 qdd^1 - Jdot qd        acceleration
+// The branch (e.g. the elbow branch of the two-link) is the one reached from the initial guess.
+#pragma once
+
+#include <Eigen/LU>
+#include <memory>
+#include <vector>
+
+#include "apfc/constraint/projection.hpp"
+#include "apfc/trajectory/joint_trajectory.hpp"
+#include "apfc/trajectory/reference.hpp"
+
+namespace apfc {
+
+class ConstrainedReference {
+ public:
+  // independent: indices of the n - r independent joints, in the order of `law`'s coordinates.
+  // q_guess: a configuration (n) on the wanted branch; its dependent entries seed the Newton solve.
+  ConstrainedReference(const HolonomicConstraint& constraint, std::vector<int> independent,
+                       JointTrajectory law, const Vector& q_guess);
+
+  // Fills ref.q, ref.qd, ref.qdd at time t (force fields untouched); real-time safe.
+  Status evaluate(double t, Reference& ref) noexcept;
+
+  // Completes a state from its independent entries: q's dependent coordinates by Newton from
+  // q_guess, qd's from J qd = 0. Used for the initial state. May be called before evaluate().
+  Status complete(VectorRef q, VectorRef qd) noexcept;
+
+  const std::vector<int>& independent() const { return indep_; }
+
+ private:
+  const HolonomicConstraint& c_;
+  std::vector<int> indep_, dep_;
+  JointTrajectory law_;
+  std::unique_ptr<ConstraintData> data_;
+  ManifoldProjector projector_;
+  Eigen::Array<bool, Eigen::Dynamic, 1> fixed_;
+  Vector q_last_, x_, xd_, xdd_, rhs_, sol_, jdqd_;
+  Matrix J_, J2_;
+  Eigen::PartialPivLU<Matrix> lu_;
+};
+
+}  // namespace apfc

@@ -1,0 +1,120 @@
+#include "apfc/model/two_link.hpp"
+
+#include <cmath>
+
+namespace apfc {
+
+TwoLinkModel::TwoLinkModel(const TwoLinkParams& params, TwoLinkParameterization parameterization)
+    : p_(params), kind_(parameterization), k1_(params.I1 / params.m1), k2_(params.I2 / params.m2) {
+  if (kind_ == TwoLinkParameterization::Masses) {
+    theta_.resize(2);
+    theta_ << p_.m1, p_.m2;
+  } else {
+    const Eigen::Matrix<double, 5, 1> pi =
+        (Eigen::Matrix<double, 5, 1>() << p_.m1 * p_.lc1 * p_.lc1 + p_.I1 + p_.m2 * p_.l1 * p_.l1,
+         p_.m2 * p_.l1 * p_.lc2, p_.m2 * p_.lc2 * p_.lc2 + p_.I2, p_.m1 * p_.lc1 + p_.m2 * p_.l1,
+         p_.m2 * p_.lc2)
+            .finished();
+    theta_ = pi;
+  }
+}
+
+int TwoLinkModel::numParameters() const {
+  return kind_ == TwoLinkParameterization::Masses ? 2 : 5;
+}
+
+std::vector<std::string> TwoLinkModel::parameterNames() const {
+  if (kind_ == TwoLinkParameterization::Masses) return {"m1", "m2"};
+  return {"pi1", "pi2", "pi3", "pi4", "pi5"};
+}
+
+std::unique_ptr<RobotData> TwoLinkModel::createData() const {
+  auto d = std::make_unique<RobotData>();
+  d->C.setZero(2, 2);
+  d->g.setZero(2);
+  return d;
+}
+
+Eigen::Matrix<double, 5, 1> TwoLinkModel::baseParameters(const VectorCRef& theta) const {
+  Eigen::Matrix<double, 5, 1> pi;
+  if (kind_ == TwoLinkParameterization::Masses) {
+    // the masses enter linearly: I_i = m_i k_i
+    const double m1 = theta[0], m2 = theta[1];
+    pi << m1 * (p_.lc1 * p_.lc1 + k1_) + m2 * p_.l1 * p_.l1, m2 * p_.l1 * p_.lc2,
+        m2 * (p_.lc2 * p_.lc2 + k2_), m1 * p_.lc1 + m2 * p_.l1, m2 * p_.lc2;
+  } else {
+    pi = theta.head<5>();
+  }
+  return pi;
+}
+
+void TwoLinkModel::mass(const VectorCRef& theta, const VectorCRef& q, RobotData&,
+                        MatrixRef M) const {
+  // eq. 60 written in the base parameters
+  const auto pi = baseParameters(theta);
+  const double c2 = std::cos(q[1]);
+  M(0, 0) = pi[0] + pi[2] + 2.0 * pi[1] * c2;
+  M(0, 1) = pi[2] + pi[1] * c2;
+  M(1, 0) = M(0, 1);
+  M(1, 1) = pi[2];
+}
+
+void TwoLinkModel::coriolis(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
+                            RobotData&, MatrixRef C) const {
+  // eq. 60: Christoffel-consistent C, so Mdot - 2C is skew-symmetric
+  const auto pi = baseParameters(theta);
+  const double h = pi[1] * std::sin(q[1]);
+  C(0, 0) = -h * qd[1];
+  C(0, 1) = -h * (qd[0] + qd[1]);
+  C(1, 0) = h * qd[0];
+  C(1, 1) = 0.0;
+}
+
+void TwoLinkModel::gravity(const VectorCRef& theta, const VectorCRef& q, RobotData&,
+                           VectorRef G) const {
+  const auto pi = baseParameters(theta);
+  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
+  G[0] = p_.g * (pi[3] * c1 + pi[4] * c12);
+  G[1] = p_.g * pi[4] * c12;
+}
+
+void TwoLinkModel::bias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
+                        RobotData&, VectorRef h) const {
+  // C qd + G in closed form
+  const auto pi = baseParameters(theta);
+  const double s2 = std::sin(q[1]);
+  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
+  const double hh = pi[1] * s2;
+  h[0] = -hh * (2.0 * qd[0] + qd[1]) * qd[1] + p_.g * (pi[3] * c1 + pi[4] * c12);
+  h[1] = hh * qd[0] * qd[0] + p_.g * pi[4] * c12;
+}
+
+void TwoLinkModel::regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& v,
+                             const VectorCRef& a, RobotData&, MatrixRef Y) const {
+  // columns of the base regressor: M a + C(q, qd) v + G = Yb pi
+  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
+  const double g = p_.g;
+  Eigen::Matrix<double, 2, 5> Yb;
+  Yb(0, 0) = a[0];
+  Yb(1, 0) = 0.0;
+  Yb(0, 1) = c2 * (2.0 * a[0] + a[1]) - s2 * (qd[1] * v[0] + (qd[0] + qd[1]) * v[1]);
+  Yb(1, 1) = c2 * a[0] + s2 * qd[0] * v[0];
+  Yb(0, 2) = a[0] + a[1];
+  Yb(1, 2) = a[0] + a[1];
+  Yb(0, 3) = g * c1;
+  Yb(1, 3) = 0.0;
+  Yb(0, 4) = g * c12;
+  Yb(1, 4) = g * c12;
+  if (kind_ == TwoLinkParameterization::Base) {
+    Y = Yb;
+    return;
+  }
+  // chain rule through pi(theta) = K theta (linear in the masses)
+  Eigen::Matrix<double, 5, 2> K;
+  K << p_.lc1 * p_.lc1 + k1_, p_.l1 * p_.l1, 0.0, p_.l1 * p_.lc2, 0.0, p_.lc2 * p_.lc2 + k2_,
+      p_.lc1, p_.l1, 0.0, p_.lc2;
+  Y.noalias() = Yb * K;
+}
+
+}  // namespace apfc

@@ -1,0 +1,13 @@
+# scenario files (YAML) and run outputs (CSV, JSON): the adapter between files and the core
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+file(GLOB apfc_scenario_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(apfc_scenario ${apfc_scenario_sources})
+add_library(apfc::scenario ALIAS apfc_scenario)
+set_target_properties(apfc_scenario PROPERTIES EXPORT_NAME scenario)
+target_link_libraries(apfc_scenario PUBLIC apfc yaml-cpp nlohmann_json::nlohmann_json)
+if(TARGET apfc_urdf)
+  target_link_libraries(apfc_scenario PUBLIC apfc_urdf)
+  target_compile_definitions(apfc_scenario PUBLIC APFC_HAVE_URDF=1)
+endif()
+set(apfc_export_targets ${apfc_export_targets} apfc_scenario PARENT_SCOPE)

@@ -1,0 +1,76 @@
+#include "apfc/sim/constrained_dynamics.hpp"
+
+namespace apfc {
+
+ConstrainedDynamics::ConstrainedDynamics(const RobotModel& model, const Vector& theta,
+                                         const HolonomicConstraint& constraint,
+                                         const Disturbance* disturbance,
+                                         const DynamicsOptions& options)
+    : model_(model),
+      theta_(theta),
+      constraint_(constraint),
+      dist_(disturbance),
+      opt_(options),
+      n_(model.nq()),
+      r_(constraint.dim()),
+      rdata_(model.createData()),
+      cdata_(constraint.createData()),
+      M_(n_, n_),
+      J_(r_, n_),
+      MinvJt_(n_, r_),
+      S_(r_, r_),
+      h_(n_),
+      Td_(Vector::Zero(n_)),
+      rhs_(n_),
+      a_free_(n_),
+      b_(r_),
+      phi_(r_),
+      jdqd_(r_),
+      Mllt_(n_),
+      Sllt_(r_) {}
+
+Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRef& qd,
+                                  const VectorCRef& tau, VectorRef qdd,
+                                  VectorRef lambda) noexcept {
+  // unconstrained part: M a_free = tau - C qd - G - T_d
+  model_.mass(theta_, q, *rdata_, M_);
+  model_.bias(theta_, q, qd, *rdata_, h_);
+  rhs_ = tau - h_;
+  if (dist_ != nullptr && dist_->active()) {
+    dist_->torque(t, q, qd, Td_);
+    rhs_ -= Td_;
+  }
+  Mllt_.compute(M_);
+  if (Mllt_.info() != Eigen::Success) return Status::NonFinite;
+  a_free_ = rhs_;
+  Mllt_.solveInPlace(a_free_);
+
+  // Schur complement S = J M^-1 J^T
+  constraint_.jacobian(q, *cdata_, J_);
+  MinvJt_ = J_.transpose();
+  Mllt_.solveInPlace(MinvJt_);
+  S_.noalias() = J_ * MinvJt_;
+  Sllt_.compute(S_);
+  if (Sllt_.info() != Eigen::Success || !(Sllt_.rcond() > opt_.min_rcond))
+    return Status::SingularConstraint;
+
+  // lambda = S^-1 (J a_free + Jdot qd + Baumgarte terms)
+  constraint_.jdotQd(q, qd, *cdata_, jdqd_);
+  b_.noalias() = J_ * a_free_;
+  b_ += jdqd_;
+  if (opt_.baumgarte_alpha > 0.0) b_.noalias() += (2.0 * opt_.baumgarte_alpha) * (J_ * qd);
+  if (opt_.baumgarte_beta > 0.0) {
+    constraint_.phi(q, *cdata_, phi_);
+    b_ += (opt_.baumgarte_beta * opt_.baumgarte_beta) * phi_;
+  }
+  lambda = b_;
+  Sllt_.solveInPlace(lambda);
+
+  // qdd = a_free - M^-1 J^T lambda
+  qdd = a_free_;
+  qdd.noalias() -= MinvJt_ * lambda;
+  if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
+  return Status::Ok;
+}
+
+}  // namespace apfc

@@ -1,0 +1,243 @@
+#include "apfc/sim/simulation.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <string>
+
+#include "apfc/constraint/projection.hpp"
+
+namespace apfc {
+
+namespace {
+
+std::vector<std::string> logColumns(int n, int r, int l, const Controller& c) {
+  std::vector<std::string> cols{"t"};
+  auto add = [&](const std::string& base, int k) {
+    for (auto& s : indexedNames(base, k)) cols.push_back(s);
+  };
+  add("q", n);
+  add("dq", n);
+  add("qd", n);
+  add("dqd", n);
+  add("lambda", r);
+  add("lambda_hat", r);
+  add("lambda_d", r);
+  add("theta_hat", l);
+  add("tau", n);
+  add("Gamma", n);
+  cols.push_back("phi");
+  for (auto& s : c.signalNames()) cols.push_back(s);
+  return cols;
+}
+
+// Builds and appends log rows; owns the row buffer.
+class RowWriter {
+ public:
+  RowWriter(TrajectoryLog& log, const Controller& c)
+      : log_(log), c_(c), row_(static_cast<size_t>(log.numColumns())),
+        theta_(Vector::Zero(c.numParameters())),
+        sig_(Vector::Zero(static_cast<int>(c.signalNames().size()))) {}
+
+  void write(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
+             const VectorCRef& lambda, const VectorCRef& z, const VectorCRef& tau, double phi) {
+    size_t k = 0;
+    auto put = [&](const auto& v) {
+      for (int i = 0; i < v.size(); ++i) row_[k++] = v[i];
+    };
+    row_[k++] = t;
+    put(q);
+    put(qd);
+    put(ref.q);
+    put(ref.qd);
+    put(lambda);
+    put(c_.lambdaHat());
+    put(c_.lambdaDesired());
+    c_.thetaHat(z, theta_);
+    put(theta_);
+    put(tau);
+    put(c_.actuatorTorque());
+    row_[k++] = phi;
+    c_.signals(sig_);
+    put(sig_);
+    log_.append(row_.data());
+  }
+
+ private:
+  TrajectoryLog& log_;
+  const Controller& c_;
+  std::vector<double> row_;
+  Vector theta_, sig_;
+};
+
+bool bounded(const VectorCRef& v, double bound) { return v.allFinite() && v.cwiseAbs().maxCoeff() < bound; }
+
+void fail(SimulationResult& res, Status s, double t, const std::string& what) {
+  res.status = s;
+  res.t_end = t;
+  res.message = what + " at t = " + std::to_string(t) + " s: " + toString(s);
+}
+
+long numOutputs(const SimulationOptions& o) {
+  return static_cast<long>(std::llround(o.duration / o.output_dt));
+}
+
+}  // namespace
+
+SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
+                                    ConstrainedReference& reference, Reference ref,
+                                    const Vector& q0, const Vector& qd0,
+                                    const SimulationOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const int n = dyn.nq(), r = dyn.dim(), l = ctrl.numParameters(), nz = ctrl.stateSize();
+  SimulationResult res;
+  res.log = TrajectoryLog(logColumns(n, r, l, ctrl));
+  const long nout = numOutputs(opt);
+  res.log.reserve(nout + 1);
+  RowWriter writer(res.log, ctrl);
+  ManifoldProjector projector(dyn.constraint());
+  OdeIntegrator integ(opt.integrator);
+
+  // x = [q; qd; z]
+  OdeIntegrator::State x(static_cast<size_t>(2 * n + nz));
+  Eigen::Map<Vector> xq(x.data(), n), xqd(x.data() + n, n), xz(x.data() + 2 * n, nz);
+  xq = q0;
+  xqd = qd0;
+  ctrl.initialState(opt.t0, xz);
+  Vector tau(n), zdot(nz), qdd(n), lambda(r);
+
+  auto rhs = [&](const OdeIntegrator::State& s, OdeIntegrator::State& ds, double t) {
+    Eigen::Map<const Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
+    Eigen::Map<Vector> dq(ds.data(), n), dqd(ds.data() + n, n), dz(ds.data() + 2 * n, nz);
+    Status st = reference.evaluate(t, ref);
+    if (st != Status::Ok) return st;
+    st = ctrl.evaluate(t, q, qd, ref, z, tau, dz);
+    if (st != Status::Ok) return st;
+    dq = qd;
+    return dyn.solve(t, q, qd, tau, dqd, lambda);
+  };
+  auto post = [&](OdeIntegrator::State& s, double) {
+    Eigen::Map<Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
+    ctrl.normalize(z);
+    if (!bounded(q, opt.divergence_bound) || !bounded(qd, opt.divergence_bound))
+      return Status::Diverged;
+    if (!opt.project) return Status::Ok;
+    Status st = projector.projectConfiguration(q);
+    if (st != Status::Ok) return st;
+    return projector.projectVelocity(q, qd);
+  };
+  // the row at time t: the law re-evaluated at the state (it is a function of the state)
+  auto record = [&](double t) {
+    Status st = reference.evaluate(t, ref);
+    if (st == Status::Ok) st = ctrl.evaluate(t, xq, xqd, ref, xz, tau, zdot);
+    if (st == Status::Ok) st = dyn.solve(t, xq, xqd, tau, qdd, lambda);
+    if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
+    if (st == Status::Ok) writer.write(t, xq, xqd, ref, lambda, xz, tau, projector.residual(xq));
+    return st;
+  };
+
+  double t = opt.t0;
+  Status st = record(t);
+  if (st != Status::Ok) {
+    fail(res, st, t, "initial state");
+    return res;
+  }
+  for (long k = 1; k <= nout; ++k) {
+    const double t_out = opt.t0 + static_cast<double>(k) * opt.output_dt;
+    // integrate to the output instant, stopping at each controller event on the way
+    while (t < t_out) {
+      double t_stop = t_out;
+      const double te = ctrl.nextEventTime();
+      const double tol = 1e-9 * opt.output_dt;
+      if (te <= t + tol) {
+        ctrl.applyEvent(xz);
+        continue;
+      }
+      if (te < t_out - tol) t_stop = te;
+      st = integ.integrate(x, t, t_stop, rhs, post);
+      if (st != Status::Ok) {
+        fail(res, st, t, "integration");
+        res.steps = integ.steps();
+        return res;
+      }
+      t = (t_stop == t_out) ? t_out : t_stop;
+      if (te <= t + tol) ctrl.applyEvent(xz);
+    }
+    st = record(t);
+    if (st != Status::Ok) {
+      fail(res, st, t, "output");
+      res.steps = integ.steps();
+      return res;
+    }
+    if (opt.progress && k % 200 == 0) opt.progress(static_cast<double>(k) / nout);
+  }
+  res.t_end = t;
+  res.steps = integ.steps();
+  res.rejected = integ.rejected();
+  res.min_step = integ.minStepTaken();
+  res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ConstrainedReference& reference,
+                                 Reference ref, const Vector& q0, const Vector& qd0,
+                                 const SimulationOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const int n = plant.nq(), r = plant.numMultipliers(), l = ctrl.numParameters();
+  SimulationResult res;
+  res.log = TrajectoryLog(logColumns(n, r, l, ctrl));
+  SampledController sampled(ctrl, opt.control_period);
+  const long nsamples = static_cast<long>(std::llround(opt.duration / opt.control_period));
+  const long every = std::max(1L, static_cast<long>(std::llround(opt.output_dt / opt.control_period)));
+  res.log.reserve(nsamples / every + 1);
+  RowWriter writer(res.log, ctrl);
+
+  Status st = plant.reset(opt.t0, q0, qd0);
+  if (st != Status::Ok) {
+    fail(res, st, opt.t0, "plant reset");
+    return res;
+  }
+  sampled.reset(opt.t0);
+  Vector tau(n), lambda(r), z_before(ctrl.stateSize());
+
+  for (long k = 0; k <= nsamples; ++k) {
+    const double t = opt.t0 + static_cast<double>(k) * opt.control_period;
+    st = reference.evaluate(t, ref);
+    // one controller sample on what the encoders read
+    z_before = sampled.state();
+    if (st == Status::Ok) st = sampled.update(t, plant.q(), plant.qd(), ref, tau);
+    ++res.controller_updates;
+    if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
+    if (st != Status::Ok) {
+      fail(res, st, t, "controller");
+      res.steps = plant.steps();
+      return res;
+    }
+    if (k % every == 0) {
+      st = plant.multipliers(tau, lambda);
+      if (st != Status::Ok) {
+        fail(res, st, t, "plant multipliers");
+        res.steps = plant.steps();
+        return res;
+      }
+      writer.write(t, plant.q(), plant.qd(), ref, lambda, z_before, tau,
+                   plant.constraintResidual());
+    }
+    if (k == nsamples) break;
+    st = plant.advance(opt.control_period, tau);
+    if (st == Status::Ok &&
+        (!bounded(plant.q(), opt.divergence_bound) || !bounded(plant.qd(), opt.divergence_bound)))
+      st = Status::Diverged;
+    if (st != Status::Ok) {
+      fail(res, st, t, "plant integration");
+      res.steps = plant.steps();
+      return res;
+    }
+    if (opt.progress && k % 500 == 0) opt.progress(static_cast<double>(k) / nsamples);
+  }
+  res.t_end = opt.t0 + opt.duration;
+  res.steps = plant.steps();
+  res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace apfc

@@ -1,0 +1,75 @@
+#include "apfc/trajectory/constrained_reference.hpp"
+
+#include <stdexcept>
+
+namespace apfc {
+
+ConstrainedReference::ConstrainedReference(const HolonomicConstraint& constraint,
+                                           std::vector<int> independent, JointTrajectory law,
+                                           const Vector& q_guess)
+    : c_(constraint),
+      indep_(std::move(independent)),
+      law_(std::move(law)),
+      data_(constraint.createData()),
+      projector_(constraint),
+      fixed_(Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(constraint.nq(), false)),
+      q_last_(q_guess),
+      x_(law_.size()),
+      xd_(law_.size()),
+      xdd_(law_.size()),
+      rhs_(constraint.dim()),
+      sol_(constraint.dim()),
+      jdqd_(constraint.dim()),
+      J_(constraint.dim(), constraint.nq()),
+      J2_(constraint.dim(), constraint.dim()),
+      lu_(constraint.dim()) {
+  const int n = constraint.nq(), r = constraint.dim();
+  if (static_cast<int>(indep_.size()) != n - r)
+    throw std::invalid_argument("need n - r independent coordinates");
+  if (law_.size() != n - r) throw std::invalid_argument("the time law must have n - r entries");
+  if (q_guess.size() != n) throw std::invalid_argument("q_guess must have n entries");
+  for (int i : indep_) {
+    if (i < 0 || i >= n || fixed_[i]) throw std::invalid_argument("bad independent index");
+    fixed_[i] = true;
+  }
+  for (int i = 0; i < n; ++i)
+    if (!fixed_[i]) dep_.push_back(i);
+}
+
+Status ConstrainedReference::complete(VectorRef q, VectorRef qd) noexcept {
+  // dependent positions by Newton from the guess (or the last solution)
+  for (int i : dep_) q[i] = q_last_[i];
+  Status s = projector_.solveDependent(fixed_, q);
+  if (s != Status::Ok) return s;
+  q_last_ = q;
+  // dependent velocities from J_2 qd^2 = -J_1 qd^1
+  c_.jacobian(q, *data_, J_);
+  rhs_.setZero();
+  for (int i : indep_) rhs_.noalias() -= J_.col(i) * qd[i];
+  for (int k = 0; k < static_cast<int>(dep_.size()); ++k) J2_.col(k) = J_.col(dep_[k]);
+  lu_.compute(J2_);
+  if (!(std::abs(lu_.determinant()) > 1e-12)) return Status::SingularConstraint;
+  sol_ = lu_.solve(rhs_);
+  for (int k = 0; k < static_cast<int>(dep_.size()); ++k) qd[dep_[k]] = sol_[k];
+  return Status::Ok;
+}
+
+Status ConstrainedReference::evaluate(double t, Reference& ref) noexcept {
+  law_.evaluate(t, x_, xd_, xdd_);
+  for (int k = 0; k < static_cast<int>(indep_.size()); ++k) {
+    ref.q[indep_[k]] = x_[k];
+    ref.qd[indep_[k]] = xd_[k];
+    ref.qdd[indep_[k]] = xdd_[k];
+  }
+  Status s = complete(ref.q, ref.qd);
+  if (s != Status::Ok) return s;
+  // dependent accelerations: J_2 qdd^2 = -J_1 qdd^1 - Jdot qd (lu_ holds J_2 at ref.q)
+  c_.jdotQd(ref.q, ref.qd, *data_, jdqd_);
+  rhs_ = -jdqd_;
+  for (int i : indep_) rhs_.noalias() -= J_.col(i) * ref.qdd[i];
+  sol_ = lu_.solve(rhs_);
+  for (int k = 0; k < static_cast<int>(dep_.size()); ++k) ref.qdd[dep_[k]] = sol_[k];
+  return Status::Ok;
+}
+
+}  // namespace apfc
