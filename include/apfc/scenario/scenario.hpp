@@ -1,0 +1,63 @@
+// A scenario file (YAML) turned into the objects of one closed-loop run.
+//
+// Loading validates every key against the key table (keys.hpp): unknown or missing keys, wrong
+// types, non-finite numbers, out-of-range values, dimension mismatches and an initial state off
+// the constraint all raise ScenarioError with one line "FILE:LINE: KEY: what was expected".
+#pragma once
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "apfc/constraint/constraint.hpp"
+#include "apfc/control/paper_controller.hpp"
+#include "apfc/model/robot_model.hpp"
+#include "apfc/sim/constrained_dynamics.hpp"
+#include "apfc/sim/disturbance.hpp"
+#include "apfc/sim/simulation.hpp"
+#include "apfc/trajectory/constrained_reference.hpp"
+
+namespace apfc {
+
+// Bad scenario input; what() is the one-line message.
+class ScenarioError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct Scenario {
+  std::string file;        // the file it came from
+  std::string name;
+  nlohmann::json values;   // every value in effect, defaults included (for summary.json)
+  std::vector<std::string> warnings;  // e.g. gains violating Theorem 1's condition (46)
+
+  std::unique_ptr<RobotModel> model;               // structure + the true parameters
+  std::unique_ptr<HolonomicConstraint> constraint;
+  std::unique_ptr<Disturbance> disturbance;
+  DynamicsOptions dynamics;
+  SimulationOptions sim;
+  Reference ref_template;   // sized, with the force set-point filled in
+  Vector q0, qd0;           // initial state on the manifold
+
+  std::string controller_type = "paper";
+  PaperControllerParams paper;
+
+  // Trajectory description, kept so each run gets a fresh generator.
+  std::vector<int> independent;
+  std::vector<SineLaw> laws;
+  Vector q_guess;
+
+  // Fresh per-run objects (a run mutates them).
+  std::unique_ptr<ConstrainedReference> makeReference() const;
+  std::unique_ptr<Controller> makeController() const;
+  std::unique_ptr<ConstrainedDynamics> makeDynamics() const;
+};
+
+// Loads and validates a scenario. overrides: "key.path=yaml-value" entries applied on top of the
+// file (as if written there). Throws ScenarioError.
+std::unique_ptr<Scenario> loadScenario(const std::string& file,
+                                       const std::vector<std::string>& overrides = {});
+
+}  // namespace apfc

@@ -1,0 +1,139 @@
+#include "apfc/scenario/keys.hpp"
+
+#include <sstream>
+
+namespace apfc {
+
+const std::vector<KeySpec>& scenarioKeys() {
+  static const std::vector<KeySpec> keys = {
+      {"name", "string", "(file stem)", "Scenario name, used in outputs."},
+      {"description", "string", "\"\"", "Free text."},
+
+      {"robot.type", "string", "two_link", "Robot model: two_link (paper eq. 60)."},
+      {"robot.masses", "vector", "[1, 1]", "two_link: link masses m1, m2 [kg], > 0."},
+      {"robot.lengths", "vector", "[1, 1]", "two_link: link lengths l1, l2 [m], > 0."},
+      {"robot.com", "vector", "[0.5, 0.5]",
+       "two_link: joint-to-centre-of-mass distances lc1, lc2 [m], >= 0."},
+      {"robot.inertias", "string|vector", "rod",
+       "two_link: link inertias about the centre of mass [kg m^2]: `rod` (I_i = m_i l_i^2 / 12, the "
+       "paper scenario) or [I1, I2] >= 0."},
+      {"robot.gravity", "number", "0",
+       "two_link: gravity along -y of the arm's plane [m/s^2] (0: the paper's horizontal table)."},
+      {"robot.parameterization", "string", "masses",
+       "two_link: theta = [m1, m2] (`masses`, inertias scale with the masses) or the five base "
+       "parameters (`base`)."},
+
+      {"constraint.type", "string", "worktable",
+       "worktable: the tool tip's height y(q) = y0 (paper eq. 61, 63)."},
+      {"constraint.y0", "number", "0", "worktable: table height in the base frame [m]."},
+
+      {"trajectory.independent", "vector", "[1]",
+       "The n - r independent joints (1-based); the others follow from Phi(q) = 0."},
+      {"trajectory.laws", "list", "[{amplitude: 1, omega: 1}]",
+       "One time law per independent joint: x(t) = offset + rate t + amplitude sin(omega t + "
+       "phase); keys amplitude [rad], omega [rad/s], phase [rad], offset [rad], rate [rad/s]."},
+      {"trajectory.q_guess", "vector", "(initial.q)",
+       "Seed (n) selecting the branch of the dependent coordinates of q_d (e.g. the elbow branch)."},
+
+      {"force.lambda_d", "vector", "",
+       "Desired multipliers lambda_d (r) [N]; f_d = J^T lambda_d (eq. 37). Give this or F_sd."},
+      {"force.F_sd", "vector", "",
+       "Desired Cartesian force at the sensor frame (eq. 37, Remark 1) [N]; f_d = J_s^T F_sd. For "
+       "the worktable: [F_x, F_y] (the paper's [0, 6])."},
+
+      {"initial.q", "vector", "", "Initial joint position (n) [rad]."},
+      {"initial.qd", "vector", "[0, ...]", "Initial joint velocity (n) [rad/s]."},
+      {"initial.complete", "bool", "true",
+       "true: the dependent entries of q and qd are completed from Phi = 0 and J qd = 0 (the "
+       "paper's q2(0), qd2(0)), the given ones seeding Newton; false: q, qd are used as given."},
+      {"initial.project", "bool", "false",
+       "With complete: false, project an off-manifold initial state onto it instead of failing."},
+      {"initial.tolerance", "number", "1e-9",
+       "With complete: false and project: false, the largest accepted |Phi(q0)| and |J qd0|."},
+
+      {"controller.type", "string", "paper", "Control law: paper (eq. 30-35)."},
+      {"controller.K_v", "matrix", "30", "Velocity-error gain K_v (n x n), SPD; eq. 46 wants its "
+       "smallest eigenvalue > 1/2. Scalar, diagonal list or full rows."},
+      {"controller.P", "matrix", "3", "Position-error gain P in xb2 (n x n), SPD; eq. 46 wants "
+       "its smallest eigenvalue > 1/2."},
+      {"controller.K_f", "matrix", "1", "Force gain K_f (n x n), diagonal positive (eq. 20)."},
+      {"controller.Gamma1", "matrix", "10",
+       "Parameter adaptation gain Gamma1 (l x l), SPD; the law uses Gamma1^-1 (eq. 31)."},
+      {"controller.Gamma3", "matrix", "10",
+       "Taylor-coefficient adaptation gain Gamma3 (r p x r p), SPD; the law uses Gamma3^-1 "
+       "(eq. 33)."},
+      {"controller.B", "matrix", "1", "Input matrix B of tau = B Gamma (n x n), nonsingular."},
+      {"controller.rho_f", "number", "1", "rho_f of eq. 34 [N m], >= 0."},
+      {"controller.rho_lambda", "number", "0",
+       "rho_lambda of eq. 13-14 [N], >= 0. Ignored when lambda_p_bound is given."},
+      {"controller.lambda_p_bound", "vector", "",
+       "Bounds G_k on |lambda_k^(p)| (r); if given, rho_lambda comes from eq. 14 with m = 1."},
+      {"controller.eta", "number", "0", "Disturbance bound eta of eq. 16 [N m], >= 0."},
+      {"controller.k_eps", "number", "1", "k_eps of eq. 35 [s], > 0."},
+      {"controller.eps0", "number", "100", "eps(0) of eq. 35, > 0."},
+      {"controller.eps_min", "number", "0", "Floor of eps, >= 0 (0: the paper)."},
+      {"controller.theta_hat0", "vector", "",
+       "Initial parameter estimate (l). Give this or theta_hat0_scale."},
+      {"controller.theta_hat0_scale", "number", "",
+       "Initial estimate as a multiple of the true parameters (e.g. 0.8: every one 20% low)."},
+      {"controller.taylor.p", "integer", "2", "Taylor terms per multiplier (section II), >= 1."},
+      {"controller.taylor.T", "number", "0.4", "Taylor interval length T [s], > 0."},
+      {"controller.taylor.continuity", "bool", "false",
+       "false: each interval's coefficients start at 0 (the paper); true: from the previous "
+       "interval's polynomial re-expanded at t_j."},
+
+      {"simulation.mode", "string", "continuous",
+       "continuous (plant and controller states in one ODE, the paper) or sampled (controller "
+       "at control_rate, torque held)."},
+      {"simulation.duration", "number", "20", "Run length [s], > 0."},
+      {"simulation.output_dt", "number", "0.001", "Output period [s], > 0."},
+      {"simulation.control_rate", "number", "1000", "Sampled mode's controller rate [Hz], > 0."},
+      {"simulation.integrator", "string", "rk4", "rk4 (fixed step) or dopri5 (adaptive)."},
+      {"simulation.dt", "number", "1e-4",
+       "rk4 step; dopri5 initial step [s], > 0 (see docs/paper-notes.md for the choice)."},
+      {"simulation.abs_tol", "number", "1e-9", "dopri5 absolute tolerance, > 0."},
+      {"simulation.rel_tol", "number", "1e-9", "dopri5 relative tolerance, > 0."},
+      {"simulation.dt_min", "number", "1e-10",
+       "dopri5 minimum step [s]: a smaller one ends the run with an error."},
+      {"simulation.dt_max", "number", "0.001", "dopri5 maximum step [s]."},
+      {"simulation.max_steps", "integer", "20000000",
+       "dopri5 step budget (attempts): reaching it ends the run with an error."},
+      {"simulation.project", "bool", "true",
+       "Project (q, qd) onto Phi = 0, J qd = 0 after every integrator step."},
+      {"simulation.baumgarte_alpha", "number", "0", "Baumgarte velocity gain [1/s], >= 0."},
+      {"simulation.baumgarte_beta", "number", "0", "Baumgarte position gain [1/s], >= 0."},
+
+      {"disturbance.type", "string", "none",
+       "Joint disturbance T_d (eq. 15): none, constant, sinusoidal or friction."},
+      {"disturbance.amplitude", "vector", "[0, ...]",
+       "constant: T_d; sinusoidal: amplitude (n) [N m]."},
+      {"disturbance.omega", "number", "1", "sinusoidal: angular frequency [rad/s]."},
+      {"disturbance.viscous", "vector", "[0, ...]", "friction: viscous coefficients (n) [N m s]."},
+      {"disturbance.coulomb", "vector", "[0, ...]", "friction: Coulomb levels (n) [N m]."},
+      {"disturbance.coulomb_velocity", "number", "0.001",
+       "friction: tanh smoothing velocity [rad/s], > 0."},
+  };
+  return keys;
+}
+
+const KeySpec* findKey(const std::string& path) {
+  for (const auto& k : scenarioKeys())
+    if (path == k.path) return &k;
+  return nullptr;
+}
+
+std::string scenarioReferenceMarkdown() {
+  std::ostringstream out;
+  out << "# Scenario file reference\n\n"
+      << "Generated by `apfc keys` from the key table in src/scenario/keys.cpp; do not edit.\n"
+      << "A scenario is a YAML map of sections. Unknown keys are errors. Matrices are given as a\n"
+      << "scalar (s I), a list (diagonal) or a list of rows.\n\n"
+      << "| key | type | default | meaning |\n|---|---|---|---|\n";
+  for (const auto& k : scenarioKeys()) {
+    out << "| `" << k.path << "` | " << k.type << " | " << (k.fallback[0] ? k.fallback : "—")
+        << " | " << k.doc << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace apfc

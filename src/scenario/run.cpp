@@ -1,0 +1,105 @@
+#include "apfc/scenario/run.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include "apfc/sim/analytic_plant.hpp"
+
+namespace apfc {
+
+nlohmann::json metricsJson(const RunMetrics& m) {
+  return {
+      {"max_abs_q_error_last_quarter", m.max_pos_err_last_quarter},
+      {"max_abs_dq_error_last_quarter", m.max_vel_err_last_quarter},
+      {"rms_xb1", m.rms_xb1},
+      {"max_abs_lambda_minus_lambda_d_after_1s", m.max_force_err_after_1s},
+      {"max_abs_lambda_minus_lambda_d_second_half", m.max_force_err_second_half},
+      {"rms_lambda_minus_lambda_d_second_half", m.rms_force_err_second_half},
+      {"max_abs_lambda_minus_lambda_hat_after_1s", m.max_est_err_after_1s},
+      {"max_abs_lambda_minus_lambda_hat_second_half", m.max_est_err_second_half},
+      {"rms_lambda_minus_lambda_hat_second_half", m.rms_est_err_second_half},
+      {"mean_lambda_1_second_half", m.mean_lambda_second_half},
+      {"final_theta_hat", m.final_theta_hat},
+      {"max_abs_phi", m.max_phi},
+      {"max_abs_tau", m.max_tau},
+      {"rms_tau", m.rms_tau},
+      {"tau_total_variation_per_s", m.tau_total_variation_per_s},
+  };
+}
+
+RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& progress) {
+  RunOutput out;
+  auto reference = sc.makeReference();
+  auto controller = sc.makeController();
+  auto dynamics = sc.makeDynamics();
+  SimulationOptions opt = sc.sim;
+  opt.progress = progress;
+  if (opt.mode == SimulationOptions::Mode::Continuous) {
+    out.result =
+        simulateContinuous(*dynamics, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
+  } else {
+    AnalyticPlant plant(*dynamics, opt.integrator, opt.project);
+    out.result =
+        simulateSampled(plant, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
+  }
+  const int n = sc.model->nq(), r = sc.constraint->dim(), l = sc.model->numParameters();
+  if (out.result.ok()) out.metrics = computeMetrics(out.result.log, n, r, l);
+
+  nlohmann::json& s = out.summary;
+  s["scenario"] = sc.values;
+  s["scenario_file"] = sc.file;
+  s["model"] = {{"n", n},
+                {"r", r},
+                {"l", l},
+                {"parameter_names", sc.model->parameterNames()},
+                {"true_parameters", std::vector<double>(sc.model->parameters().data(),
+                                                        sc.model->parameters().data() + l)}};
+  s["warnings"] = sc.warnings;
+  s["status"] = out.result.ok() ? "ok" : toString(out.result.status);
+  if (!out.result.ok()) s["error"] = out.result.message;
+  s["metrics"] = metricsJson(out.metrics);
+  s["run"] = {{"steps", out.result.steps},
+              {"rejected_steps", out.result.rejected},
+              {"min_step", out.result.min_step},
+              {"controller_updates", out.result.controller_updates},
+              {"wall_time_s", out.result.wall_time},
+              {"real_time_factor",
+               out.result.wall_time > 0 ? sc.sim.duration / out.result.wall_time : 0.0},
+              {"output_rows", out.result.log.numRows()}};
+  return out;
+}
+
+void writeCsv(const TrajectoryLog& log, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  FILE* f = std::fopen(tmp.c_str(), "w");
+  if (f == nullptr) throw std::runtime_error(path + ": cannot write");
+  const auto& cols = log.columns();
+  for (size_t i = 0; i < cols.size(); ++i) std::fprintf(f, "%s%s", i ? "," : "", cols[i].c_str());
+  std::fputc('\n', f);
+  for (long k = 0; k < log.numRows(); ++k) {
+    for (int c = 0; c < log.numColumns(); ++c)
+      std::fprintf(f, c ? ",%.12g" : "%.12g", log.at(k, c));
+    std::fputc('\n', f);
+  }
+  const bool ok = std::ferror(f) == 0;
+  if (std::fclose(f) != 0 || !ok) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream os(tmp);
+    if (!os) throw std::runtime_error(path + ": cannot write");
+    os << text;
+    if (!os) throw std::runtime_error(path + ": write failed");
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace apfc

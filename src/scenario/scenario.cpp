@@ -1,0 +1,585 @@
+#include "apfc/scenario/scenario.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <filesystem>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "apfc/constraint/projection.hpp"
+#include "apfc/constraint/worktable.hpp"
+#include "apfc/model/two_link.hpp"
+#include "apfc/scenario/keys.hpp"
+
+namespace apfc {
+
+namespace {
+
+// Reads typed values by dotted path, with the table's defaults, and fails with FILE:LINE: KEY.
+class Reader {
+ public:
+  Reader(std::string file, YAML::Node root, nlohmann::json& values)
+      : file_(std::move(file)), root_(std::move(root)), values_(values) {}
+
+  [[noreturn]] void fail(const std::string& path, const std::string& what) const {
+    std::ostringstream os;
+    os << file_;
+    const int line = lineOf(path);
+    if (line > 0) os << ":" << line;
+    os << ": " << path << ": " << what;
+    throw ScenarioError(os.str());
+  }
+
+  // The node at a path, or an undefined node.
+  YAML::Node node(const std::string& path) const {
+    std::stringstream ss(path);
+    std::string part;
+    YAML::Node n = root_;
+    while (std::getline(ss, part, '.')) {
+      if (!n.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+      YAML::Node next;
+      bool found = false;
+      for (auto it = n.begin(); it != n.end(); ++it) {
+        if (it->first.as<std::string>() == part) {
+          next = it->second;
+          found = true;
+          break;
+        }
+      }
+      if (!found) return YAML::Node(YAML::NodeType::Undefined);
+      n.reset(next);  // rebind (operator= would write into the tree)
+    }
+    return n;
+  }
+
+  bool has(const std::string& path) const {
+    const YAML::Node n = node(path);
+    return n.IsDefined() && !n.IsNull();
+  }
+
+  // 1-based line of the key at path, or of its nearest present parent; 0 if none.
+  int lineOf(const std::string& path) const {
+    std::string p = path;
+    while (!p.empty()) {
+      const YAML::Node n = node(p);
+      if (n.IsDefined() && n.Mark().line >= 0) return n.Mark().line + 1;
+      const auto dot = p.rfind('.');
+      if (dot == std::string::npos) break;
+      p = p.substr(0, dot);
+    }
+    return 0;
+  }
+
+  // The YAML text of a value, from the file or the table's default.
+  YAML::Node valueOrDefault(const std::string& path) const {
+    if (has(path)) return node(path);
+    const KeySpec* k = findKey(path);
+    if (k == nullptr || k->fallback[0] == '\0' || k->fallback[0] == '(')
+      fail(path, "missing required key");
+    return YAML::Load(k->fallback);
+  }
+
+  double number(const std::string& path) const { return toNumber(path, valueOrDefault(path)); }
+
+  double toNumber(const std::string& path, const YAML::Node& n) const {
+    if (!n.IsScalar()) fail(path, "expected a number");
+    double v;
+    try {
+      v = n.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(path, "expected a number, got '" + n.Scalar() + "'");
+    }
+    if (!std::isfinite(v)) fail(path, "expected a finite number, got '" + n.Scalar() + "'");
+    return v;
+  }
+
+  double positive(const std::string& path) const {
+    const double v = number(path);
+    if (!(v > 0.0)) fail(path, "expected a number > 0, got " + fmt(v));
+    record(path, v);
+    return v;
+  }
+  double nonnegative(const std::string& path) const {
+    const double v = number(path);
+    if (!(v >= 0.0)) fail(path, "expected a number >= 0, got " + fmt(v));
+    record(path, v);
+    return v;
+  }
+  double any(const std::string& path) const {
+    const double v = number(path);
+    record(path, v);
+    return v;
+  }
+
+  long integer(const std::string& path, long min) const {
+    const YAML::Node n = valueOrDefault(path);
+    long v;
+    try {
+      v = n.as<long>();
+    } catch (const YAML::Exception&) {
+      fail(path, "expected an integer");
+    }
+    if (v < min) fail(path, "expected an integer >= " + std::to_string(min) + ", got " +
+                                std::to_string(v));
+    record(path, v);
+    return v;
+  }
+
+  bool boolean(const std::string& path) const {
+    const YAML::Node n = valueOrDefault(path);
+    bool v;
+    try {
+      v = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(path, "expected true or false");
+    }
+    record(path, v);
+    return v;
+  }
+
+  std::string choice(const std::string& path, const std::vector<std::string>& allowed) const {
+    const YAML::Node n = valueOrDefault(path);
+    if (!n.IsScalar()) fail(path, "expected one of " + join(allowed));
+    const std::string v = n.Scalar();
+    for (const auto& a : allowed)
+      if (a == v) {
+        record(path, v);
+        return v;
+      }
+    fail(path, "expected one of " + join(allowed) + ", got '" + v + "'");
+  }
+
+  std::string string(const std::string& path, const std::string& fallback) const {
+    if (!has(path)) {
+      record(path, fallback);
+      return fallback;
+    }
+    const YAML::Node n = node(path);
+    if (!n.IsScalar()) fail(path, "expected a string");
+    record(path, n.Scalar());
+    return n.Scalar();
+  }
+
+  // A vector of `size` numbers (size < 0: any length >= 1).
+  Vector vector(const std::string& path, int size) const {
+    return toVector(path, valueOrDefault(path), size);
+  }
+  Vector toVector(const std::string& path, const YAML::Node& n, int size) const {
+    if (!n.IsSequence()) fail(path, "expected a list of numbers");
+    if (size >= 0 && static_cast<int>(n.size()) != size)
+      fail(path, "expected " + std::to_string(size) + " numbers, got " + std::to_string(n.size()));
+    if (n.size() == 0) fail(path, "expected a non-empty list of numbers");
+    Vector v(static_cast<int>(n.size()));
+    for (size_t i = 0; i < n.size(); ++i) v[static_cast<int>(i)] = toNumber(path, n[i]);
+    record(path, std::vector<double>(v.data(), v.data() + v.size()));
+    return v;
+  }
+
+  // A matrix rows x cols from a scalar (s I), a list (diagonal) or a list of rows.
+  Matrix matrix(const std::string& path, int rows, int cols) const {
+    const YAML::Node n = valueOrDefault(path);
+    Matrix M = Matrix::Zero(rows, cols);
+    if (n.IsScalar()) {
+      if (rows != cols) fail(path, "a scalar is only allowed for a square matrix");
+      M.diagonal().setConstant(toNumber(path, n));
+    } else if (n.IsSequence() && n.size() > 0 && n[0].IsScalar()) {
+      if (rows != cols || static_cast<int>(n.size()) != rows)
+        fail(path, "expected a scalar, " + std::to_string(rows) + " diagonal entries or " +
+                       std::to_string(rows) + " rows of " + std::to_string(cols) +
+                       ", got a list of " + std::to_string(n.size()));
+      for (int i = 0; i < rows; ++i) M(i, i) = toNumber(path, n[i]);
+    } else if (n.IsSequence()) {
+      if (static_cast<int>(n.size()) != rows) fail(path, "expected " + std::to_string(rows) + " rows");
+      for (int i = 0; i < rows; ++i) {
+        const Vector row = toVector(path, n[i], cols);
+        M.row(i) = row.transpose();
+      }
+    } else {
+      fail(path, "expected a scalar, a list or a list of rows");
+    }
+    std::vector<std::vector<double>> rec(static_cast<size_t>(rows),
+                                         std::vector<double>(static_cast<size_t>(cols)));
+    for (int i = 0; i < rows; ++i)
+      for (int j = 0; j < cols; ++j) rec[static_cast<size_t>(i)][static_cast<size_t>(j)] = M(i, j);
+    record(path, rec);
+    return M;
+  }
+
+  // Fails on the first key of the file that the table does not know.
+  void checkUnknown() const { walk(root_, ""); }
+
+  template <typename T>
+  void record(const std::string& path, const T& v) const {
+    values_[nlohmann::json::json_pointer("/" + replaceDots(path))] = v;
+  }
+
+ private:
+  static std::string replaceDots(std::string s) {
+    for (auto& c : s)
+      if (c == '.') c = '/';
+    return s;
+  }
+  static std::string join(const std::vector<std::string>& v) {
+    std::string s;
+    for (size_t i = 0; i < v.size(); ++i) s += (i ? ", " : "") + v[i];
+    return s;
+  }
+  static std::string fmt(double v) {
+    std::ostringstream os;
+    os << v;
+    return os.str();
+  }
+  void walk(const YAML::Node& n, const std::string& prefix) const {
+    if (!n.IsMap()) {
+      if (prefix.empty()) throw ScenarioError(file_ + ": expected a YAML map of sections");
+      return;
+    }
+    for (auto it = n.begin(); it != n.end(); ++it) {
+      const std::string key = it->first.as<std::string>();
+      const std::string path = prefix.empty() ? key : prefix + "." + key;
+      if (findKey(path) != nullptr) continue;
+      // a section: some known key starts with "path."
+      bool section = false;
+      for (const auto& k : scenarioKeys())
+        if (std::string(k.path).rfind(path + ".", 0) == 0) section = true;
+      if (!section) {
+        std::ostringstream os;
+        os << file_ << ":" << it->first.Mark().line + 1 << ": " << path
+           << ": unknown key (see docs/scenario-reference.md)";
+        throw ScenarioError(os.str());
+      }
+      if (!it->second.IsMap()) {
+        std::ostringstream os;
+        os << file_ << ":" << it->second.Mark().line + 1 << ": " << path
+           << ": expected a map (a section)";
+        throw ScenarioError(os.str());
+      }
+      walk(it->second, path);
+    }
+  }
+
+  std::string file_;
+  YAML::Node root_;
+  nlohmann::json& values_;
+};
+
+// Applies "a.b.c=value" on the tree.
+void applyOverride(YAML::Node root, const std::string& file, const std::string& ov) {
+  const auto eq = ov.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw ScenarioError("--set " + ov + ": expected KEY=VALUE");
+  const std::string path = ov.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(ov.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError("--set " + ov + ": value is not YAML: " + e.msg);
+  }
+  if (findKey(path) == nullptr)
+    throw ScenarioError(file + ": --set " + path + ": unknown key (see docs/scenario-reference.md)");
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  std::string part;
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  std::function<void(YAML::Node, size_t)> set = [&](YAML::Node n, size_t i) {
+    if (i + 1 == parts.size()) {
+      n[parts[i]] = value;
+      return;
+    }
+    if (!n[parts[i]].IsMap()) n[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    set(n[parts[i]], i + 1);
+  };
+  set(root, 0);
+}
+
+double minEigenvalue(const Matrix& A) {
+  Eigen::SelfAdjointEigenSolver<Matrix> es(0.5 * (A + A.transpose()), Eigen::EigenvaluesOnly);
+  return es.eigenvalues().minCoeff();
+}
+
+}  // namespace
+
+std::unique_ptr<ConstrainedReference> Scenario::makeReference() const {
+  return std::make_unique<ConstrainedReference>(*constraint, independent, JointTrajectory(laws),
+                                                q_guess);
+}
+
+std::unique_ptr<Controller> Scenario::makeController() const {
+  return std::make_unique<PaperController>(*model, *constraint, paper);
+}
+
+std::unique_ptr<ConstrainedDynamics> Scenario::makeDynamics() const {
+  return std::make_unique<ConstrainedDynamics>(*model, model->parameters(), *constraint,
+                                               disturbance.get(), dynamics);
+}
+
+std::unique_ptr<Scenario> loadScenario(const std::string& file,
+                                       const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file);
+  } catch (const YAML::BadFile&) {
+    throw ScenarioError(file + ": cannot open the scenario file");
+  } catch (const YAML::Exception& e) {
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " +
+                        e.msg);
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  for (const auto& ov : overrides) applyOverride(root, file, ov);
+
+  auto sc = std::make_unique<Scenario>();
+  sc->file = file;
+  Reader rd(file, root, sc->values);
+  rd.checkUnknown();
+  sc->name = rd.string("name", std::filesystem::path(file).stem().string());
+  rd.string("description", "");
+
+  // ---- robot
+  rd.choice("robot.type", {"two_link"});
+  {
+    const Vector m = rd.vector("robot.masses", 2);
+    const Vector l = rd.vector("robot.lengths", 2);
+    const Vector lc = rd.vector("robot.com", 2);
+    for (int i = 0; i < 2; ++i) {
+      if (!(m[i] > 0.0)) rd.fail("robot.masses", "expected masses > 0");
+      if (!(l[i] > 0.0)) rd.fail("robot.lengths", "expected lengths > 0");
+      if (!(lc[i] >= 0.0)) rd.fail("robot.com", "expected distances >= 0");
+    }
+    TwoLinkParams tp;
+    tp.m1 = m[0];
+    tp.m2 = m[1];
+    tp.l1 = l[0];
+    tp.l2 = l[1];
+    tp.lc1 = lc[0];
+    tp.lc2 = lc[1];
+    const YAML::Node inert = rd.node("robot.inertias");
+    if (!inert.IsDefined() || (inert.IsScalar() && inert.Scalar() == "rod")) {
+      tp.I1 = m[0] * l[0] * l[0] / 12.0;
+      tp.I2 = m[1] * l[1] * l[1] / 12.0;
+      rd.record("robot.inertias", "rod");
+    } else {
+      const Vector I = rd.toVector("robot.inertias", inert, 2);
+      if (!(I.minCoeff() >= 0.0)) rd.fail("robot.inertias", "expected inertias >= 0");
+      tp.I1 = I[0];
+      tp.I2 = I[1];
+    }
+    tp.g = rd.any("robot.gravity");
+    const std::string par = rd.choice("robot.parameterization", {"masses", "base"});
+    sc->model = std::make_unique<TwoLinkModel>(
+        tp, par == "masses" ? TwoLinkParameterization::Masses : TwoLinkParameterization::Base);
+  }
+  const int n = sc->model->nq();
+  const int l = sc->model->numParameters();
+
+  // ---- constraint
+  rd.choice("constraint.type", {"worktable"});
+  {
+    const auto* two = dynamic_cast<const TwoLinkModel*>(sc->model.get());
+    sc->constraint = std::make_unique<PlanarWorktable>(
+        std::vector<double>{two->params().l1, two->params().l2}, rd.any("constraint.y0"));
+  }
+  const int r = sc->constraint->dim();
+
+  // ---- trajectory
+  {
+    const YAML::Node ind = rd.valueOrDefault("trajectory.independent");
+    const Vector iv = rd.toVector("trajectory.independent", ind, n - r);
+    std::set<int> seen;
+    for (int k = 0; k < iv.size(); ++k) {
+      const int j = static_cast<int>(std::lround(iv[k]));
+      if (j != iv[k] || j < 1 || j > n || !seen.insert(j).second)
+        rd.fail("trajectory.independent",
+                "expected " + std::to_string(n - r) + " distinct joint numbers in 1.." +
+                    std::to_string(n));
+      sc->independent.push_back(j - 1);
+    }
+    const YAML::Node laws = rd.valueOrDefault("trajectory.laws");
+    if (!laws.IsSequence() || static_cast<int>(laws.size()) != n - r)
+      rd.fail("trajectory.laws", "expected a list of " + std::to_string(n - r) + " time laws");
+    nlohmann::json rec = nlohmann::json::array();
+    for (size_t k = 0; k < laws.size(); ++k) {
+      const YAML::Node law = laws[k];
+      if (!law.IsMap()) rd.fail("trajectory.laws", "expected each law to be a map");
+      SineLaw s;
+      for (auto it = law.begin(); it != law.end(); ++it) {
+        const std::string key = it->first.as<std::string>();
+        const double v = rd.toNumber("trajectory.laws." + key, it->second);
+        if (key == "amplitude") s.amplitude = v;
+        else if (key == "omega") s.omega = v;
+        else if (key == "phase") s.phase = v;
+        else if (key == "offset") s.offset = v;
+        else if (key == "rate") s.rate = v;
+        else rd.fail("trajectory.laws", "unknown law key '" + key +
+                                            "' (expected amplitude, omega, phase, offset, rate)");
+      }
+      sc->laws.push_back(s);
+      rec.push_back({{"amplitude", s.amplitude}, {"omega", s.omega}, {"phase", s.phase},
+                     {"offset", s.offset}, {"rate", s.rate}});
+    }
+    rd.record("trajectory.laws", rec);
+  }
+
+  // ---- force set-point
+  sc->ref_template = Reference(n, r, sc->constraint->sensorDim());
+  if (rd.has("force.lambda_d") == rd.has("force.F_sd"))
+    rd.fail("force", "expected exactly one of lambda_d or F_sd");
+  if (rd.has("force.lambda_d")) {
+    sc->ref_template.lambda_d = rd.vector("force.lambda_d", r);
+  } else {
+    if (sc->constraint->sensorDim() == 0)
+      rd.fail("force.F_sd", "this constraint has no sensor frame; give lambda_d");
+    sc->ref_template.F_sd = rd.vector("force.F_sd", sc->constraint->sensorDim());
+    sc->ref_template.cartesian_force = true;
+  }
+
+  // ---- initial state
+  {
+    sc->q0 = rd.vector("initial.q", n);
+    sc->qd0 = rd.has("initial.qd") ? rd.vector("initial.qd", n) : Vector::Zero(n);
+    if (!rd.has("initial.qd")) rd.record("initial.qd", std::vector<double>(n, 0.0));
+    const bool complete = rd.boolean("initial.complete");
+    const bool project = rd.boolean("initial.project");
+    const double tol = rd.positive("initial.tolerance");
+    sc->q_guess = rd.has("trajectory.q_guess") ? rd.vector("trajectory.q_guess", n) : sc->q0;
+    if (complete) {
+      ConstrainedReference completion(*sc->constraint, sc->independent, JointTrajectory(sc->laws),
+                                      sc->q0);
+      const Status s = completion.complete(sc->q0, sc->qd0);
+      if (s != Status::Ok)
+        rd.fail("initial.q", std::string("cannot complete the dependent coordinates from "
+                                         "Phi(q) = 0: ") + toString(s));
+    } else {
+      ManifoldProjector proj(*sc->constraint);
+      auto cdata = sc->constraint->createData();
+      Matrix J(r, n);
+      sc->constraint->jacobian(sc->q0, *cdata, J);
+      const double phi = proj.residual(sc->q0);
+      const double vel = (J * sc->qd0).cwiseAbs().maxCoeff();
+      if (project) {
+        if (proj.projectConfiguration(sc->q0) != Status::Ok ||
+            proj.projectVelocity(sc->q0, sc->qd0) != Status::Ok)
+          rd.fail("initial.q", "cannot project the initial state onto the constraint");
+      } else if (phi > tol || vel > tol) {
+        std::ostringstream os;
+        os << "initial state off the constraint: |Phi(q0)| = " << phi << ", |J qd0| = " << vel
+           << " > tolerance " << tol << " (set initial.project: true to project it)";
+        rd.fail(phi > tol ? "initial.q" : "initial.qd", os.str());
+      }
+    }
+    rd.record("initial.q_effective", std::vector<double>(sc->q0.data(), sc->q0.data() + n));
+    rd.record("initial.qd_effective", std::vector<double>(sc->qd0.data(), sc->qd0.data() + n));
+  }
+
+  // ---- controller
+  sc->controller_type = rd.choice("controller.type", {"paper"});
+  {
+    PaperControllerParams& p = sc->paper;
+    p.taylor.p = static_cast<int>(rd.integer("controller.taylor.p", 1));
+    p.taylor.T = rd.positive("controller.taylor.T");
+    p.taylor.continuity = rd.boolean("controller.taylor.continuity");
+    const int rp = r * p.taylor.p;
+    auto spd = [&](const char* key, int dim) {
+      Matrix A = rd.matrix(key, dim, dim);
+      if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
+        rd.fail(key, "expected a symmetric matrix");
+      if (!(minEigenvalue(A) > 0.0)) rd.fail(key, "expected a positive definite matrix");
+      return A;
+    };
+    p.K_v = spd("controller.K_v", n);
+    p.P = spd("controller.P", n);
+    p.K_f = spd("controller.K_f", n);
+    if (!p.K_f.isDiagonal(0.0)) rd.fail("controller.K_f", "expected a diagonal matrix (eq. 20)");
+    p.Gamma1 = spd("controller.Gamma1", l);
+    p.Gamma3 = spd("controller.Gamma3", rp);
+    p.B = rd.matrix("controller.B", n, n);
+    if (std::abs(p.B.determinant()) < 1e-12) rd.fail("controller.B", "expected a nonsingular matrix");
+    p.rho_f = rd.nonnegative("controller.rho_f");
+    if (rd.has("controller.lambda_p_bound")) {
+      const Vector G = rd.vector("controller.lambda_p_bound", r);
+      if (!(G.minCoeff() >= 0.0)) rd.fail("controller.lambda_p_bound", "expected bounds >= 0");
+      p.rho_lambda = rhoLambdaFromBound(G, p.taylor.T, p.taylor.p);
+      rd.record("controller.rho_lambda", p.rho_lambda);
+    } else {
+      p.rho_lambda = rd.nonnegative("controller.rho_lambda");
+    }
+    p.eta = rd.nonnegative("controller.eta");
+    p.k_eps = rd.positive("controller.k_eps");
+    p.eps0 = rd.positive("controller.eps0");
+    p.eps_min = rd.nonnegative("controller.eps_min");
+    if (rd.has("controller.theta_hat0") == rd.has("controller.theta_hat0_scale"))
+      rd.fail("controller", "expected exactly one of theta_hat0 or theta_hat0_scale");
+    if (rd.has("controller.theta_hat0")) {
+      p.theta_hat0 = rd.vector("controller.theta_hat0", l);
+    } else {
+      p.theta_hat0 = rd.positive("controller.theta_hat0_scale") * sc->model->parameters();
+      rd.record("controller.theta_hat0",
+                std::vector<double>(p.theta_hat0.data(), p.theta_hat0.data() + l));
+    }
+    // Theorem 1's gain condition (46)
+    if (!(minEigenvalue(p.K_v) > 0.5))
+      sc->warnings.push_back(file + ": controller.K_v: smallest eigenvalue <= 1/2 violates "
+                             "Theorem 1's condition (46) K_vm > 1/2");
+    if (!(minEigenvalue(p.P) > 0.5))
+      sc->warnings.push_back(file + ": controller.P: smallest eigenvalue <= 1/2 violates "
+                             "Theorem 1's condition (46) P_m > 1/2");
+  }
+
+  // ---- simulation
+  {
+    SimulationOptions& s = sc->sim;
+    const std::string mode = rd.choice("simulation.mode", {"continuous", "sampled"});
+    s.mode = mode == "continuous" ? SimulationOptions::Mode::Continuous
+                                  : SimulationOptions::Mode::Sampled;
+    s.duration = rd.positive("simulation.duration");
+    s.output_dt = rd.positive("simulation.output_dt");
+    if (s.output_dt > s.duration) rd.fail("simulation.output_dt", "expected <= duration");
+    const double rate = rd.positive("simulation.control_rate");
+    s.control_period = 1.0 / rate;
+    if (s.mode == SimulationOptions::Mode::Sampled) {
+      const double ratio = s.output_dt / s.control_period;
+      if (std::abs(ratio - std::round(ratio)) > 1e-9 || std::round(ratio) < 1)
+        rd.fail("simulation.output_dt", "in sampled mode, expected a multiple of 1/control_rate");
+    }
+    const std::string integ = rd.choice("simulation.integrator", {"rk4", "dopri5"});
+    s.integrator.kind =
+        integ == "rk4" ? IntegratorOptions::Kind::Rk4 : IntegratorOptions::Kind::Dopri5;
+    s.integrator.dt = rd.positive("simulation.dt");
+    s.integrator.abs_tol = rd.positive("simulation.abs_tol");
+    s.integrator.rel_tol = rd.positive("simulation.rel_tol");
+    s.integrator.dt_min = rd.positive("simulation.dt_min");
+    s.integrator.dt_max = rd.positive("simulation.dt_max");
+    s.integrator.max_steps = rd.integer("simulation.max_steps", 1);
+    s.project = rd.boolean("simulation.project");
+    sc->dynamics.baumgarte_alpha = rd.nonnegative("simulation.baumgarte_alpha");
+    sc->dynamics.baumgarte_beta = rd.nonnegative("simulation.baumgarte_beta");
+  }
+
+  // ---- disturbance
+  {
+    DisturbanceParams d;
+    const std::string type =
+        rd.choice("disturbance.type", {"none", "constant", "sinusoidal", "friction"});
+    auto vec = [&](const char* key) {
+      if (rd.has(key)) return rd.vector(key, n);
+      rd.record(key, std::vector<double>(n, 0.0));
+      return Vector(Vector::Zero(n));
+    };
+    d.amplitude = vec("disturbance.amplitude");
+    d.viscous = vec("disturbance.viscous");
+    d.coulomb = vec("disturbance.coulomb");
+    d.omega = rd.any("disturbance.omega");
+    d.coulomb_velocity = rd.positive("disturbance.coulomb_velocity");
+    using K = DisturbanceParams::Kind;
+    d.kind = type == "none" ? K::None
+             : type == "constant" ? K::Constant
+             : type == "sinusoidal" ? K::Sinusoidal
+                                    : K::Friction;
+    sc->disturbance = std::make_unique<Disturbance>(d);
+  }
+  return sc;
+}
+
+}  // namespace apfc

@@ -1,0 +1,73 @@
+#include "apfc/sim/metrics.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace apfc {
+
+RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
+  RunMetrics m;
+  const long rows = log.numRows();
+  if (rows < 2) return m;
+  auto col = [&](const std::string& base, int i) { return log.column(base + "_" + std::to_string(i + 1)); };
+  const double t0 = log.at(0, 0), t1 = log.at(rows - 1, 0), dur = t1 - t0;
+  const double t_quarter = t1 - 0.25 * dur, t_half = t0 + 0.5 * dur, t_1s = t0 + 1.0;
+
+  double sum_xb1 = 0, sum_tau = 0, sum_f = 0, sum_e = 0, sum_lam = 0, tv = 0;
+  long n_half = 0;
+  for (long k = 0; k < rows; ++k) {
+    const double t = log.at(k, 0);
+    double xb1sq = 0, tausq = 0;
+    for (int i = 0; i < n; ++i) {
+      const double e = log.at(k, col("q", i)) - log.at(k, col("qd", i));
+      const double ev = log.at(k, col("dq", i)) - log.at(k, col("dqd", i));
+      const double tau = log.at(k, col("tau", i));
+      xb1sq += e * e;
+      tausq += tau * tau;
+      m.max_tau = std::max(m.max_tau, std::abs(tau));
+      if (t >= t_quarter) {
+        m.max_pos_err_last_quarter = std::max(m.max_pos_err_last_quarter, std::abs(e));
+        m.max_vel_err_last_quarter = std::max(m.max_vel_err_last_quarter, std::abs(ev));
+      }
+      if (k > 0) tv += std::abs(tau - log.at(k - 1, col("tau", i)));
+    }
+    sum_xb1 += xb1sq;
+    sum_tau += tausq;
+    double fsq = 0, esq = 0;
+    for (int j = 0; j < r; ++j) {
+      const double lam = log.at(k, col("lambda", j));
+      const double ef = std::abs(lam - log.at(k, col("lambda_d", j)));
+      const double ee = std::abs(lam - log.at(k, col("lambda_hat", j)));
+      fsq += ef * ef;
+      esq += ee * ee;
+      if (t >= t_1s) {
+        m.max_force_err_after_1s = std::max(m.max_force_err_after_1s, ef);
+        m.max_est_err_after_1s = std::max(m.max_est_err_after_1s, ee);
+      }
+      if (t >= t_half) {
+        m.max_force_err_second_half = std::max(m.max_force_err_second_half, ef);
+        m.max_est_err_second_half = std::max(m.max_est_err_second_half, ee);
+      }
+    }
+    if (t >= t_half) {
+      sum_f += fsq;
+      sum_e += esq;
+      sum_lam += r > 0 ? log.at(k, col("lambda", 0)) : 0.0;
+      ++n_half;
+    }
+    m.max_phi = std::max(m.max_phi, std::abs(log.at(k, log.column("phi"))));
+  }
+  m.rms_xb1 = std::sqrt(sum_xb1 / rows);
+  m.rms_tau = std::sqrt(sum_tau / rows);
+  if (n_half > 0) {
+    m.rms_force_err_second_half = std::sqrt(sum_f / n_half);
+    m.rms_est_err_second_half = std::sqrt(sum_e / n_half);
+    m.mean_lambda_second_half = sum_lam / n_half;
+  }
+  m.tau_total_variation_per_s = dur > 0 ? tv / dur : 0.0;
+  for (int i = 0; i < l; ++i) m.final_theta_hat.push_back(log.at(rows - 1, col("theta_hat", i)));
+  return m;
+}
+
+}  // namespace apfc

@@ -1,0 +1,25 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one executable per test file: tests/<name>.cpp -> test_<name>
+function(apfc_add_test name)
+  add_executable(test_${name} ${name}.cpp ${ARGN})
+  target_link_libraries(test_${name} PRIVATE apfc_scenario GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_${name} PRIVATE
+    APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    APFC_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    APFC_CLI="$<$<TARGET_EXISTS:apfc_cli>:$<TARGET_FILE:apfc_cli>>")
+  gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+file(GLOB apfc_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+foreach(src ${apfc_test_sources})
+  get_filename_component(name ${src} NAME_WE)
+  apfc_add_test(${name})
+endforeach()
+
+foreach(sub rbd estimation mujoco)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()
