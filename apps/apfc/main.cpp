@@ -125,6 +125,7 @@ int runCommand(const std::string& file, const std::string& out, const std::vecto
     fs::rename(entry.path(), dir / entry.path().filename());
   fs::remove_all(stage, ec);
 
+  if (quiet) return 0;
   const auto& m = run.metrics;
   std::printf("%s: %ld steps, %.2f s wall (%.0fx real time)\n", sc->name.c_str(), run.result.steps,
               run.result.wall_time, sc->sim.duration / run.result.wall_time);

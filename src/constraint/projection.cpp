@@ -1,5 +1,6 @@
 #include "apfc/constraint/projection.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace apfc {
@@ -48,7 +49,8 @@ Status ManifoldProjector::projectVelocity(const VectorCRef& q, VectorRef qd) noe
 }
 
 Status ManifoldProjector::solveDependent(const Eigen::Array<bool, Eigen::Dynamic, 1>& fixed,
-                                         VectorRef q, double tol, int max_iter) noexcept {
+                                         VectorRef q, double tol, int max_iter,
+                                         double max_step) noexcept {
   for (int it = 0; it <= max_iter; ++it) {
     c_.phi(q, *data_, phi_);
     if (!phi_.allFinite()) return Status::NonFinite;
@@ -63,7 +65,11 @@ Status ManifoldProjector::solveDependent(const Eigen::Array<bool, Eigen::Dynamic
     if (llt_.info() != Eigen::Success) return Status::SingularConstraint;
     y_ = phi_;
     llt_.solveInPlace(y_);
-    q.noalias() -= J_.transpose() * y_;
+    // damped Newton: the step J^T y scaled down to at most max_step
+    double step = 0.0;
+    for (int j = 0; j < J_.cols(); ++j) step = std::max(step, std::abs(J_.col(j).dot(y_)));
+    const double scale = step > max_step ? max_step / step : 1.0;
+    q.noalias() -= scale * (J_.transpose() * y_);
   }
   return Status::ProjectionFailed;
 }

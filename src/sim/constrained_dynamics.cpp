@@ -53,6 +53,8 @@ Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRe
   Sllt_.compute(S_);
   if (Sllt_.info() != Eigen::Success || !(Sllt_.rcond() > opt_.min_rcond))
     return Status::SingularConstraint;
+  const double pivot = Sllt_.matrixLLT().diagonal().cwiseAbs2().minCoeff();
+  if (!(pivot * M_.trace() > opt_.min_sigma * opt_.min_sigma)) return Status::SingularConstraint;
 
   // lambda = S^-1 (J a_free + Jdot qd + Baumgarte terms)
   constraint_.jdotQd(q, qd, *cdata_, jdqd_);

@@ -20,9 +20,10 @@ class ManifoldProjector {
   // Removes from qd its component along the rows of J(q).
   Status projectVelocity(const VectorCRef& q, VectorRef qd) noexcept;
   // Solves Phi(q) = 0 for the coordinates not in `fixed` (mask: true = held), Newton from q.
-  // Used to complete the dependent coordinates from the independent ones (eq. 61).
+  // Used to complete the dependent coordinates from the independent ones (eq. 61). Steps are
+  // limited to max_step rad so that a poor seed does not jump to another branch or turn.
   Status solveDependent(const Eigen::Array<bool, Eigen::Dynamic, 1>& fixed, VectorRef q,
-                        double tol = 1e-13, int max_iter = 30) noexcept;
+                        double tol = 1e-13, int max_iter = 50, double max_step = 0.3) noexcept;
 
   // The residual |Phi(q)|_inf (for logs).
   double residual(const VectorCRef& q) noexcept;

@@ -1,0 +1,122 @@
+// The constrained plant (eq. 15, 17, 19): the KKT solve against the closed form, the constraint
+// acceleration identity, energy conservation, and singularity detection.
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+
+#include "apfc/constraint/projection.hpp"
+#include "apfc/constraint/worktable.hpp"
+#include "apfc/model/two_link.hpp"
+#include "apfc/sim/analytic_plant.hpp"
+#include "apfc/sim/constrained_dynamics.hpp"
+#include "test_support.hpp"
+
+using namespace apfc;
+
+namespace {
+
+TwoLinkParams gravityArm() {
+  TwoLinkParams p;
+  p.m1 = 1.2, p.m2 = 0.7, p.l2 = 0.8, p.lc2 = 0.35, p.g = 9.81;
+  return p;
+}
+
+}  // namespace
+
+TEST(ConstrainedDynamics, MultiplierMatchesClosedForm) {
+  // lambda = (J M^-1 J^T)^-1 (J M^-1 (tau - C qd - G - T_d) + Jdot qd), with dense inverses
+  const TwoLinkParams p = gravityArm();
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({p.l1, p.l2}, 0.2);
+  DisturbanceParams dp;
+  dp.kind = DisturbanceParams::Kind::Constant;
+  dp.amplitude = Eigen::Vector2d(0.3, -0.2);
+  Disturbance dist(dp);
+  ConstrainedDynamics dyn(model, model.parameters(), table, &dist, DynamicsOptions{});
+  ManifoldProjector proj(table);
+  auto md = model.createData();
+  auto cd = table.createData();
+  test::Rng rng(1);
+  int checked = 0;
+  for (int k = 0; k < 100; ++k) {
+    Eigen::VectorXd q = rng.vec(2, 1.5), qd = rng.vec(2, 2.0), tau = rng.vec(2, 20.0);
+    if (proj.projectConfiguration(q) != Status::Ok) continue;
+    proj.projectVelocity(q, qd);
+    Eigen::VectorXd qdd(2), lambda(1);
+    ASSERT_EQ(dyn.solve(0.0, q, qd, tau, qdd, lambda), Status::Ok);
+    Eigen::MatrixXd M(2, 2), C(2, 2), J(1, 2);
+    Eigen::VectorXd G(2), jd(1);
+    model.mass(model.parameters(), q, *md, M);
+    model.coriolis(model.parameters(), q, qd, *md, C);
+    model.gravity(model.parameters(), q, *md, G);
+    table.jacobian(q, *cd, J);
+    table.jdotQd(q, qd, *cd, jd);
+    const Eigen::MatrixXd Minv = M.inverse();
+    const Eigen::VectorXd rhs = tau - C * qd - G - dp.amplitude;
+    const double lam = ((J * Minv * rhs)(0) + jd[0]) / (J * Minv * J.transpose())(0, 0);
+    EXPECT_NEAR(lambda[0], lam, 1e-9 * (1 + std::abs(lam)));
+    // the equations of motion and the acceleration-level constraint hold
+    EXPECT_LT((M * qdd + C * qd + G + dp.amplitude + J.transpose() * lambda - tau).norm(),
+              1e-10 * (1 + tau.norm()));
+    EXPECT_LT(std::abs((J * qdd)(0) + jd[0]), 1e-10 * (1 + qdd.norm()));
+    ++checked;
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(ConstrainedDynamics, EnergyIsConservedWithoutTorqueOnAFrictionlessTable) {
+  // no gravity, no torque, no disturbance: the kinetic energy is a constant of the motion
+  TwoLinkParams p;
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({1.0, 1.0}, 0.0);
+  ConstrainedDynamics dyn(model, model.parameters(), table, nullptr, DynamicsOptions{});
+  IntegratorOptions io;
+  io.dt = 1e-3;
+  AnalyticPlant plant(dyn, io);
+  Eigen::VectorXd q(2), qd(2);
+  q << 0.3, -0.6;
+  qd << 1.0, -2.0;  // tangent to q2 = -2 q1
+  plant.reset(0.0, q, qd);
+  auto md = model.createData();
+  auto energy = [&]() {
+    Eigen::MatrixXd M(2, 2);
+    model.mass(model.parameters(), plant.q(), *md, M);
+    return 0.5 * plant.qd().dot(M * plant.qd());
+  };
+  const double E0 = energy();
+  const Eigen::VectorXd zero = Eigen::VectorXd::Zero(2);
+  double worst = 0;
+  for (int k = 0; k < 500; ++k) {
+    ASSERT_EQ(plant.advance(0.01, zero), Status::Ok);
+    worst = std::max(worst, std::abs(energy() - E0));
+    EXPECT_LE(plant.constraintResidual(), 1e-12);
+  }
+  // RK4 at 1 ms: local error O(h^5); the projection removes drift from the manifold, not energy.
+  EXPECT_LT(worst / E0, 1e-8);
+  // and the arm moved: this is not a trivially static check
+  EXPECT_GT(std::abs(plant.q()[0] - q[0]), 0.5);
+}
+
+TEST(ConstrainedDynamics, SingularConstraintIsReported) {
+  // tip straight up at its reach, q = (pi/2, 0): J = [cos q1 + cos q12, cos q12] = 0
+  TwoLinkParams p;
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({1.0, 1.0}, 2.0);
+  ConstrainedDynamics dyn(model, model.parameters(), table, nullptr, DynamicsOptions{});
+  Eigen::VectorXd q(2), qd = Eigen::VectorXd::Zero(2), tau = Eigen::VectorXd::Ones(2), qdd(2),
+      lambda(1);
+  q << M_PI / 2, 0.0;
+  EXPECT_EQ(dyn.solve(0.0, q, qd, tau, qdd, lambda), Status::SingularConstraint);
+}
+
+TEST(ConstrainedDynamics, NonFiniteInputIsReported) {
+  TwoLinkParams p;
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({1.0, 1.0}, 0.0);
+  ConstrainedDynamics dyn(model, model.parameters(), table, nullptr, DynamicsOptions{});
+  Eigen::VectorXd q(2), qd = Eigen::VectorXd::Zero(2), tau(2), qdd(2), lambda(1);
+  q << 0.1, -0.2;
+  tau << std::nan(""), 0.0;
+  EXPECT_NE(dyn.solve(0.0, q, qd, tau, qdd, lambda), Status::Ok);
+}

@@ -1,0 +1,169 @@
+// The paper scenario end to end (section V) in both modes: Theorem 1's position convergence, the
+// force error bound we observe, the constraint held, lambda correct late in the run, the sampled
+// loop against the continuous one, and the paper estimator's learning signal J xb2.
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <cmath>
+
+#include "apfc/scenario/run.hpp"
+#include "apfc/scenario/scenario.hpp"
+#include "test_support.hpp"
+
+using namespace apfc;
+
+namespace {
+
+const std::string kPaper = test::sourcePath("scenarios/paper_2link.yaml");
+
+struct Runs {
+  RunOutput continuous, sampled;
+};
+
+const Runs& runs() {
+  static const Runs r = [] {
+    Runs out;
+    out.continuous = runScenario(*loadScenario(kPaper));
+    out.sampled = runScenario(*loadScenario(kPaper, {"simulation.mode=sampled"}));
+    return out;
+  }();
+  return r;
+}
+
+double maxOver(const TrajectoryLog& log, const std::string& col, double t_from) {
+  double m = 0;
+  const int c = log.column(col);
+  for (long k = 0; k < log.numRows(); ++k)
+    if (log.at(k, 0) >= t_from) m = std::max(m, std::abs(log.at(k, c)));
+  return m;
+}
+
+}  // namespace
+
+TEST(PaperClosedLoop, BothModesRunToTheEnd) {
+  for (const RunOutput* r : {&runs().continuous, &runs().sampled}) {
+    ASSERT_TRUE(r->result.ok()) << r->result.message;
+    EXPECT_EQ(r->result.log.numRows(), 20001);
+    EXPECT_NEAR(r->result.log.at(r->result.log.numRows() - 1, 0), 20.0, 1e-9);
+  }
+}
+
+TEST(PaperClosedLoop, PositionErrorConvergesAsTheorem1Says) {
+  // Theorem 1 (eq. 41, 59): q -> q_d. Over the last 5 s, |q - q_d| < 1e-3 rad in both modes.
+  for (const RunOutput* r : {&runs().continuous, &runs().sampled}) {
+    const auto& log = r->result.log;
+    double last5 = 0, first = 0;
+    for (long k = 0; k < log.numRows(); ++k)
+      for (int i = 1; i <= 2; ++i) {
+        const double e = std::abs(log.at(k, log.column("q_" + std::to_string(i))) -
+                                  log.at(k, log.column("qd_" + std::to_string(i))));
+        if (log.at(k, 0) >= 15.0) last5 = std::max(last5, e);
+        if (log.at(k, 0) <= 0.5) first = std::max(first, e);
+      }
+    EXPECT_LT(last5, 1e-3);
+    EXPECT_GT(first, 0.1);  // it started off the trajectory: convergence is not trivial
+  }
+}
+
+TEST(PaperClosedLoop, ConstraintHeldThroughout) {
+  for (const RunOutput* r : {&runs().continuous, &runs().sampled})
+    EXPECT_LT(r->metrics.max_phi, 1e-9);
+}
+
+TEST(PaperClosedLoop, ForceErrorStaysBoundedButNearLambdaD) {
+  // Observed (docs/paper-notes.md): with the paper's estimator lambda_hat stays ~0 and the force
+  // settles near (1 + K_f) lambda_d = 12 N, chattering once eps is small. We test the bound we see:
+  // |lambda - lambda_d| <= 8 N after 1 s, and the mean force in the second half within 1 N of 12 N.
+  for (const RunOutput* r : {&runs().continuous, &runs().sampled}) {
+    EXPECT_LT(r->metrics.max_force_err_after_1s, 8.0);
+    EXPECT_NEAR(r->metrics.mean_lambda_second_half, 12.0, 1.0);
+    EXPECT_LT(maxOver(r->result.log, "lambda_hat_1", 0.0), 1e-6);
+  }
+}
+
+TEST(PaperClosedLoop, LearningSignalOfTheTaylorLawVanishes) {
+  // eq. 33 is driven by J K_f xb2; on this example (l1 = l2, scalar K_f and P) the manifold is the
+  // line q2 = -2 q1, so J xb2 = 0 up to rounding (see docs/force-observability.md)
+  EXPECT_LT(maxOver(runs().continuous.result.log, "J_xb2_1", 0.0), 1e-9);
+}
+
+TEST(PaperClosedLoop, MassEstimatesBarelyMove) {
+  // the gradient law's input xb2 is driven to zero fast: theta_hat stays within 1% of 0.5
+  for (const RunOutput* r : {&runs().continuous, &runs().sampled})
+    for (double th : r->metrics.final_theta_hat) {
+      EXPECT_GT(th, 0.5);
+      EXPECT_LT(th, 0.51);
+    }
+}
+
+TEST(PaperClosedLoop, MultiplierIsRightLateInTheRun) {
+  // the logged lambda at t in [15, 20] against the closed form at the logged state and torque:
+  // catches drift off the manifold turned into a wrong lambda by the 1/eps^2 gain of du
+  auto sc = loadScenario(kPaper);
+  auto md = sc->model->createData();
+  auto cd = sc->constraint->createData();
+  const auto& log = runs().continuous.result.log;
+  int checked = 0;
+  for (long k = 15000; k < log.numRows(); k += 97) {
+    Eigen::VectorXd q(2), qd(2), tau(2);
+    for (int i = 0; i < 2; ++i) {
+      q[i] = log.at(k, log.column("q_" + std::to_string(i + 1)));
+      qd[i] = log.at(k, log.column("dq_" + std::to_string(i + 1)));
+      tau[i] = log.at(k, log.column("tau_" + std::to_string(i + 1)));
+    }
+    Eigen::MatrixXd M(2, 2), J(1, 2);
+    Eigen::VectorXd h(2), jd(1);
+    sc->model->mass(sc->model->parameters(), q, *md, M);
+    sc->model->bias(sc->model->parameters(), q, qd, *md, h);
+    sc->constraint->jacobian(q, *cd, J);
+    sc->constraint->jdotQd(q, qd, *cd, jd);
+    EXPECT_LT(std::abs((J * qd)(0)), 1e-9);
+    const Eigen::MatrixXd Minv = M.inverse();
+    const double lam = ((J * Minv * (tau - h))(0) + jd[0]) / (J * Minv * J.transpose())(0, 0);
+    // CSV-free: the log holds doubles, so only the solve's rounding separates the two
+    EXPECT_NEAR(log.at(k, log.column("lambda_1")), lam, 1e-8 * (1 + std::abs(lam)));
+    ++checked;
+  }
+  EXPECT_GT(checked, 40);
+}
+
+TEST(PaperClosedLoop, SampledAgreesWithContinuous) {
+  // A 1 kHz zero-order hold differs from the continuous law by O(Ts |tau_dot|) in torque. In the
+  // first second the torque swings by tens of N m within tenths of a second (lambda starts at
+  // -54 N), which leaves up to ~7e-4 rad between the modes; in 1 s <= t < 8 s, before the robust
+  // term switches, they agree to 1e-4 rad (measured 4e-5); over the whole run to 1e-3 rad.
+  const auto& c = runs().continuous.result.log;
+  const auto& s = runs().sampled.result.log;
+  ASSERT_EQ(c.numRows(), s.numRows());
+  double mid = 0, all = 0;
+  for (long k = 0; k < c.numRows(); ++k)
+    for (const char* col : {"q_1", "q_2"}) {
+      const double d = std::abs(c.at(k, c.column(col)) - s.at(k, s.column(col)));
+      all = std::max(all, d);
+      if (c.at(k, 0) >= 1.0 && c.at(k, 0) < 8.0) mid = std::max(mid, d);
+    }
+  EXPECT_LT(mid, 1e-4);
+  EXPECT_LT(all, 1e-3);
+  // the force in the two modes: same mean level in the second half
+  EXPECT_NEAR(runs().continuous.metrics.mean_lambda_second_half,
+              runs().sampled.metrics.mean_lambda_second_half, 0.5);
+}
+
+TEST(PaperClosedLoop, AdaptiveStepperAgreesBeforeChatteringAndStopsCleanlyAfter) {
+  // Dormand-Prince on the first 5 s (before the robust term gets stiff) matches RK4
+  auto sc = loadScenario(kPaper, {"simulation.integrator=dopri5", "simulation.duration=5",
+                                  "simulation.rel_tol=1e-10", "simulation.abs_tol=1e-10"});
+  const RunOutput d = runScenario(*sc);
+  ASSERT_TRUE(d.result.ok()) << d.result.message;
+  const auto& c = runs().continuous.result.log;
+  double diff = 0;
+  for (long k = 0; k < d.result.log.numRows(); ++k)
+    diff = std::max(diff, std::abs(d.result.log.at(k, 1) - c.at(k, 1)));
+  EXPECT_LT(diff, 1e-6);
+  // past t = 9 s the law is nearly switching: a step budget ends the run with a clear error
+  auto stiff = loadScenario(kPaper, {"simulation.integrator=dopri5", "simulation.max_steps=20000"});
+  const RunOutput f = runScenario(*stiff);
+  EXPECT_EQ(f.result.status, Status::TooManySteps);
+  EXPECT_NE(f.result.message.find("maximum number of steps"), std::string::npos);
+}
