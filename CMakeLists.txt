@@ -75,6 +75,13 @@ install(TARGETS ${apfc_export_targets} EXPORT apfcTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT apfcTargets NAMESPACE apfc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfc)
 include(CMakePackageConfigHelpers)
+set(APFC_EXTRA_DEPENDENCIES "")
+if(TARGET apfc_urdf)
+  string(APPEND APFC_EXTRA_DEPENDENCIES "find_dependency(urdfdom)\n")
+endif()
+if(TARGET apfc_mujoco)
+  string(APPEND APFC_EXTRA_DEPENDENCIES "find_dependency(mujoco)\n")
+endif()
 configure_package_config_file(cmake/apfcConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/apfcConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfc)

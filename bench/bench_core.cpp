@@ -1,6 +1,140 @@
-// Benchmarks of the core: one sampled controller update, whole paper runs, estimator cost vs time.
+// Benchmarks of the core on the paper scenario: one sampled controller update, whole 20 s runs in
+// both modes, and the Taylor estimator's cost early and late in a run.
 #include <benchmark/benchmark.h>
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  benchmark::RunSpecifiedBenchmarks();
+
+#include "apfc/estimation/taylor_estimator.hpp"
+#include "apfc/scenario/run.hpp"
+#include "apfc/scenario/scenario.hpp"
+#include "apfc/sim/analytic_plant.hpp"
+
+using namespace apfc;
+
+namespace {
+
+std::unique_ptr<Scenario> paper(const std::vector<std::string>& sets = {}) {
+  return loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/paper_2link.yaml", sets);
 }
+
+// One SampledController::update of the paper law on the two-link (state and reference fixed).
+void BM_SampledUpdate_TwoLink(benchmark::State& st) {
+  auto sc = paper();
+  auto c = sc->makeController();
+  auto refgen = sc->makeReference();
+  SampledController s(*c, 1e-3);
+  Reference ref = sc->ref_template;
+  refgen->evaluate(0.5, ref);
+  Eigen::VectorXd q = sc->q0, qd = sc->qd0, tau(2);
+  qd << 0.3, -0.6;
+  double t = 0.0;
+  for (auto _ : st) {
+    s.update(t, q, qd, ref, tau);
+    benchmark::DoNotOptimize(tau.data());
+    t += 1e-6;  // stay inside one Taylor interval
+  }
+}
+BENCHMARK(BM_SampledUpdate_TwoLink);
+
+// The reference generator (Newton completion of q2, velocity and acceleration), per sample.
+void BM_ConstrainedReference_TwoLink(benchmark::State& st) {
+  auto sc = paper();
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  double t = 0.0;
+  for (auto _ : st) {
+    refgen->evaluate(t, ref);
+    benchmark::DoNotOptimize(ref.qdd.data());
+    t += 1e-3;
+  }
+}
+BENCHMARK(BM_ConstrainedReference_TwoLink);
+
+// The plant's KKT solve (one right-hand-side evaluation).
+void BM_ConstrainedDynamicsSolve_TwoLink(benchmark::State& st) {
+  auto sc = paper();
+  auto dyn = sc->makeDynamics();
+  Eigen::VectorXd q = sc->q0, qd(2), tau(2), qdd(2), lambda(1);
+  qd << 0.3, -0.6;
+  tau << 1.0, -2.0;
+  for (auto _ : st) {
+    dyn->solve(0.0, q, qd, tau, qdd, lambda);
+    benchmark::DoNotOptimize(qdd.data());
+  }
+}
+BENCHMARK(BM_ConstrainedDynamicsSolve_TwoLink);
+
+// The whole 20 s paper run, sampled at 1 kHz, the plant by RK4 at `dt` (1 ms: one step a sample).
+void BM_PaperRun_Sampled1kHz(benchmark::State& st) {
+  const double dt = st.range(0) == 0 ? 1e-3 : 1e-4;
+  auto sc = paper({"simulation.mode=sampled", "simulation.dt=" + std::to_string(dt)});
+  for (auto _ : st) {
+    RunOutput out = runScenario(*sc);
+    if (!out.result.ok()) st.SkipWithError(out.result.message.c_str());
+    benchmark::DoNotOptimize(out.result.log.numRows());
+  }
+  st.counters["real_time_factor"] =
+      benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
+  st.SetLabel(st.range(0) == 0 ? "plant dt 1 ms" : "plant dt 0.1 ms");
+}
+BENCHMARK(BM_PaperRun_Sampled1kHz)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The whole 20 s paper run in continuous mode (RK4, dt = 0.1 ms: the scenario default).
+void BM_PaperRun_Continuous(benchmark::State& st) {
+  auto sc = paper();
+  for (auto _ : st) {
+    RunOutput out = runScenario(*sc);
+    if (!out.result.ok()) st.SkipWithError(out.result.message.c_str());
+    benchmark::DoNotOptimize(out.result.log.numRows());
+  }
+  st.counters["real_time_factor"] =
+      benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PaperRun_Continuous)->Unit(benchmark::kMillisecond);
+
+// The Taylor estimator's per-update work (eq. 10 and 33) at t = 1 s and t = 1000 s: O(p r), the
+// same at any time because only the active interval's coefficients exist.
+void BM_TaylorUpdate(benchmark::State& st) {
+  const double t_run = static_cast<double>(st.range(0));
+  TaylorParams tp;  // p = 2, T = 0.4
+  TaylorSeriesEstimator est(1, tp);
+  Eigen::VectorXd psi(2), lam(1), s(1), w(2);
+  est.reset(0.0, psi);
+  while (est.nextBoundary() <= t_run) est.startNextInterval(psi);
+  psi << 6.0, 0.1;
+  s << 1e-3;
+  double t = t_run;
+  for (auto _ : st) {
+    est.estimate(t, psi, lam);
+    est.regressorTransposeTimes(t, s, w);
+    psi += 1e-6 * w;
+    benchmark::DoNotOptimize(lam.data());
+    benchmark::DoNotOptimize(psi.data());
+  }
+  st.SetLabel("t = " + std::to_string(st.range(0)) + " s");
+}
+BENCHMARK(BM_TaylorUpdate)->Arg(1)->Arg(1000);
+
+// The whole controller update at t = 1 s and t = 1000 s (Taylor interval 2 against 2500).
+void BM_SampledUpdateAtTime(benchmark::State& st) {
+  auto sc = paper();
+  auto c = sc->makeController();
+  auto refgen = sc->makeReference();
+  SampledController s(*c, 1e-3);
+  Reference ref = sc->ref_template;
+  Eigen::VectorXd q = sc->q0, qd = sc->qd0, tau(2);
+  const double t_run = static_cast<double>(st.range(0));
+  // reach the time through the scheduled events, as a run would
+  for (double t = 0.0; t < t_run; t += 0.4) s.update(t, q, qd, ref, tau);
+  refgen->evaluate(t_run, ref);
+  double t = t_run;
+  for (auto _ : st) {
+    s.update(t, q, qd, ref, tau);
+    benchmark::DoNotOptimize(tau.data());
+    t += 1e-7;
+  }
+  st.SetLabel("t = " + std::to_string(st.range(0)) + " s");
+}
+BENCHMARK(BM_SampledUpdateAtTime)->Arg(1)->Arg(1000);
+
+}  // namespace
+
+BENCHMARK_MAIN();

@@ -23,3 +23,8 @@ foreach(sub rbd estimation mujoco)
     add_subdirectory(${sub})
   endif()
 endforeach()
+
+# cmake --install + find_package(apfc) from another project
+add_test(NAME install_and_find_package
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300)

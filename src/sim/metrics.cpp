@@ -10,7 +10,17 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
   RunMetrics m;
   const long rows = log.numRows();
   if (rows < 2) return m;
-  auto col = [&](const std::string& base, int i) { return log.column(base + "_" + std::to_string(i + 1)); };
+  // column indices, looked up once
+  auto cols = [&](const std::string& base, int k) {
+    std::vector<int> idx(static_cast<size_t>(k));
+    for (int i = 0; i < k; ++i) idx[static_cast<size_t>(i)] = log.column(base + "_" + std::to_string(i + 1));
+    return idx;
+  };
+  const std::vector<int> cq = cols("q", n), cqd = cols("qd", n), cdq = cols("dq", n),
+                         cdqd = cols("dqd", n), ctau = cols("tau", n), clam = cols("lambda", r),
+                         clamd = cols("lambda_d", r), clamh = cols("lambda_hat", r),
+                         cth = cols("theta_hat", l);
+  const int cphi = log.column("phi");
   const double t0 = log.at(0, 0), t1 = log.at(rows - 1, 0), dur = t1 - t0;
   const double t_quarter = t1 - 0.25 * dur, t_half = t0 + 0.5 * dur, t_1s = t0 + 1.0;
 
@@ -20,9 +30,9 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
     const double t = log.at(k, 0);
     double xb1sq = 0, tausq = 0;
     for (int i = 0; i < n; ++i) {
-      const double e = log.at(k, col("q", i)) - log.at(k, col("qd", i));
-      const double ev = log.at(k, col("dq", i)) - log.at(k, col("dqd", i));
-      const double tau = log.at(k, col("tau", i));
+      const double e = log.at(k, cq[i]) - log.at(k, cqd[i]);
+      const double ev = log.at(k, cdq[i]) - log.at(k, cdqd[i]);
+      const double tau = log.at(k, ctau[i]);
       xb1sq += e * e;
       tausq += tau * tau;
       m.max_tau = std::max(m.max_tau, std::abs(tau));
@@ -30,15 +40,15 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
         m.max_pos_err_last_quarter = std::max(m.max_pos_err_last_quarter, std::abs(e));
         m.max_vel_err_last_quarter = std::max(m.max_vel_err_last_quarter, std::abs(ev));
       }
-      if (k > 0) tv += std::abs(tau - log.at(k - 1, col("tau", i)));
+      if (k > 0) tv += std::abs(tau - log.at(k - 1, ctau[i]));
     }
     sum_xb1 += xb1sq;
     sum_tau += tausq;
     double fsq = 0, esq = 0;
     for (int j = 0; j < r; ++j) {
-      const double lam = log.at(k, col("lambda", j));
-      const double ef = std::abs(lam - log.at(k, col("lambda_d", j)));
-      const double ee = std::abs(lam - log.at(k, col("lambda_hat", j)));
+      const double lam = log.at(k, clam[j]);
+      const double ef = std::abs(lam - log.at(k, clamd[j]));
+      const double ee = std::abs(lam - log.at(k, clamh[j]));
       fsq += ef * ef;
       esq += ee * ee;
       if (t >= t_1s) {
@@ -53,10 +63,10 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
     if (t >= t_half) {
       sum_f += fsq;
       sum_e += esq;
-      sum_lam += r > 0 ? log.at(k, col("lambda", 0)) : 0.0;
+      sum_lam += r > 0 ? log.at(k, clam[0]) : 0.0;
       ++n_half;
     }
-    m.max_phi = std::max(m.max_phi, std::abs(log.at(k, log.column("phi"))));
+    m.max_phi = std::max(m.max_phi, std::abs(log.at(k, cphi)));
   }
   m.rms_xb1 = std::sqrt(sum_xb1 / rows);
   m.rms_tau = std::sqrt(sum_tau / rows);
@@ -66,7 +76,7 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
     m.mean_lambda_second_half = sum_lam / n_half;
   }
   m.tau_total_variation_per_s = dur > 0 ? tv / dur : 0.0;
-  for (int i = 0; i < l; ++i) m.final_theta_hat.push_back(log.at(rows - 1, col("theta_hat", i)));
+  for (int i = 0; i < l; ++i) m.final_theta_hat.push_back(log.at(rows - 1, cth[i]));
   return m;
 }
 

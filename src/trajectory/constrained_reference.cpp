@@ -14,6 +14,7 @@ ConstrainedReference::ConstrainedReference(const HolonomicConstraint& constraint
       projector_(constraint),
       fixed_(Eigen::Array<bool, Eigen::Dynamic, 1>::Constant(constraint.nq(), false)),
       q_last_(q_guess),
+      qd_last_(Vector::Zero(q_guess.size())),
       x_(law_.size()),
       xd_(law_.size()),
       xdd_(law_.size()),
@@ -61,8 +62,16 @@ Status ConstrainedReference::evaluate(double t, Reference& ref) noexcept {
     ref.qd[indep_[k]] = xd_[k];
     ref.qdd[indep_[k]] = xdd_[k];
   }
+  // seed Newton with the last solution extrapolated along its velocity (one iteration, usually)
+  if (have_last_) {
+    const double dt = t - t_last_;
+    for (int i : dep_) q_last_[i] += qd_last_[i] * dt;
+  }
   Status s = complete(ref.q, ref.qd);
   if (s != Status::Ok) return s;
+  t_last_ = t;
+  qd_last_ = ref.qd;
+  have_last_ = true;
   // dependent accelerations: J_2 qdd^2 = -J_1 qdd^1 - Jdot qd (lu_ holds J_2 at ref.q)
   c_.jdotQd(ref.q, ref.qd, *data_, jdqd_);
   rhs_ = -jdqd_;

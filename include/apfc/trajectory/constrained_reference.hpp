@@ -41,7 +41,9 @@ class ConstrainedReference {
   std::unique_ptr<ConstraintData> data_;
   ManifoldProjector projector_;
   Eigen::Array<bool, Eigen::Dynamic, 1> fixed_;
-  Vector q_last_, x_, xd_, xdd_, rhs_, sol_, jdqd_;
+  Vector q_last_, qd_last_, x_, xd_, xdd_, rhs_, sol_, jdqd_;
+  double t_last_ = 0.0;
+  bool have_last_ = false;
   Matrix J_, J2_;
   Eigen::PartialPivLU<Matrix> lu_;
 };

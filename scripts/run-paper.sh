@@ -1,0 +1,7 @@
+#!/usr/bin/env bash
+# The paper's scenario (section V) with its figures: results/paper_2link/{trajectory.csv,
+# summary.json, fig3.png..fig8.png}. Sets everything up on a fresh Debian 12 machine.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/build.sh
+build/apps/apfc/apfc run scenarios/paper_2link.yaml --out results/paper_2link
