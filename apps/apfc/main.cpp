@@ -2,6 +2,7 @@
 //
 //   apfc run SCENARIO.yaml --out DIR     simulate a scenario; write the CSV, summary and figures
 //   apfc keys                             print the scenario file reference (Markdown)
+//   apfc model --urdf FILE --q ...        dynamics of a URDF chain at one state, as JSON
 //
 // Exit status: 0 success, 2 bad input, 3 numerical failure during the run, 4 output failure.
 #include <unistd.h>
@@ -16,6 +17,7 @@
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/scenario.hpp"
 #include "figures.hpp"
+#include "model_command.hpp"
 
 namespace fs = std::filesystem;
 
@@ -164,6 +166,20 @@ int main(int argc, char** argv) {
 
   auto* keys = app.add_subcommand("keys", "Print the scenario file reference (Markdown)");
 
+  auto* model = app.add_subcommand(
+      "model", "Print a URDF chain's M, C, C qd, G, RNEA torque, tip Jacobian and regressor at "
+               "one state as JSON (to check a URDF against another tool)");
+  apfc::cli::ModelRequest mreq;
+  model->add_option("--urdf", mreq.urdf, "URDF file")->required();
+  model->add_option("--base", mreq.base, "Base link (default: the URDF's root link)");
+  model->add_option("--tip", mreq.tip, "Tip link (default: the single leaf)");
+  model->add_option("--gravity", mreq.gravity, "Gravity gx,gy,gz in the base frame [m/s^2]")
+      ->delimiter(',')
+      ->expected(3);
+  model->add_option("--q", mreq.q, "Joint positions q1,...,qn [rad or m]")->delimiter(',')->required();
+  model->add_option("--qd", mreq.qd, "Joint velocities (default 0)")->delimiter(',');
+  model->add_option("--qdd", mreq.qdd, "Joint accelerations: adds tau_rnea")->delimiter(',');
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -171,6 +187,7 @@ int main(int argc, char** argv) {
     return code == 0 ? 0 : kExitBadInput;
   }
   if (*run) return runCommand(file, out, sets, !no_figures, quiet);
+  if (*model) return apfc::cli::modelCommand(mreq);
   if (*keys) {
     std::cout << apfc::scenarioReferenceMarkdown();
     return 0;

@@ -9,7 +9,8 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"name", "string", "(file stem)", "Scenario name, used in outputs."},
       {"description", "string", "\"\"", "Free text."},
 
-      {"robot.type", "string", "two_link", "Robot model: two_link (paper eq. 60)."},
+      {"robot.type", "string", "two_link",
+       "Robot model: two_link (paper eq. 60) or urdf (any serial chain of a URDF file)."},
       {"robot.masses", "vector", "[1, 1]", "two_link: link masses m1, m2 [kg], > 0."},
       {"robot.lengths", "vector", "[1, 1]", "two_link: link lengths l1, l2 [m], > 0."},
       {"robot.com", "vector", "[0.5, 0.5]",
@@ -17,23 +18,54 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"robot.inertias", "string|vector", "rod",
        "two_link: link inertias about the centre of mass [kg m^2]: `rod` (I_i = m_i l_i^2 / 12, the "
        "paper scenario) or [I1, I2] >= 0."},
-      {"robot.gravity", "number", "0",
-       "two_link: gravity along -y of the arm's plane [m/s^2] (0: the paper's horizontal table)."},
-      {"robot.parameterization", "string", "masses",
+      {"robot.gravity", "number|vector", "0 (two_link), [0, 0, -9.81] (urdf)",
+       "two_link: gravity along -y of the arm's plane [m/s^2] (0: the paper's horizontal table); "
+       "urdf: gravity vector in the base frame [m/s^2]."},
+      {"robot.parameterization", "string", "masses (two_link), base (urdf)",
        "two_link: theta = [m1, m2] (`masses`, inertias scale with the masses) or the five base "
-       "parameters (`base`)."},
+       "parameters (`base`); urdf: `full` (10 per link) or `base` (identifiable, QR-reduced)."},
+      {"robot.urdf", "string", "", "urdf: the URDF file, relative to the scenario file."},
+      {"robot.base", "string", "(root link)", "urdf: base link of the chain."},
+      {"robot.tip", "string", "(single leaf)", "urdf: tip link of the chain."},
+      {"robot.tip_offset", "vector", "[0, 0, 0]",
+       "urdf: tool point in the tip link's frame [m] (3)."},
+      {"robot.friction", "bool", "false",
+       "urdf: add viscous and Coulomb friction parameters per joint to theta."},
 
       {"constraint.type", "string", "worktable",
-       "worktable: the tool tip's height y(q) = y0 (paper eq. 61, 63)."},
+       "worktable: a planar arm's tip height y(q) = y0 (paper eq. 61, 63); plane, sphere, line: "
+       "the URDF arm's tool point on a plane (r = 1), a sphere (r = 1) or a line (r = 2)."},
       {"constraint.y0", "number", "0", "worktable: table height in the base frame [m]."},
+      {"constraint.normal", "vector", "[0, 0, 1]", "plane: normal n (3), base frame."},
+      {"constraint.offset", "number", "0", "plane: n . p = offset [m]."},
+      {"constraint.center", "vector", "", "sphere: centre (3) [m]."},
+      {"constraint.radius", "number", "", "sphere: radius [m], > 0."},
+      {"constraint.point", "vector", "", "line: a point on the line (3) [m]."},
+      {"constraint.direction", "vector", "", "line: direction (3)."},
 
+      {"trajectory.type", "string", "joint",
+       "joint: time laws of the independent joints, the rest completed by Phi(q) = 0; task: a "
+       "tool-point path on the surface turned into joint motion by inverse kinematics."},
       {"trajectory.independent", "vector", "[1]",
-       "The n - r independent joints (1-based); the others follow from Phi(q) = 0."},
+       "joint: the n - r independent joints (1-based); the others follow from Phi(q) = 0."},
       {"trajectory.laws", "list", "[{amplitude: 1, omega: 1}]",
-       "One time law per independent joint: x(t) = offset + rate t + amplitude sin(omega t + "
-       "phase); keys amplitude [rad], omega [rad/s], phase [rad], offset [rad], rate [rad/s]."},
+       "joint: one time law per independent joint: x(t) = offset + rate t + amplitude sin(omega t "
+       "+ phase); keys amplitude [rad], omega [rad/s], phase [rad], offset [rad], rate [rad/s]."},
       {"trajectory.q_guess", "vector", "(initial.q)",
-       "Seed (n) selecting the branch of the dependent coordinates of q_d (e.g. the elbow branch)."},
+       "joint: seed (n) selecting the branch of the dependent coordinates of q_d (e.g. the elbow "
+       "branch)."},
+      {"trajectory.path", "string", "circle", "task: circle, figure_eight or line."},
+      {"trajectory.center", "vector", "",
+       "task: path centre (circle, figure eight) or start (line) [m]; 3 entries (2 for a planar "
+       "arm), on the surface."},
+      {"trajectory.u", "vector", "[1, 0, 0]", "task: first in-plane unit direction."},
+      {"trajectory.v", "vector", "[0, 1, 0]", "task: second in-plane unit direction."},
+      {"trajectory.end", "vector", "", "task, line: the far end of the segment [m]."},
+      {"trajectory.radius", "number", "0.1", "task: circle or figure-eight size [m], > 0."},
+      {"trajectory.period", "number", "4", "task: time of one lap or back-and-forth [s], > 0."},
+      {"trajectory.posture", "vector", "(initial.q)",
+       "task: posture q_posture (n) that the null space is pulled to [rad]."},
+      {"trajectory.grid_dt", "number", "0.001", "task: inverse-kinematics grid step [s], > 0."},
 
       {"force.lambda_d", "vector", "",
        "Desired multipliers lambda_d (r) [N]; f_d = J^T lambda_d (eq. 37). Give this or F_sd."},
@@ -41,7 +73,10 @@ const std::vector<KeySpec>& scenarioKeys() {
        "Desired Cartesian force at the sensor frame (eq. 37, Remark 1) [N]; f_d = J_s^T F_sd. For "
        "the worktable: [F_x, F_y] (the paper's [0, 6])."},
 
-      {"initial.q", "vector", "", "Initial joint position (n) [rad]."},
+      {"initial.q", "vector", "(required unless from_reference)",
+       "Initial joint position (n) [rad]; with a task trajectory also the IK seed."},
+      {"initial.from_reference", "bool", "false",
+       "Start at rest at the desired position q_d(t0) (task trajectories)."},
       {"initial.qd", "vector", "[0, ...]", "Initial joint velocity (n) [rad/s]."},
       {"initial.complete", "bool", "true",
        "true: the dependent entries of q and qd are completed from Phi = 0 and J qd = 0 (the "

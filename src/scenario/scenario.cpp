@@ -13,6 +13,13 @@
 #include "apfc/constraint/worktable.hpp"
 #include "apfc/model/two_link.hpp"
 #include "apfc/scenario/keys.hpp"
+#ifdef APFC_HAVE_URDF
+#include "apfc/constraint/task_line.hpp"
+#include "apfc/constraint/task_plane.hpp"
+#include "apfc/constraint/task_sphere.hpp"
+#include "apfc/model/rbd/chain_robot_model.hpp"
+#include "apfc/urdf/urdf_loader.hpp"
+#endif
 
 namespace apfc {
 
@@ -302,9 +309,15 @@ double minEigenvalue(const Matrix& A) {
 
 }  // namespace
 
-std::unique_ptr<ConstrainedReference> Scenario::makeReference() const {
-  return std::make_unique<ConstrainedReference>(*constraint, independent, JointTrajectory(laws),
-                                                q_guess);
+std::unique_ptr<ReferenceGenerator> Scenario::makeReference() const {
+  if (trajectory_type == "joint")
+    return std::make_unique<ConstrainedReference>(*constraint, independent, JointTrajectory(laws),
+                                                  q_guess);
+  // task: the inverse kinematics is solved once, on the run's time span (plus a margin)
+  auto kin = makePointKinematics(*constraint, tool_point);
+  return std::make_unique<TaskSpaceReference>(*constraint, *kin, TaskPath(task_path), q_guess,
+                                              posture, sim.t0, sim.duration + 0.01,
+                                              task_options);
 }
 
 std::unique_ptr<Controller> Scenario::makeController() const {
@@ -338,8 +351,11 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
   rd.string("description", "");
 
   // ---- robot
-  rd.choice("robot.type", {"two_link"});
-  {
+  const std::string robot_type = rd.choice("robot.type", {"two_link", "urdf"});
+#ifdef APFC_HAVE_URDF
+  std::shared_ptr<const rbd::Chain> chain;
+#endif
+  if (robot_type == "two_link") {
     const Vector m = rd.vector("robot.masses", 2);
     const Vector l = rd.vector("robot.lengths", 2);
     const Vector lc = rd.vector("robot.com", 2);
@@ -366,25 +382,94 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
       tp.I1 = I[0];
       tp.I2 = I[1];
     }
-    tp.g = rd.any("robot.gravity");
-    const std::string par = rd.choice("robot.parameterization", {"masses", "base"});
+    tp.g = rd.has("robot.gravity") ? rd.any("robot.gravity") : 0.0;
+    if (!rd.has("robot.gravity")) rd.record("robot.gravity", 0.0);
+    const std::string par = rd.has("robot.parameterization")
+                                ? rd.choice("robot.parameterization", {"masses", "base"})
+                                : std::string("masses");
+    rd.record("robot.parameterization", par);
     sc->model = std::make_unique<TwoLinkModel>(
         tp, par == "masses" ? TwoLinkParameterization::Masses : TwoLinkParameterization::Base);
+  } else {
+#ifdef APFC_HAVE_URDF
+    std::string urdf = rd.string("robot.urdf", "");
+    if (urdf.empty()) rd.fail("robot.urdf", "missing required key (the URDF file)");
+    const std::filesystem::path up(urdf);
+    if (up.is_relative()) urdf = (std::filesystem::path(file).parent_path() / up).string();
+    rbd::Pose tool;
+    if (rd.has("robot.tip_offset")) tool.p = rd.vector("robot.tip_offset", 3);
+    try {
+      chain = std::make_shared<const rbd::Chain>(urdf::loadChainFromUrdf(
+          urdf, rd.string("robot.base", ""), rd.string("robot.tip", ""), tool));
+    } catch (const std::exception& e) {
+      rd.fail("robot.urdf", e.what());
+    }
+    Eigen::Vector3d g(0, 0, -9.81);
+    if (rd.has("robot.gravity")) g = rd.vector("robot.gravity", 3);
+    rd.record("robot.gravity", std::vector<double>{g[0], g[1], g[2]});
+    rbd::ChainRobotModelOptions mo;
+    const std::string par = rd.has("robot.parameterization")
+                                ? rd.choice("robot.parameterization", {"full", "base"})
+                                : std::string("base");
+    rd.record("robot.parameterization", par);
+    mo.parameterisation = par == "full" ? rbd::Parameterisation::Full : rbd::Parameterisation::Base;
+    mo.friction = rd.boolean("robot.friction");
+    sc->model = std::make_unique<rbd::ChainRobotModel>(chain, g, mo);
+#else
+    rd.fail("robot.type", "this build has no URDF support (APFC_WITH_URDF=OFF)");
+#endif
   }
   const int n = sc->model->nq();
   const int l = sc->model->numParameters();
 
   // ---- constraint
-  rd.choice("constraint.type", {"worktable"});
-  {
+  const std::string ctype = rd.choice("constraint.type", {"worktable", "plane", "sphere", "line"});
+  if (ctype == "worktable") {
     const auto* two = dynamic_cast<const TwoLinkModel*>(sc->model.get());
-    sc->constraint = std::make_unique<PlanarWorktable>(
+    if (two == nullptr) rd.fail("constraint.type", "worktable needs robot.type: two_link");
+    auto table = std::make_unique<PlanarWorktable>(
         std::vector<double>{two->params().l1, two->params().l2}, rd.any("constraint.y0"));
+    const PlanarWorktable* tp = table.get();
+    sc->tool_point = [tp](const VectorCRef& q, ConstraintData&, VectorRef p) { p = tp->tip(q); };
+    sc->constraint = std::move(table);
+  } else {
+#ifdef APFC_HAVE_URDF
+    if (!chain) rd.fail("constraint.type", ctype + " needs robot.type: urdf");
+    auto unit3 = [&](const char* key, const char* fallback) {
+      Eigen::Vector3d v = rd.has(key) ? Eigen::Vector3d(rd.vector(key, 3))
+                                      : Eigen::Vector3d(YAML::Load(fallback).as<std::vector<double>>().data());
+      if (!rd.has(key)) rd.record(key, std::vector<double>{v[0], v[1], v[2]});
+      if (!(v.norm() > 0.0)) rd.fail(key, "expected a nonzero direction");
+      return v;
+    };
+    try {
+      if (ctype == "plane") {
+        sc->constraint = std::make_unique<TaskPlaneConstraint>(
+            chain, unit3("constraint.normal", "[0, 0, 1]"), rd.any("constraint.offset"));
+      } else if (ctype == "sphere") {
+        sc->constraint = std::make_unique<TaskSphereConstraint>(
+            chain, Eigen::Vector3d(rd.vector("constraint.center", 3)),
+            rd.positive("constraint.radius"));
+      } else {
+        sc->constraint = std::make_unique<TaskLineConstraint>(
+            chain, Eigen::Vector3d(rd.vector("constraint.point", 3)),
+            unit3("constraint.direction", "[1, 0, 0]"));
+      }
+    } catch (const std::invalid_argument& e) {
+      rd.fail("constraint", e.what());
+    }
+    const auto* tpc = dynamic_cast<const TaskPointConstraint*>(sc->constraint.get());
+    sc->tool_point = [tpc](const VectorCRef& q, ConstraintData& d, VectorRef p) {
+      p = tpc->point(q, d);
+    };
+#endif
   }
   const int r = sc->constraint->dim();
+  if (n - r < 1) rd.fail("constraint.type", "leaves the arm no freedom of motion (n - r < 1)");
 
   // ---- trajectory
-  {
+  sc->trajectory_type = rd.choice("trajectory.type", {"joint", "task"});
+  if (sc->trajectory_type == "joint") {
     const YAML::Node ind = rd.valueOrDefault("trajectory.independent");
     const Vector iv = rd.toVector("trajectory.independent", ind, n - r);
     std::set<int> seen;
@@ -403,25 +488,53 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     for (size_t k = 0; k < laws.size(); ++k) {
       const YAML::Node law = laws[k];
       if (!law.IsMap()) rd.fail("trajectory.laws", "expected each law to be a map");
-      SineLaw s;
+      SineLaw sl;
       for (auto it = law.begin(); it != law.end(); ++it) {
         const std::string key = it->first.as<std::string>();
         const double v = rd.toNumber("trajectory.laws." + key, it->second);
-        if (key == "amplitude") s.amplitude = v;
-        else if (key == "omega") s.omega = v;
-        else if (key == "phase") s.phase = v;
-        else if (key == "offset") s.offset = v;
-        else if (key == "rate") s.rate = v;
+        if (key == "amplitude") sl.amplitude = v;
+        else if (key == "omega") sl.omega = v;
+        else if (key == "phase") sl.phase = v;
+        else if (key == "offset") sl.offset = v;
+        else if (key == "rate") sl.rate = v;
         else rd.fail("trajectory.laws", "unknown law key '" + key +
                                             "' (expected amplitude, omega, phase, offset, rate)");
       }
-      sc->laws.push_back(s);
-      rec.push_back({{"amplitude", s.amplitude}, {"omega", s.omega}, {"phase", s.phase},
-                     {"offset", s.offset}, {"rate", s.rate}});
+      sc->laws.push_back(sl);
+      rec.push_back({{"amplitude", sl.amplitude}, {"omega", sl.omega}, {"phase", sl.phase},
+                     {"offset", sl.offset}, {"rate", sl.rate}});
     }
     rd.record("trajectory.laws", rec);
+  } else {
+    const int m = sc->constraint->sensorDim();
+    TaskPathParams& tp = sc->task_path;
+    const std::string shape = rd.choice("trajectory.path", {"circle", "figure_eight", "line"});
+    tp.shape = shape == "circle"         ? TaskPathParams::Shape::Circle
+               : shape == "figure_eight" ? TaskPathParams::Shape::FigureEight
+                                         : TaskPathParams::Shape::Line;
+    tp.center = rd.vector("trajectory.center", m);
+    auto dir = [&](const char* key, int axis) {
+      Vector v = Vector::Zero(m);
+      if (rd.has(key)) {
+        v = rd.vector(key, m);
+      } else {
+        if (axis < m) v[axis] = 1.0;
+        rd.record(key, std::vector<double>(v.data(), v.data() + m));
+      }
+      return v;
+    };
+    tp.u = dir("trajectory.u", 0);
+    tp.v = dir("trajectory.v", 1);
+    if (std::abs(tp.u.norm() - 1.0) > 1e-9) rd.fail("trajectory.u", "expected a unit vector");
+    if (shape != "line" && std::abs(tp.v.norm() - 1.0) > 1e-9)
+      rd.fail("trajectory.v", "expected a unit vector");
+    if (shape != "line" && std::abs(tp.u.dot(tp.v)) > 1e-9)
+      rd.fail("trajectory.v", "expected a direction orthogonal to trajectory.u");
+    if (shape == "line") tp.end = rd.vector("trajectory.end", m);
+    tp.radius = rd.positive("trajectory.radius");
+    tp.period = rd.positive("trajectory.period");
+    sc->task_options.grid_dt = rd.positive("trajectory.grid_dt");
   }
-
   // ---- force set-point
   sc->ref_template = Reference(n, r, sc->constraint->sensorDim());
   if (rd.has("force.lambda_d") == rd.has("force.F_sd"))
@@ -435,16 +548,68 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     sc->ref_template.cartesian_force = true;
   }
 
+  // ---- simulation
+  {
+    SimulationOptions& s = sc->sim;
+    const std::string mode = rd.choice("simulation.mode", {"continuous", "sampled"});
+    s.mode = mode == "continuous" ? SimulationOptions::Mode::Continuous
+                                  : SimulationOptions::Mode::Sampled;
+    s.duration = rd.positive("simulation.duration");
+    s.output_dt = rd.positive("simulation.output_dt");
+    if (s.output_dt > s.duration) rd.fail("simulation.output_dt", "expected <= duration");
+    const double rate = rd.positive("simulation.control_rate");
+    s.control_period = 1.0 / rate;
+    if (s.mode == SimulationOptions::Mode::Sampled) {
+      const double ratio = s.output_dt / s.control_period;
+      if (std::abs(ratio - std::round(ratio)) > 1e-9 || std::round(ratio) < 1)
+        rd.fail("simulation.output_dt", "in sampled mode, expected a multiple of 1/control_rate");
+    }
+    const std::string integ = rd.choice("simulation.integrator", {"rk4", "dopri5"});
+    s.integrator.kind =
+        integ == "rk4" ? IntegratorOptions::Kind::Rk4 : IntegratorOptions::Kind::Dopri5;
+    s.integrator.dt = rd.positive("simulation.dt");
+    s.integrator.abs_tol = rd.positive("simulation.abs_tol");
+    s.integrator.rel_tol = rd.positive("simulation.rel_tol");
+    s.integrator.dt_min = rd.positive("simulation.dt_min");
+    s.integrator.dt_max = rd.positive("simulation.dt_max");
+    s.integrator.max_steps = rd.integer("simulation.max_steps", 1);
+    s.project = rd.boolean("simulation.project");
+    sc->dynamics.baumgarte_alpha = rd.nonnegative("simulation.baumgarte_alpha");
+    sc->dynamics.baumgarte_beta = rd.nonnegative("simulation.baumgarte_beta");
+  }
+
   // ---- initial state
   {
-    sc->q0 = rd.vector("initial.q", n);
+    const bool from_ref = rd.boolean("initial.from_reference");
+    if (rd.has("initial.q"))
+      sc->q0 = rd.vector("initial.q", n);
+    else if (from_ref)
+      sc->q0 = Vector::Zero(n);
+    else
+      rd.fail("initial.q", "missing required key");
     sc->qd0 = rd.has("initial.qd") ? rd.vector("initial.qd", n) : Vector::Zero(n);
     if (!rd.has("initial.qd")) rd.record("initial.qd", std::vector<double>(n, 0.0));
     const bool complete = rd.boolean("initial.complete");
     const bool project = rd.boolean("initial.project");
     const double tol = rd.positive("initial.tolerance");
     sc->q_guess = rd.has("trajectory.q_guess") ? rd.vector("trajectory.q_guess", n) : sc->q0;
-    if (complete) {
+    if (sc->trajectory_type == "task") {
+      sc->posture = rd.has("trajectory.posture") ? rd.vector("trajectory.posture", n) : sc->q0;
+    }
+    if (from_ref) {
+      // at rest at q_d(t0)
+      std::unique_ptr<ReferenceGenerator> gen;
+      try {
+        gen = sc->makeReference();
+      } catch (const std::exception& e) {
+        rd.fail("trajectory", e.what());
+      }
+      Reference ref(n, r, sc->constraint->sensorDim());
+      if (gen->evaluate(sc->sim.t0, ref) != Status::Ok)
+        rd.fail("trajectory", "the desired motion cannot be evaluated at t0");
+      sc->q0 = ref.q;
+      sc->qd0.setZero();
+    } else if (complete && sc->trajectory_type == "joint") {
       ConstrainedReference completion(*sc->constraint, sc->independent, JointTrajectory(sc->laws),
                                       sc->q0);
       const Status s = completion.complete(sc->q0, sc->qd0);
@@ -458,7 +623,7 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
       sc->constraint->jacobian(sc->q0, *cdata, J);
       const double phi = proj.residual(sc->q0);
       const double vel = (J * sc->qd0).cwiseAbs().maxCoeff();
-      if (project) {
+      if (project || complete) {
         if (proj.projectConfiguration(sc->q0) != Status::Ok ||
             proj.projectVelocity(sc->q0, sc->qd0) != Status::Ok)
           rd.fail("initial.q", "cannot project the initial state onto the constraint");
@@ -525,36 +690,6 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     if (!(minEigenvalue(p.P) > 0.5))
       sc->warnings.push_back(file + ": controller.P: smallest eigenvalue <= 1/2 violates "
                              "Theorem 1's condition (46) P_m > 1/2");
-  }
-
-  // ---- simulation
-  {
-    SimulationOptions& s = sc->sim;
-    const std::string mode = rd.choice("simulation.mode", {"continuous", "sampled"});
-    s.mode = mode == "continuous" ? SimulationOptions::Mode::Continuous
-                                  : SimulationOptions::Mode::Sampled;
-    s.duration = rd.positive("simulation.duration");
-    s.output_dt = rd.positive("simulation.output_dt");
-    if (s.output_dt > s.duration) rd.fail("simulation.output_dt", "expected <= duration");
-    const double rate = rd.positive("simulation.control_rate");
-    s.control_period = 1.0 / rate;
-    if (s.mode == SimulationOptions::Mode::Sampled) {
-      const double ratio = s.output_dt / s.control_period;
-      if (std::abs(ratio - std::round(ratio)) > 1e-9 || std::round(ratio) < 1)
-        rd.fail("simulation.output_dt", "in sampled mode, expected a multiple of 1/control_rate");
-    }
-    const std::string integ = rd.choice("simulation.integrator", {"rk4", "dopri5"});
-    s.integrator.kind =
-        integ == "rk4" ? IntegratorOptions::Kind::Rk4 : IntegratorOptions::Kind::Dopri5;
-    s.integrator.dt = rd.positive("simulation.dt");
-    s.integrator.abs_tol = rd.positive("simulation.abs_tol");
-    s.integrator.rel_tol = rd.positive("simulation.rel_tol");
-    s.integrator.dt_min = rd.positive("simulation.dt_min");
-    s.integrator.dt_max = rd.positive("simulation.dt_max");
-    s.integrator.max_steps = rd.integer("simulation.max_steps", 1);
-    s.project = rd.boolean("simulation.project");
-    sc->dynamics.baumgarte_alpha = rd.nonnegative("simulation.baumgarte_alpha");
-    sc->dynamics.baumgarte_beta = rd.nonnegative("simulation.baumgarte_beta");
   }
 
   // ---- disturbance

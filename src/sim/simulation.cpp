@@ -84,7 +84,7 @@ long numOutputs(const SimulationOptions& o) {
 }  // namespace
 
 SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
-                                    ConstrainedReference& reference, Reference ref,
+                                    ReferenceGenerator& reference, Reference ref,
                                     const Vector& q0, const Vector& qd0,
                                     const SimulationOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -178,7 +178,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   return res;
 }
 
-SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ConstrainedReference& reference,
+SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenerator& reference,
                                  Reference ref, const Vector& q0, const Vector& qd0,
                                  const SimulationOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();

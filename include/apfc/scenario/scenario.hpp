@@ -5,6 +5,7 @@
 // the constraint all raise ScenarioError with one line "FILE:LINE: KEY: what was expected".
 #pragma once
 
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
@@ -18,6 +19,7 @@
 #include "apfc/sim/disturbance.hpp"
 #include "apfc/sim/simulation.hpp"
 #include "apfc/trajectory/constrained_reference.hpp"
+#include "apfc/trajectory/task_space_reference.hpp"
 
 namespace apfc {
 
@@ -45,12 +47,18 @@ struct Scenario {
   PaperControllerParams paper;
 
   // Trajectory description, kept so each run gets a fresh generator.
-  std::vector<int> independent;
-  std::vector<SineLaw> laws;
-  Vector q_guess;
+  std::string trajectory_type = "joint";
+  std::vector<int> independent;   // joint: independent joints (0-based)
+  std::vector<SineLaw> laws;      // joint: their time laws
+  Vector q_guess;                 // joint: branch seed; task: IK seed at t0
+  TaskPathParams task_path;       // task
+  Vector posture;                 // task
+  TaskReferenceOptions task_options;
+  // The tool point of the constraint (task trajectories).
+  std::function<void(const VectorCRef&, ConstraintData&, VectorRef)> tool_point;
 
-  // Fresh per-run objects (a run mutates them).
-  std::unique_ptr<ConstrainedReference> makeReference() const;
+  // Fresh per-run objects (a run mutates them). makeReference may solve the IK (allocates).
+  std::unique_ptr<ReferenceGenerator> makeReference() const;
   std::unique_ptr<Controller> makeController() const;
   std::unique_ptr<ConstrainedDynamics> makeDynamics() const;
 };

@@ -18,7 +18,7 @@
 #include "apfc/sim/integrator.hpp"
 #include "apfc/sim/log.hpp"
 #include "apfc/sim/plant.hpp"
-#include "apfc/trajectory/constrained_reference.hpp"
+#include "apfc/trajectory/reference_generator.hpp"
 
 namespace apfc {
 
@@ -50,13 +50,13 @@ struct SimulationResult {
 
 // Continuous mode on the analytic plant.
 SimulationResult simulateContinuous(ConstrainedDynamics& dynamics, Controller& controller,
-                                    ConstrainedReference& reference, Reference ref_template,
+                                    ReferenceGenerator& reference, Reference ref_template,
                                     const Vector& q0, const Vector& qd0,
                                     const SimulationOptions& options);
 
 // Sampled mode on any plant. The plant is reset to (q0, qd0) at t0.
 SimulationResult simulateSampled(Plant& plant, Controller& controller,
-                                 ConstrainedReference& reference, Reference ref_template,
+                                 ReferenceGenerator& reference, Reference ref_template,
                                  const Vector& q0, const Vector& qd0,
                                  const SimulationOptions& options);
 

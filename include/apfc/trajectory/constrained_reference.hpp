@@ -15,10 +15,11 @@
 #include "apfc/constraint/projection.hpp"
 #include "apfc/trajectory/joint_trajectory.hpp"
 #include "apfc/trajectory/reference.hpp"
+#include "apfc/trajectory/reference_generator.hpp"
 
 namespace apfc {
 
-class ConstrainedReference {
+class ConstrainedReference final : public ReferenceGenerator {
  public:
   // independent: indices of the n - r independent joints, in the order of `law`'s coordinates.
   // q_guess: a configuration (n) on the wanted branch; its dependent entries seed the Newton solve.
@@ -26,7 +27,7 @@ class ConstrainedReference {
                        JointTrajectory law, const Vector& q_guess);
 
   // Fills ref.q, ref.qd, ref.qdd at time t (force fields untouched); real-time safe.
-  Status evaluate(double t, Reference& ref) noexcept;
+  Status evaluate(double t, Reference& ref) noexcept override;
 
   // Completes a state from its independent entries: q's dependent coordinates by Newton from
   // q_guess, qd's from J qd = 0. Used for the initial state. May be called before evaluate().
