@@ -1,0 +1,51 @@
+// Common part of the task-space constraints on the tool point of a serial chain (paper eq. 17-19
+// with J = D J_e): the tool point p(q) is the origin of the chain's tip frame in the base frame,
+// J_e its 3 x n linear Jacobian and the sensor frame is the tool point itself, so that
+// sensorJacobian() = J_e and f = J_e^T F for a Cartesian force F at the tool (eq. 37).
+//
+// Derived constraints Phi(q) = phi(p(q)) need only p, J_e and the point's velocity product
+// Jdot_e qd, which point() and the protected helpers compute through the chain kinematics.
+#pragma once
+
+#include <memory>
+
+#include "apfc/constraint/constraint.hpp"
+#include "apfc/model/rbd/chain.hpp"
+
+namespace apfc {
+
+// Workspace of a tool-point constraint.
+struct TaskPointData : ConstraintData {
+  explicit TaskPointData(const rbd::Chain& chain);
+  rbd::ChainData chain;  // kinematics workspace
+  Matrix J6;             // tip Jacobian [linear; angular] (6 x n)
+  Vector jdqd6;          // tip velocity product Jdot qd (6)
+};
+
+class TaskPointConstraint : public HolonomicConstraint {
+ public:
+  int nq() const override { return chain_->nq(); }
+  std::unique_ptr<ConstraintData> createData() const override;
+  // The sensor frame is the tool point: 3 Cartesian force components in the base frame.
+  int sensorDim() const override { return 3; }
+  // J_s = J_e (3 x n): linear Jacobian of the tool point in the base frame.
+  void sensorJacobian(const VectorCRef& q, ConstraintData& data, MatrixRef Js) const override;
+
+  const rbd::Chain& chain() const { return *chain_; }
+  // Tool point p(q) (3) in the base frame.
+  Eigen::Vector3d point(const VectorCRef& q, ConstraintData& data) const;
+
+ protected:
+  explicit TaskPointConstraint(std::shared_ptr<const rbd::Chain> chain);
+  // Fills d.J6 at q; returns its linear rows J_e (3 x n).
+  Eigen::Block<Matrix, 3, Eigen::Dynamic> pointJacobian(const VectorCRef& q,
+                                                        TaskPointData& d) const;
+  // Classical acceleration Jdot_e qd (3) of the tool point at qdd = 0, base frame.
+  Eigen::Vector3d pointJdotQd(const VectorCRef& q, const VectorCRef& qd, TaskPointData& d) const;
+  static TaskPointData& pointData(ConstraintData& data);
+
+ private:
+  std::shared_ptr<const rbd::Chain> chain_;
+};
+
+}  // namespace apfc

@@ -1,0 +1,122 @@
+// Slotine-Li regressor of every model: Y pi = M qr_dd + C(q, qd) qr_d + G to 1e-10 relative, with
+// the C of coriolisMatrix, and the friction columns.
+#include "apfc/model/rbd/regressor.hpp"
+
+#include <gtest/gtest.h>
+
+#include "apfc/model/rbd/coriolis.hpp"
+#include "apfc/model/rbd/crba.hpp"
+#include "apfc/model/rbd/rnea.hpp"
+#include "rbd_test_support.hpp"
+
+namespace apfc::rbd::test {
+namespace {
+
+class Regressor : public ::testing::TestWithParam<std::string> {
+ protected:
+  void SetUp() override { model_ = loadCase(GetParam()); }
+  ModelCase model_;
+};
+
+TEST_P(Regressor, RegressorTimesParametersIsSlotineLiTorque) {
+  const Chain& chain = *model_.chain;
+  const int n = chain.nq();
+  ChainData data(chain);
+  StateSampler sample(chain, 51);
+  const Vector& pi = chain.inertialParameters();
+  Eigen::MatrixXd Y(n, 10 * n), M(n, n), C(n, n);
+  Eigen::VectorXd G(n), tau_sl(n);
+  double worst = 0.0;
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd q = sample.position();
+    const Eigen::VectorXd qd = sample.vector(2.0);
+    const Eigen::VectorXd qr_d = sample.vector(2.0);
+    const Eigen::VectorXd qr_dd = sample.vector(5.0);
+    jointTorqueRegressor(chain, data, q, qd, qr_d, qr_dd, model_.gravity, Y);
+    crba(chain, data, pi, q, M);
+    coriolisMatrix(chain, data, pi, q, qd, C);
+    generalizedGravity(chain, data, pi, q, model_.gravity, G);
+    const Eigen::VectorXd expected = M * qr_dd + C * qr_d + G;
+    const Eigen::VectorXd Ypi = Y * pi;
+    const double err = relativeError(Ypi, expected);
+    worst = std::max(worst, err);
+    EXPECT_LT(err, 1e-10) << "trial " << trial;
+    // the recursion behind it, and C qr_d alone (no acceleration, no gravity)
+    slotineLiRnea(chain, data, pi, q, qd, qr_d, qr_dd, model_.gravity, tau_sl);
+    EXPECT_LT(relativeError(Ypi, tau_sl), 1e-10);
+  }
+  std::cout << "[ info ] " << GetParam()
+            << ": max |Y pi - (M qr_dd + C qr_d + G)| / |.| = " << worst << "\n";
+}
+
+TEST_P(Regressor, CoriolisPartOfRegressorIsCoriolisMatrixTimesReferenceVelocity) {
+  const Chain& chain = *model_.chain;
+  const int n = chain.nq();
+  ChainData data(chain);
+  StateSampler sample(chain, 52);
+  const Vector& pi = chain.inertialParameters();
+  Eigen::MatrixXd Y(n, 10 * n), C(n, n);
+  const Eigen::Vector3d no_gravity = Eigen::Vector3d::Zero();
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::VectorXd q = sample.position();
+    const Eigen::VectorXd qd = sample.vector(2.0);
+    const Eigen::VectorXd qr_d = sample.vector(2.0);
+    jointTorqueRegressor(chain, data, q, qd, qr_d, Eigen::VectorXd::Zero(n), no_gravity, Y);
+    coriolisMatrix(chain, data, pi, q, qd, C);
+    EXPECT_LT(relativeError(Eigen::VectorXd(Y * pi), Eigen::VectorXd(C * qr_d)), 1e-10);
+  }
+}
+
+TEST_P(Regressor, BodyForceRegressorIsNewtonEulerForce) {
+  // A(a, v, w) pi = I a + (v x* (I w) + w x* (I v)) / 2 for an arbitrary inertia and motions
+  std::mt19937_64 rng(53);
+  std::normal_distribution<double> normal;
+  auto vec = [&] { return Eigen::Vector3d(normal(rng), normal(rng), normal(rng)); };
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix<double, 10, 1> pi;
+    for (int k = 0; k < 10; ++k) pi(k) = normal(rng);
+    const Motion a{vec(), vec()}, v{vec(), vec()}, w{vec(), vec()};
+    const Inertia I = inertiaFromParameters(pi);
+    const Force f = I * a + (crossStar(v, I * w) + crossStar(w, I * v)) * 0.5;
+    Vector6 f6;
+    f6 << f.n, f.f;
+    const Vector6 Api = bodyForceRegressor(a, v, w) * pi;
+    EXPECT_LT(relativeError(Api, f6), 1e-14);
+  }
+}
+
+TEST_P(Regressor, FrictionColumnsGiveViscousAndCoulombTorque) {
+  const int n = model_.chain->nq();
+  StateSampler sample(*model_.chain, 54);
+  Eigen::VectorXd qd = sample.vector(2.0);
+  qd(0) = 0.0;  // sign(0) = 0
+  const Eigen::VectorXd qr_d = sample.vector(2.0);
+  Eigen::MatrixXd Yf(n, 2 * n);
+  frictionRegressor(qd, qr_d, Yf);
+  Eigen::VectorXd phi(2 * n);
+  for (int k = 0; k < n; ++k) {
+    phi(2 * k) = 0.5 + k;
+    phi(2 * k + 1) = 0.1 * (k + 1);
+  }
+  const Eigen::VectorXd tau = Yf * phi;
+  for (int k = 0; k < n; ++k) {
+    const double sign = qd(k) > 0.0 ? 1.0 : (qd(k) < 0.0 ? -1.0 : 0.0);
+    EXPECT_DOUBLE_EQ(tau(k), phi(2 * k) * qr_d(k) + phi(2 * k + 1) * sign);
+  }
+}
+
+TEST(RegressorNames, OrderAndCount) {
+  const auto names = regressorParameterNames(2, true);
+  ASSERT_EQ(names.size(), 24u);
+  EXPECT_EQ(names[0], "m1");
+  EXPECT_EQ(names[1], "mcx1");
+  EXPECT_EQ(names[9], "Izz1");
+  EXPECT_EQ(names[10], "m2");
+  EXPECT_EQ(names[20], "fv1");
+  EXPECT_EQ(names[23], "fc2");
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, Regressor, ::testing::ValuesIn(modelNames()));
+
+}  // namespace
+}  // namespace apfc::rbd::test
