@@ -1,6 +1,7 @@
 #include "apfc/control/paper_controller.hpp"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -59,6 +60,51 @@ void PaperControllerParams::validate(int n, int r, int l) const {
   if (theta_hat0.size() != l)
     throw std::invalid_argument("theta_hat0: expected " + std::to_string(l) + " entries");
   if (!theta_hat0.allFinite()) throw std::invalid_argument("theta_hat0: non-finite entry");
+
+  // sensorless extensions
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw std::invalid_argument(std::string(name) + ": expected a finite number > 0");
+  };
+  if (estimator == MultiplierEstimator::Blend) {
+    if (!(blend.weight >= 0.0 && blend.weight <= 1.0))
+      throw std::invalid_argument("blend.weight: expected a number in [0, 1]");
+    if (blend.source != MultiplierEstimator::ModelMultiplier &&
+        blend.source != MultiplierEstimator::MomentumObserver)
+      throw std::invalid_argument("blend.source: expected model_multiplier or momentum_observer");
+  }
+  nonneg(model_multiplier.time_constant, "model_multiplier.time_constant");
+  const bool mm_used = estimator == MultiplierEstimator::ModelMultiplier ||
+                       (estimator == MultiplierEstimator::Blend &&
+                        blend.source == MultiplierEstimator::ModelMultiplier);
+  if (mm_used && model_multiplier.torque == MultiplierTorque::Held &&
+      model_multiplier.time_constant == 0.0) {
+    // one-sample loop lambda_k = lambda0 - w K_f lambda_{k-1}: needs w max(K_f) < 1
+    const double w = estimator == MultiplierEstimator::Blend ? blend.weight : 1.0;
+    if (w * K_f.diagonal().maxCoeff() >= 1.0)
+      throw std::invalid_argument(
+          "model_multiplier.torque: held without a filter closes the one-sample loop "
+          "lambda_k = lambda0 - w K_f lambda_(k-1), unstable for w max(K_f) >= 1; set "
+          "model_multiplier.time_constant > 0");
+  }
+  positive(momentum_observer.gain, "momentum_observer.gain");
+  nonneg(composite.gain, "composite.gain");
+  positive(composite.filter_bandwidth, "composite.filter_bandwidth");
+  if (theta_min.size() != 0 || theta_max.size() != 0) {
+    if (theta_min.size() != l)
+      throw std::invalid_argument("theta_min: expected " + std::to_string(l) + " entries");
+    if (theta_max.size() != l)
+      throw std::invalid_argument("theta_max: expected " + std::to_string(l) + " entries");
+    if (!theta_min.allFinite() || !theta_max.allFinite())
+      throw std::invalid_argument("theta_min, theta_max: non-finite entry");
+    if ((theta_min.array() > theta_max.array()).any())
+      throw std::invalid_argument("theta_min: expected theta_min <= theta_max");
+    if ((theta_hat0.array() < theta_min.array()).any() ||
+        (theta_hat0.array() > theta_max.array()).any())
+      throw std::invalid_argument("theta_hat0: expected inside [theta_min, theta_max]");
+    if (!Gamma1.isDiagonal(0.0))
+      throw std::invalid_argument("Gamma1: parameter bounds need a diagonal matrix");
+  }
 }
 
 double rhoLambdaFromBound(const Vector& bound, double T, int p) {
@@ -111,12 +157,101 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
   Y2tY2_.setZero(r_, r_);
   JJt_llt_ = Eigen::LLT<Matrix>(r_);
   eig_ = Eigen::SelfAdjointEigenSolver<Matrix>(r_);
+
+  // sensorless extensions: estimators, and the optional blocks of z after [theta; psi; eps]
+  w_ = prm_.estimator == MultiplierEstimator::Blend ? prm_.blend.weight : 1.0;
+  nz_ = l_ + rp_ + 1;
+  if (usesModelMultiplier()) {
+    mm_ = std::make_unique<ModelMultiplierEstimator>(model, constraint);
+    if (prm_.model_multiplier.time_constant > 0.0) {
+      off_mmf_ = nz_;
+      nz_ += r_;
+    }
+    if (prm_.model_multiplier.torque == MultiplierTorque::Held) {
+      off_held_ = nz_;
+      nz_ += n_ + 1;
+    }
+  }
+  if (usesObserver()) {
+    obs_ = std::make_unique<MomentumObserver>(model, constraint, prm_.momentum_observer);
+    off_obs_ = nz_;
+    nz_ += n_;
+  }
+  if (prm_.adaptation == AdaptationLaw::Composite) {
+    tpf_ = std::make_unique<TangentPredictionFilter>(model, constraint,
+                                                     prm_.composite.filter_bandwidth);
+    off_cmp_ = nz_;
+    nz_ += tpf_->stateSize();
+    off_gram_ = nz_;
+    nz_ += l_ * l_;
+  }
+  lambda_taylor_.setZero(r_);
+  lambda_obs_.setZero(r_);
+  lambda_raw_.setZero(r_);
+  r_obs_.setZero(n_);
+  tau_last_.setZero(n_);
+  pe_.setZero(n_);
+  tf_.setZero(n_);
+  tmp_l_.setZero(l_);
+  Yf_.setZero(n_, l_);
+  Fmm_.setZero(n_, r_);
+  gram_.setZero(l_, l_);
+  gram_eig_ = Eigen::SelfAdjointEigenSolver<Matrix>(l_);
+  q0_.setZero(n_);
+  qd0_.setZero(n_);
+}
+
+bool PaperController::usesTaylor() const {
+  return prm_.estimator == MultiplierEstimator::Taylor ||
+         prm_.estimator == MultiplierEstimator::Blend;
+}
+
+bool PaperController::usesModelMultiplier() const {
+  return prm_.estimator == MultiplierEstimator::ModelMultiplier ||
+         (prm_.estimator == MultiplierEstimator::Blend &&
+          prm_.blend.source == MultiplierEstimator::ModelMultiplier);
+}
+
+bool PaperController::usesObserver() const {
+  return prm_.estimator == MultiplierEstimator::MomentumObserver ||
+         (prm_.estimator == MultiplierEstimator::Blend &&
+          prm_.blend.source == MultiplierEstimator::MomentumObserver);
+}
+
+void PaperController::setInitialJointState(const Vector& q0, const Vector& qd0) {
+  if (q0.size() != n_ || qd0.size() != n_)
+    throw std::invalid_argument("initial joint state: expected q0 and qd0 of " +
+                                std::to_string(n_) + " entries");
+  if (!q0.allFinite() || !qd0.allFinite())
+    throw std::invalid_argument("initial joint state: non-finite entry");
+  q0_ = q0;
+  qd0_ = qd0;
+  have_q0_ = true;
+}
+
+double PaperController::nextEventTime() const {
+  return usesTaylor() ? taylor_.nextBoundary() : std::numeric_limits<double>::infinity();
 }
 
 void PaperController::initialState(double t0, VectorRef z) {
   z.head(l_) = prm_.theta_hat0;
   taylor_.reset(t0, z.segment(l_, rp_));
   z[l_ + rp_] = prm_.eps0;
+  // optional blocks: filtered and held multipliers from zero, observer and composite filters from
+  // the initial joint state (rest when none was given), empty identifiability record
+  if (off_mmf_ >= 0) z.segment(off_mmf_, r_).setZero();
+  if (off_held_ >= 0) z.segment(off_held_, n_ + 1).setZero();
+  if (off_obs_ >= 0) {
+    if (have_q0_)
+      obs_->initialState(prm_.theta_hat0, q0_, qd0_, z.segment(off_obs_, n_));
+    else
+      z.segment(off_obs_, n_).setZero();
+  }
+  if (off_cmp_ >= 0) {
+    auto x = z.segment(off_cmp_, tpf_->stateSize());
+    if (!have_q0_ || tpf_->initialState(q0_, qd0_, x) != Status::Ok) x.setZero();
+    z.segment(off_gram_, l_ * l_).setZero();
+  }
 }
 
 void PaperController::applyEvent(VectorRef z) noexcept {
@@ -127,11 +262,32 @@ void PaperController::advance(double h, const VectorCRef& zdot, VectorRef z) con
   // adaptive laws by explicit Euler over the sample; eps by its exact exponential (eq. 35)
   z.head(l_ + rp_).noalias() += h * zdot.head(l_ + rp_);
   z[l_ + rp_] *= std::exp(-h / prm_.k_eps);
+  // first-order filters exactly for an input held over the sample: x += T (1 - e^(-h/T)) xdot
+  if (off_mmf_ >= 0) {
+    const double T = prm_.model_multiplier.time_constant;
+    z.segment(off_mmf_, r_).noalias() += (T * -std::expm1(-h / T)) * zdot.segment(off_mmf_, r_);
+  }
+  // the torque just computed is the one held over this sample
+  if (off_held_ >= 0) {
+    z.segment(off_held_, n_) = tau_last_;
+    z[off_held_ + n_] = 1.0;
+  }
+  if (off_obs_ >= 0) z.segment(off_obs_, n_).noalias() += h * zdot.segment(off_obs_, n_);
+  if (off_cmp_ >= 0) {
+    const double lf = prm_.composite.filter_bandwidth;
+    const int nx = tpf_->stateSize();
+    z.segment(off_cmp_, nx).noalias() += (-std::expm1(-lf * h) / lf) * zdot.segment(off_cmp_, nx);
+    z.segment(off_gram_, l_ * l_).noalias() += h * zdot.segment(off_gram_, l_ * l_);
+  }
 }
 
 void PaperController::normalize(VectorRef z) const noexcept {
   double& eps = z[l_ + rp_];
   if (eps < prm_.eps_min) eps = prm_.eps_min;
+  if (prm_.theta_min.size() == l_) {
+    auto th = z.head(l_);
+    th = th.cwiseMax(prm_.theta_min).cwiseMin(prm_.theta_max);
+  }
 }
 
 Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef& qd,
@@ -159,8 +315,32 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   // constraint Jacobian, Y2 = K_f J^T (eq. 27), the multiplier estimate W_lambda psi_hat (eq. 10)
   constraint_.jacobian(q, *cdata_, J_);
   Y2_.noalias() = prm_.K_f * J_.transpose();
-  taylor_.estimate(t, psi_hat, lambda_hat_);
-  tau.noalias() -= Y2_ * lambda_hat_;  // -Y3 psi_hat = -Y2 W_lambda psi_hat
+  const bool paper_estimator = prm_.estimator == MultiplierEstimator::Taylor;
+  bool fixed_point = false;  // model multiplier of the current torque: solved once tau is built
+  if (paper_estimator) {
+    taylor_.estimate(t, psi_hat, lambda_hat_);
+    tau.noalias() -= Y2_ * lambda_hat_;  // -Y3 psi_hat = -Y2 W_lambda psi_hat
+  } else {
+    // -Y2 lambda_hat with lambda_hat = (1 - w) W_lambda psi_hat + w lambda_obs (eq. 30)
+    if (usesTaylor()) {
+      taylor_.estimate(t, psi_hat, lambda_taylor_);
+      tau.noalias() -= (1.0 - w_) * (Y2_ * lambda_taylor_);
+    }
+    if (usesObserver()) {
+      const Status st = obs_->residual(theta_hat, q, qd, z.segment(off_obs_, n_), r_obs_,
+                                       lambda_obs_);
+      if (st != Status::Ok) return st;
+    } else if (off_mmf_ >= 0) {
+      lambda_obs_ = z.segment(off_mmf_, r_);  // filtered model multiplier: a state
+    } else if (off_held_ >= 0 && z[off_held_ + n_] > 0.5) {
+      // the previous sample's torque, held since: no loop
+      const Status st = mm_->estimate(theta_hat, q, qd, z.segment(off_held_, n_), lambda_obs_);
+      if (st != Status::Ok) return st;
+    } else {
+      fixed_point = true;
+    }
+    if (!fixed_point) tau.noalias() -= w_ * (Y2_ * lambda_obs_);
+  }
 
   // desired force f_d (eq. 37) and the multipliers it stands for
   if (ref.cartesian_force) {
@@ -195,17 +375,75 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
     du_.setZero();
   tau += du_;
 
+  if (!paper_estimator) {
+    // model multiplier of the current torque: with tau = tau0 - F lambda_obs, F = w K_f J^T, the
+    // r-dim linear fixed point solved in closed form (ModelMultiplierEstimator), then applied
+    if (fixed_point) {
+      Fmm_ = w_ * Y2_;
+      const Status st = mm_->estimateFixedPoint(theta_hat, q, qd, tau, Fmm_, lambda_obs_);
+      if (st != Status::Ok) return st;
+      tau.noalias() -= Fmm_ * lambda_obs_;
+    }
+    // the estimate eq. 30 used
+    if (usesTaylor())
+      lambda_hat_ = (1.0 - w_) * lambda_taylor_ + w_ * lambda_obs_;
+    else
+      lambda_hat_ = lambda_obs_;
+    // filtered model multiplier: lambda_mm_dot = (lambda_raw - lambda_mm) / T, lambda_raw from
+    // the torque applied now (current) or over the last sample (held)
+    if (off_mmf_ >= 0) {
+      Status st;
+      if (off_held_ >= 0 && z[off_held_ + n_] > 0.5)
+        st = mm_->estimate(theta_hat, q, qd, z.segment(off_held_, n_), lambda_raw_);
+      else
+        st = mm_->estimate(theta_hat, q, qd, tau, lambda_raw_);
+      if (st != Status::Ok) return st;
+      zdot.segment(off_mmf_, r_) =
+          (lambda_raw_ - z.segment(off_mmf_, r_)) / prm_.model_multiplier.time_constant;
+    }
+    if (off_held_ >= 0) {
+      tau_last_ = tau;  // latched by advance() as the next sample's held torque
+      zdot.segment(off_held_, n_ + 1).setZero();
+    }
+  }
+
   // adaptive laws: theta_hat_dot = Gamma1^-1 Y1^T xb2 = -Gamma1^-1 Y^T xb2 (eq. 31)
   ytx_.noalias() = Y_.transpose() * xb2_;
+  if (prm_.adaptation == AdaptationLaw::Composite) {
+    // composite: + k_e Y_f^T e, e = Y_f theta_hat - tau_f in the tangent space of the constraint
+    const int nx = tpf_->stateSize();
+    const Status st = tpf_->evaluate(q, qd, tau, z.segment(off_cmp_, nx), Yf_, tf_,
+                                     zdot.segment(off_cmp_, nx));
+    if (st != Status::Ok) return st;
+    pe_.noalias() = Yf_ * theta_hat;
+    pe_ -= tf_;
+    tmp_l_.noalias() = Yf_.transpose() * pe_;
+    ytx_ += prm_.composite.gain * tmp_l_;
+    // identifiability record: Gram_dot = Y_f^T Y_f
+    Eigen::Map<Matrix> gram_dot(zdot.data() + off_gram_, l_, l_);
+    gram_dot.noalias() = Yf_.transpose() * Yf_;
+    gram_ = Eigen::Map<const Matrix>(z.data() + off_gram_, l_, l_);
+  }
   zdot.head(l_).noalias() = -Gamma1_inv_ * ytx_;
+  // box projection of theta_hat
+  if (prm_.theta_min.size() == l_)
+    projectRate(theta_hat, prm_.theta_min, prm_.theta_max, zdot.head(l_));
   // psi_hat_dot = Gamma3^-1 Y3^T xb2, Y3^T xb2 = W_lambda^T (J K_f xb2) (eq. 33)
   Kfxb2_.noalias() = prm_.K_f * xb2_;
   Jxb2_.noalias() = J_ * xb2_;
   s_.noalias() = J_ * Kfxb2_;
-  taylor_.regressorTransposeTimes(t, s_, wts_);
-  zdot.segment(l_, rp_).noalias() = Gamma3_inv_ * wts_;
+  if (usesTaylor()) {
+    taylor_.regressorTransposeTimes(t, s_, wts_);
+    zdot.segment(l_, rp_).noalias() = Gamma3_inv_ * wts_;
+  } else {
+    zdot.segment(l_, rp_).setZero();
+  }
   // eps_dot = -eps / k_eps (eq. 35), zero at the floor
   zdot[l_ + rp_] = eps_ > prm_.eps_min ? -eps_ / prm_.k_eps : 0.0;
+  // momentum observer: sdot = tau + C_hat^T qd - G_hat + r_obs + M(theta_hat_dot) qd
+  if (off_obs_ >= 0)
+    obs_->stateDerivative(theta_hat, zdot.head(l_), q, qd, tau, r_obs_,
+                          zdot.segment(off_obs_, n_));
 
   // actuator torques Gamma = B^-1 tau (eq. 15)
   if (B_identity_)
@@ -220,6 +458,15 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
 std::vector<std::string> PaperController::signalNames() const {
   std::vector<std::string> names = {"eps", "rho", "xb2_norm", "du_norm"};
   for (int i = 0; i < r_; ++i) names.push_back("J_xb2_" + std::to_string(i + 1));
+  // extensions, only when configured (the paper's log columns are unchanged)
+  if (prm_.estimator == MultiplierEstimator::Blend)
+    for (int i = 0; i < r_; ++i) names.push_back("lambda_taylor_" + std::to_string(i + 1));
+  if (prm_.estimator != MultiplierEstimator::Taylor)
+    for (int i = 0; i < r_; ++i) names.push_back("lambda_obs_" + std::to_string(i + 1));
+  if (prm_.adaptation == AdaptationLaw::Composite) {
+    names.push_back("pe_norm");       // |Y_f theta_hat - tau_f| [N m]
+    names.push_back("id_sigma_min");  // smallest singular value of the stacked Y_f so far
+  }
   return names;
 }
 
@@ -229,6 +476,22 @@ void PaperController::signals(VectorRef out) const noexcept {
   out[2] = xb2_.norm();
   out[3] = du_.norm();
   for (int i = 0; i < r_; ++i) out[4 + i] = Jxb2_[i];
+  int k = 4 + r_;
+  if (prm_.estimator == MultiplierEstimator::Blend)
+    for (int i = 0; i < r_; ++i) out[k++] = lambda_taylor_[i];
+  if (prm_.estimator != MultiplierEstimator::Taylor)
+    for (int i = 0; i < r_; ++i) out[k++] = lambda_obs_[i];
+  if (prm_.adaptation == AdaptationLaw::Composite) {
+    out[k++] = pe_.norm();
+    // logging path, not the control loop: an l x l eigenvalue solve on a sized solver
+    gram_eig_.compute(gram_, Eigen::EigenvaluesOnly);
+    out[k++] = std::sqrt(std::max(0.0, gram_eig_.eigenvalues().minCoeff()));
+  }
+}
+
+Identifiability PaperController::identifiability(const VectorCRef& z) const {
+  if (off_gram_ < 0) return Identifiability{};
+  return apfc::identifiability(Eigen::Map<const Matrix>(z.data() + off_gram_, l_, l_));
 }
 
 }  // namespace apfc

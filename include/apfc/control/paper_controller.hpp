@@ -15,7 +15,20 @@
 //
 // Aim (Theorem 1): q -> q_d, qd -> qd_d, and |f - f_d| bounded by rho_f / |I + K_f| (eq. 42),
 // provided K_v and P have smallest eigenvalues above 1/2 (eq. 46).
-// State z = [theta_hat (l); psi_hat (r p); eps].
+//
+// Sensorless extensions (docs/sensorless.md, docs/force-observability.md), all off by default:
+//   estimator   the lambda_hat that replaces W_lambda psi_hat in eq. 30 (rest of eq. 30 unchanged):
+//               taylor (the paper), model_multiplier, momentum_observer, or
+//               blend: lambda_hat = (1 - w) W_lambda psi_hat + w lambda_obs
+//   adaptation  gradient (eq. 31, the paper) or composite (tracking term + tangent-space
+//               prediction error)
+//   theta_min, theta_max  optional box for theta_hat (projection)
+//
+// State z = [theta_hat (l); psi_hat (r p); eps] (the paper), followed by, only when configured:
+//   lambda_mm (r)        filtered model multiplier          (model_multiplier.time_constant > 0)
+//   tau_held (n); flag   torque of the previous sample       (model_multiplier.torque = held)
+//   s (n)                momentum-observer state             (momentum_observer used)
+//   Psi (n l); tau_f (n); Gram (l l)   composite filters and identifiability record (composite)
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -23,7 +36,11 @@
 #include <memory>
 
 #include "apfc/constraint/constraint.hpp"
+#include "apfc/control/adaptation.hpp"
 #include "apfc/control/controller.hpp"
+#include "apfc/estimation/model_multiplier.hpp"
+#include "apfc/estimation/momentum_observer.hpp"
+#include "apfc/estimation/multiplier_estimator.hpp"
 #include "apfc/estimation/taylor_estimator.hpp"
 #include "apfc/model/robot_model.hpp"
 
@@ -45,6 +62,27 @@ struct PaperControllerParams {
   Vector theta_hat0;        // initial parameter estimate (l)
   TaylorParams taylor;      // p, T, continuity of the multiplier expansion
 
+  // ---- sensorless extensions (docs/sensorless.md); the defaults are the paper's law
+  // Multiplier estimate used in eq. 30: taylor | model_multiplier | momentum_observer | blend.
+  MultiplierEstimator estimator = MultiplierEstimator::Taylor;
+  // Model multiplier: torque current | held; filter time constant [s], >= 0.
+  ModelMultiplierParams model_multiplier;
+  // Momentum observer: gain K_O [1/s], > 0.
+  MomentumObserverParams momentum_observer;
+  struct Blend {
+    // w in lambda_hat = (1 - w) taylor + w observable, dimensionless, in [0, 1] (blend.weight).
+    double weight = 0.5;
+    // The observable estimate: model_multiplier or momentum_observer (blend.source).
+    MultiplierEstimator source = MultiplierEstimator::ModelMultiplier;
+  } blend;
+  // Parameter adaptation: gradient (eq. 31) | composite.
+  AdaptationLaw adaptation = AdaptationLaw::Gradient;
+  // Composite law: prediction-error weight k_e [(rad/s)/(N m)], >= 0; filter bandwidth [1/s], > 0.
+  CompositeAdaptationParams composite;
+  // Box for theta_hat (l each, theta_min <= theta_hat0 <= theta_max), or both empty: no bounds.
+  // Bounds need a diagonal Gamma1 (the projection is coordinate-wise).
+  Vector theta_min, theta_max;
+
   // Throws std::invalid_argument naming the first field that is out of range or mis-sized.
   void validate(int n, int r, int l) const;
 };
@@ -63,13 +101,18 @@ class PaperController final : public Controller {
   int nq() const override { return n_; }
   int numMultipliers() const override { return r_; }
   int numParameters() const override { return l_; }
-  int stateSize() const override { return l_ + r_ * prm_.taylor.p + 1; }
+  int stateSize() const override { return nz_; }
   void initialState(double t0, VectorRef z) override;
+  // The joint state the run starts from, used by initialState() for the momentum observer
+  // (s0 = M_hat(q0) qd0) and the composite filters (Psi(0)); without it a start from rest is
+  // assumed (the paper's scenario starts from rest). Configuration time; may throw.
+  void setInitialJointState(const Vector& q0, const Vector& qd0);
 
   Status evaluate(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                   const VectorCRef& z, VectorRef tau, VectorRef zdot) noexcept override;
 
-  double nextEventTime() const override { return taylor_.nextBoundary(); }
+  // The next Taylor interval (infinity when the Taylor estimate is not used).
+  double nextEventTime() const override;
   void applyEvent(VectorRef z) noexcept override;
   void advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept override;
   void normalize(VectorRef z) const noexcept override;
@@ -89,8 +132,25 @@ class PaperController final : public Controller {
   const Vector& xb1() const { return xb1_; }
   const Vector& xb2() const { return xb2_; }
   const Vector& Jxb2() const { return Jxb2_; }
+  // The last evaluate()'s Taylor estimate W_lambda psi_hat and observable estimate (model
+  // multiplier or observer; zero when unused), r each. lambdaHat() is what eq. 30 used.
+  const Vector& lambdaTaylor() const { return lambda_taylor_; }
+  const Vector& lambdaObservable() const { return lambda_obs_; }
+  // The last evaluate()'s composite prediction error e = Y_f theta_hat - tau_f (n; zero otherwise).
+  const Vector& predictionError() const { return pe_; }
+  // Identifiability of theta on the constrained motion so far: the Gram integral Y_f^T Y_f dt read
+  // from z (composite law; rank 0 otherwise). Allocates; not for the loop.
+  Identifiability identifiability(const VectorCRef& z) const;
+  // Offsets in z of the optional blocks (-1 when absent), for tests and tools.
+  int observerStateOffset() const { return off_obs_; }
+  int compositeStateOffset() const { return off_cmp_; }
+  int gramOffset() const { return off_gram_; }
 
  private:
+  bool usesTaylor() const;
+  bool usesModelMultiplier() const;
+  bool usesObserver() const;
+
   const RobotModel& model_;
   const HolonomicConstraint& constraint_;
   PaperControllerParams prm_;
@@ -108,6 +168,20 @@ class PaperController final : public Controller {
   Eigen::LLT<Matrix> JJt_llt_;
   Eigen::SelfAdjointEigenSolver<Matrix> eig_;
   double rho_ = 0.0, eps_ = 0.0;
+
+  // sensorless extensions
+  std::unique_ptr<ModelMultiplierEstimator> mm_;
+  std::unique_ptr<MomentumObserver> obs_;
+  std::unique_ptr<TangentPredictionFilter> tpf_;
+  double w_ = 1.0;  // weight of the observable estimate in eq. 30
+  bool have_q0_ = false;
+  Vector q0_, qd0_;
+  int nz_;                                            // state size
+  int off_mmf_ = -1, off_held_ = -1, off_obs_ = -1;   // optional blocks of z
+  int off_cmp_ = -1, off_gram_ = -1;
+  Vector lambda_taylor_, lambda_obs_, lambda_raw_, r_obs_, tau_last_, pe_, tf_, tmp_l_;
+  Matrix Yf_, Fmm_, gram_;
+  mutable Eigen::SelfAdjointEigenSolver<Matrix> gram_eig_;
 };
 
 }  // namespace apfc

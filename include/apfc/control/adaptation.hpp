@@ -1,0 +1,125 @@
+// Parameter adaptation of the paper's controller: the paper's gradient law (eq. 31) or a composite
+// law (Slotine and Li 1989) that adds a prediction-error term, the prediction being made in the
+// tangent space of the constraint so that the unmeasured multipliers drop out exactly.
+//
+// Filtered tangent-space regressor (no joint acceleration, no lambda). With p = M qd = Phi(q, qd)
+// theta and G - C^T qd = Xi(q, qd) theta, the plant gives pdot + Xi theta = tau - J^T lambda
+// (Mdot = C + C^T). The null-space projector of J,
+//   N = I - J^T (J J^T)^-1 J   (n x n, N J^T = 0),
+// removes lambda: d/dt(N p) - Ndot p + N Xi theta = N tau. Through the filter
+// W(s) = lambda_f / (s + lambda_f), W[d/dt u] = lambda_f (u - W[u]) with W[u](0) = u(0), so
+//   Y_f theta = tau_f,   Y_f = lambda_f N Phi + Psi,   tau_f = W[N tau],
+//   Psi = W[N Xi - Ndot Phi - lambda_f N Phi],   Psi(0) = -lambda_f N Phi(q0, qd0),
+// holds for all t, whatever lambda is. The prediction error e = Y_f theta_hat - tau_f = -Y_f
+// theta_tilde is then exactly linear in the parameter error. Ndot comes from Jdot, which the
+// polarization identity gives exactly from the constraint's Jdot qd:
+//   Jdot(q, qd) e_j = (Jdot qd|_{qd + e_j} - Jdot qd|_{qd - e_j}) / 4.
+// (The alternative, the model-corrected torque tau - J^T lambda_hat, would leave the term
+// J^T (lambda - lambda_hat(theta_hat)) in e, nonlinear in theta_tilde; see docs/sensorless.md.)
+//
+// Composite law (the tracking term is eq. 31; theta_tilde = theta - theta_hat):
+//   theta_hat_dot = -Gamma1^-1 (Y^T xb2 + k_e Y_f^T e),     Y = -Y1 (eq. 26)
+// and the parameter-identifiability record Gram = integral Y_f^T Y_f dt (l x l): the squared
+// singular values of the stacked tangent-space regressor over the run.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <memory>
+#include <string>
+
+#include "apfc/constraint/constraint.hpp"
+#include "apfc/model/robot_model.hpp"
+
+namespace apfc {
+
+enum class AdaptationLaw { Gradient, Composite };
+
+// "gradient", "composite".
+const char* toString(AdaptationLaw a) noexcept;
+// Inverse of toString; throws std::invalid_argument listing the valid names.
+AdaptationLaw parseAdaptationLaw(const std::string& name);
+
+struct CompositeAdaptationParams {
+  // Weight k_e of the prediction-error term [(rad/s) / (N m)], finite, >= 0 (0: the gradient law
+  // plus the identifiability record). The parameter error decays at the rate of the eigenvalues of
+  // Gamma1^-1 k_e Y_f^T Y_f; the default suits the paper's scenario (Gamma1 = 10 I, |Y_f| ~ 1),
+  // scale it with Gamma1 / |Y_f|^2 elsewhere. Sampled mode (explicit Euler) needs
+  // h k_e max eig(Gamma1^-1 Y_f^T Y_f) < 2. Scenario key composite.gain.
+  double gain = 1000.0;
+  // Bandwidth lambda_f of the filter lambda_f / (s + lambda_f) [1/s], finite, > 0. In sampled mode
+  // the filters are advanced exactly for a held input, so any lambda_f h is stable.
+  // Scenario key composite.filter_bandwidth.
+  double filter_bandwidth = 10.0;
+};
+
+// The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);
+// tau_f (n)]. Real-time safe after construction.
+class TangentPredictionFilter {
+ public:
+  // model and constraint must outlive the filter. Sizes every buffer (may allocate).
+  TangentPredictionFilter(const RobotModel& model, const HolonomicConstraint& constraint,
+                          double filter_bandwidth);
+
+  int nq() const { return n_; }
+  int numParameters() const { return l_; }
+  // Length of the filter state: n l + n.
+  int stateSize() const { return n_ * l_ + n_; }
+  double bandwidth() const { return lf_; }
+
+  // The state at a start from (q0, qd0): Psi = -lambda_f N Phi(q0, qd0), tau_f = 0.
+  Status initialState(const VectorCRef& q0, const VectorCRef& qd0, VectorRef x) noexcept;
+
+  // Y_f (n x l) and tau_f (n) from the state x, and the state's derivative xdot under the
+  // applied torque tau (n). Ok, or SingularConstraint when J J^T is singular.
+  Status evaluate(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                  const VectorCRef& x, MatrixRef Yf, VectorRef tau_f, VectorRef xdot) noexcept;
+
+  // After evaluate(): N (n x n), Ndot (n x n), Jdot (r x n), the momentum regressor Phi (n x l)
+  // and Xi (n x l). For tests and logs.
+  const Matrix& projector() const { return N_; }
+  const Matrix& projectorRate() const { return Nd_; }
+  const Matrix& jacobianRate() const { return Jd_; }
+  const Matrix& momentumRegressor() const { return Phi_; }
+  const Matrix& biasRegressor() const { return Xi_; }
+
+ private:
+  // N, Ndot, Phi, Xi at (q, qd)
+  Status kinematics(const VectorCRef& q, const VectorCRef& qd) noexcept;
+
+  const RobotModel& model_;
+  const HolonomicConstraint& constraint_;
+  int n_, r_, l_;
+  double lf_;
+  std::unique_ptr<RobotData> rdata_;
+  std::unique_ptr<ConstraintData> cdata_;
+  Matrix J_, Jd_;         // J, Jdot (r x n)
+  Matrix A_, Ad_;         // (J J^T)^-1 and its rate (r x r)
+  Matrix Jp_, Jpd_;       // J^+ = J^T (J J^T)^-1 and its rate (n x r)
+  Matrix N_, Nd_;         // projector and its rate (n x n)
+  Matrix Phi_, Xi_, Yg_;  // regressors of p, G - C^T qd, G (n x l)
+  Matrix Ytmp_, NPhi_;    // scratch (n x l)
+  Matrix rr_;             // scratch (r x r)
+  Vector zero_n_, e_n_, v_n_, jp_, jm_;
+  Eigen::LLT<Matrix> JJt_llt_;
+};
+
+// Numerical summary of the identifiability record Gram = integral Y_f^T Y_f dt.
+struct Identifiability {
+  int rank = 0;            // singular values above 1e-8 sigma_max and above 1e-12 (rounding)
+  double sigma_min = 0.0;  // smallest singular value of the stacked regressor [N m s^0.5]
+  double sigma_max = 0.0;  // largest singular value
+  double condition = 0.0;  // sigma_max / sigma_min (inf when sigma_min = 0)
+};
+
+// Summary of a Gram matrix (l x l, symmetric positive semidefinite). Allocates; not for the loop.
+Identifiability identifiability(const MatrixCRef& gram);
+
+// Box projection of a parameter rate (Ioannou and Sun 1996, sec. 8.5): components that would push
+// theta beyond [theta_min, theta_max] from the boundary are set to zero. With a diagonal Gamma1
+// this keeps theta_tilde^T Gamma1 theta_tilde non-increasing wherever the unprojected law does,
+// when the true theta lies in the box. Real-time safe.
+void projectRate(const VectorCRef& theta, const VectorCRef& theta_min, const VectorCRef& theta_max,
+                 VectorRef theta_dot) noexcept;
+
+}  // namespace apfc

@@ -1,0 +1,92 @@
+// Model-based multiplier estimate: the multiplier the constrained dynamics (eq. 15, 17, 19) would
+// produce under a known joint torque, computed with the estimated parameters theta_hat.
+//
+//   M_hat qdd + C_hat qd + G_hat + J^T lambda = tau,   J qdd + Jdot qd = 0
+//   =>  lambda_hat = S_hat^-1 (J M_hat^-1 (tau - C_hat qd - G_hat) + Jdot qd),   S_hat = J M_hat^-1
+//   J^T
+//
+// This is the Schur-complement solve of ConstrainedDynamics without Baumgarte terms, so with
+// theta_hat = theta (and no disturbance) it is the plant's multiplier exactly.
+//
+// Algebraic loop. The control law (30) subtracts K_f J^T lambda_hat from the torque the estimate is
+// computed from. Writing tau = tau0 - F lambda_hat (F = w K_f J^T, n x r; w the blend weight),
+// the estimate is the solution of the r-dim linear fixed point
+//   lambda_hat = S_hat^-1 (J M_hat^-1 (tau0 - F lambda_hat - h_hat) + Jdot qd)
+//   <=>  (J M_hat^-1 (J^T + F)) lambda_hat = J M_hat^-1 (tau0 - h_hat) + Jdot qd,
+// solved in closed form by estimateFixedPoint(). For F = k J^T (scalar K_f) the matrix is
+// (1 + k) S_hat, symmetric positive definite; for a general diagonal K_f it is checked by its
+// reciprocal condition number.
+//
+// n joints, r constraints; every call is real-time safe after construction.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
+#include <memory>
+
+#include "apfc/constraint/constraint.hpp"
+#include "apfc/estimation/multiplier_estimator.hpp"
+#include "apfc/model/robot_model.hpp"
+
+namespace apfc {
+
+struct ModelMultiplierParams {
+  // Which torque the estimate is computed from: current (closed-form fixed point) or held
+  // (previous sample's torque; sampled mode). Scenario key model_multiplier.torque.
+  MultiplierTorque torque = MultiplierTorque::Current;
+  // Time constant of the first-order filter lambda_hat_dot = (lambda_raw - lambda_hat) / T [s],
+  // finite, >= 0; 0: no filter (lambda_hat = lambda_raw). With a filter lambda_hat is a state of
+  // the controller and the torque of the law uses it, so there is no algebraic loop.
+  // Scenario key model_multiplier.time_constant.
+  double time_constant = 0.0;
+};
+
+class ModelMultiplierEstimator {
+ public:
+  // model and constraint must outlive the estimator. Sizes every buffer (may allocate).
+  ModelMultiplierEstimator(const RobotModel& model, const HolonomicConstraint& constraint);
+
+  int nq() const { return n_; }
+  int dim() const { return r_; }
+
+  // lambda_hat (r) at (q, qd) under joint torque tau (n), with the model at theta (l).
+  // Ok, NonFinite (M not positive definite) or SingularConstraint.
+  Status estimate(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
+                  const VectorCRef& tau, VectorRef lambda_hat) noexcept;
+
+  // lambda_hat (r) solving the fixed point with tau = tau0 - F lambda_hat; F is n x r.
+  Status estimateFixedPoint(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
+                            const VectorCRef& tau0, const MatrixCRef& F,
+                            VectorRef lambda_hat) noexcept;
+
+  // After a call: the torque-to-multiplier map L = S_hat^-1 J M_hat^-1 (r x n), so that a torque
+  // change d tau moves the estimate by L d tau (the one-sample lag of the held-torque variant is
+  // bounded by |L| |tau_k - tau_{k-1}|).
+  const Matrix& torqueMap() noexcept;
+
+ private:
+  // M, its factor, J, M^-1 J^T, S and the right-hand side for torque tau
+  Status prepare(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
+                 const VectorCRef& tau) noexcept;
+
+  const RobotModel& model_;
+  const HolonomicConstraint& constraint_;
+  int n_, r_;
+  std::unique_ptr<RobotData> rdata_;
+  std::unique_ptr<ConstraintData> cdata_;
+  Matrix M_;       // inertia M_hat (n x n)
+  Matrix J_;       // constraint Jacobian (r x n)
+  Matrix MinvJt_;  // M_hat^-1 J^T (n x r)
+  Matrix S_;       // J M_hat^-1 J^T (r x r)
+  Matrix MinvF_;   // M_hat^-1 F (n x r)
+  Matrix A_;       // fixed-point matrix J M_hat^-1 (J^T + F) (r x r)
+  Matrix L_;       // S^-1 J M_hat^-1 (r x n)
+  Vector h_;       // C_hat qd + G_hat (n)
+  Vector a_;       // M_hat^-1 (tau - h_hat) (n)
+  Vector b_;       // J a + Jdot qd (r)
+  Vector jdqd_;    // Jdot qd (r)
+  Eigen::LLT<Matrix> Mllt_, Sllt_;
+  Eigen::PartialPivLU<Matrix> Alu_;
+};
+
+}  // namespace apfc

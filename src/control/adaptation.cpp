@@ -1,0 +1,168 @@
+#include "apfc/control/adaptation.hpp"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace apfc {
+
+const char* toString(AdaptationLaw a) noexcept {
+  switch (a) {
+    case AdaptationLaw::Gradient:
+      return "gradient";
+    case AdaptationLaw::Composite:
+      return "composite";
+  }
+  return "unknown";
+}
+
+AdaptationLaw parseAdaptationLaw(const std::string& name) {
+  if (name == "gradient") return AdaptationLaw::Gradient;
+  if (name == "composite") return AdaptationLaw::Composite;
+  throw std::invalid_argument("adaptation: unknown value '" + name + "' (gradient, composite)");
+}
+
+TangentPredictionFilter::TangentPredictionFilter(const RobotModel& model,
+                                                 const HolonomicConstraint& constraint,
+                                                 double filter_bandwidth)
+    : model_(model),
+      constraint_(constraint),
+      n_(model.nq()),
+      r_(constraint.dim()),
+      l_(model.numParameters()),
+      lf_(filter_bandwidth),
+      rdata_(model.createData()),
+      cdata_(constraint.createData()),
+      J_(Matrix::Zero(r_, n_)),
+      Jd_(Matrix::Zero(r_, n_)),
+      A_(Matrix::Zero(r_, r_)),
+      Ad_(Matrix::Zero(r_, r_)),
+      Jp_(Matrix::Zero(n_, r_)),
+      Jpd_(Matrix::Zero(n_, r_)),
+      N_(Matrix::Zero(n_, n_)),
+      Nd_(Matrix::Zero(n_, n_)),
+      Phi_(Matrix::Zero(n_, l_)),
+      Xi_(Matrix::Zero(n_, l_)),
+      Yg_(Matrix::Zero(n_, l_)),
+      Ytmp_(Matrix::Zero(n_, l_)),
+      NPhi_(Matrix::Zero(n_, l_)),
+      rr_(Matrix::Zero(r_, r_)),
+      zero_n_(Vector::Zero(n_)),
+      e_n_(Vector::Zero(n_)),
+      v_n_(Vector::Zero(n_)),
+      jp_(Vector::Zero(r_)),
+      jm_(Vector::Zero(r_)),
+      JJt_llt_(r_) {}
+
+Status TangentPredictionFilter::kinematics(const VectorCRef& q, const VectorCRef& qd) noexcept {
+  // A = (J J^T)^-1, J^+ = J^T A, N = I - J^+ J
+  constraint_.jacobian(q, *cdata_, J_);
+  rr_.noalias() = J_ * J_.transpose();
+  JJt_llt_.compute(rr_);
+  if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
+  A_.setIdentity();
+  JJt_llt_.solveInPlace(A_);
+  Jp_.noalias() = J_.transpose() * A_;
+  N_.setIdentity();
+  N_.noalias() -= Jp_ * J_;
+
+  // Jdot by polarization of the quadratic form Jdot(q, v) v: column j = (H(qd + s e_j) -
+  // H(qd - s e_j)) / (4 s), exact; s scales the probe to the velocity against cancellation
+  const double s = 1.0 + qd.cwiseAbs().maxCoeff();
+  for (int j = 0; j < n_; ++j) {
+    v_n_ = qd;
+    v_n_[j] += s;
+    constraint_.jdotQd(q, v_n_, *cdata_, jp_);
+    v_n_[j] -= 2.0 * s;
+    constraint_.jdotQd(q, v_n_, *cdata_, jm_);
+    Jd_.col(j) = (jp_ - jm_) / (4.0 * s);
+  }
+  // Adot = -A (Jdot J^T + J Jdot^T) A, Jp_dot = Jdot^T A + J^T Adot, Ndot = -(Jp_dot J + J^+ Jdot)
+  rr_.noalias() = Jd_ * J_.transpose();
+  Ad_ = rr_ + rr_.transpose();
+  rr_.noalias() = A_ * Ad_;
+  Ad_.noalias() = -rr_ * A_;
+  Jpd_.noalias() = Jd_.transpose() * A_;
+  Jpd_.noalias() += J_.transpose() * Ad_;
+  Nd_.noalias() = -Jpd_ * J_;
+  Nd_.noalias() -= Jp_ * Jd_;
+
+  // regressors from Y(q, qd, v, a) theta = M a + C(q, qd) v + G:
+  //   G: Y(q, qd, 0, 0);  p = M qd: Y(q, qd, 0, qd) - Y_G;  (C^T qd)_i = qd^T (Y(q, qd, e_i, 0) -
+  //   Y_G)
+  model_.regressor(q, qd, zero_n_, zero_n_, *rdata_, Yg_);
+  model_.regressor(q, qd, zero_n_, qd, *rdata_, Phi_);
+  Phi_ -= Yg_;
+  Xi_ = Yg_;
+  for (int i = 0; i < n_; ++i) {
+    e_n_.setZero();
+    e_n_[i] = 1.0;
+    model_.regressor(q, qd, e_n_, zero_n_, *rdata_, Ytmp_);
+    Ytmp_ -= Yg_;
+    Xi_.row(i).noalias() -= qd.transpose() * Ytmp_;
+  }
+  return Status::Ok;
+}
+
+Status TangentPredictionFilter::initialState(const VectorCRef& q0, const VectorCRef& qd0,
+                                             VectorRef x) noexcept {
+  const Status st = kinematics(q0, qd0);
+  if (st != Status::Ok) return st;
+  // Psi(0) = -lambda_f N Phi(q0, qd0), so that W[N p] starts at N p(0); tau_f(0) = 0
+  Eigen::Map<Matrix> Psi(x.data(), n_, l_);
+  Psi.noalias() = -lf_ * (N_ * Phi_);
+  x.tail(n_).setZero();
+  return Status::Ok;
+}
+
+Status TangentPredictionFilter::evaluate(const VectorCRef& q, const VectorCRef& qd,
+                                         const VectorCRef& tau, const VectorCRef& x, MatrixRef Yf,
+                                         VectorRef tau_f, VectorRef xdot) noexcept {
+  // real-time safe: preallocated workspace, no exceptions, no I/O
+  const Status st = kinematics(q, qd);
+  if (st != Status::Ok) return st;
+  const Eigen::Map<const Matrix> Psi(x.data(), n_, l_);
+  Eigen::Map<Matrix> Psi_dot(xdot.data(), n_, l_);
+
+  // Y_f = lambda_f N Phi + Psi, tau_f from the state
+  NPhi_.noalias() = N_ * Phi_;
+  Yf = Psi;
+  Yf += lf_ * NPhi_;
+  tau_f = x.tail(n_);
+
+  // Psi_dot = lambda_f (N Xi - Ndot Phi - lambda_f N Phi - Psi)
+  Ytmp_.noalias() = N_ * Xi_;
+  Ytmp_.noalias() -= Nd_ * Phi_;
+  Ytmp_ -= lf_ * NPhi_;
+  Ytmp_ -= Psi;
+  Psi_dot = lf_ * Ytmp_;
+  // tau_f_dot = lambda_f (N tau - tau_f)
+  v_n_.noalias() = N_ * tau;
+  xdot.tail(n_) = lf_ * (v_n_ - x.tail(n_));
+  return Status::Ok;
+}
+
+Identifiability identifiability(const MatrixCRef& gram) {
+  Identifiability id;
+  if (gram.rows() == 0) return id;
+  const Matrix sym = 0.5 * (gram + gram.transpose());
+  Eigen::SelfAdjointEigenSolver<Matrix> es(sym, Eigen::EigenvaluesOnly);
+  const Vector sigma = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+  id.sigma_min = sigma.minCoeff();
+  id.sigma_max = sigma.maxCoeff();
+  for (int i = 0; i < sigma.size(); ++i)
+    if (sigma[i] > 1e-8 * id.sigma_max && sigma[i] > 1e-12) ++id.rank;
+  id.condition =
+      id.sigma_min > 0.0 ? id.sigma_max / id.sigma_min : std::numeric_limits<double>::infinity();
+  return id;
+}
+
+void projectRate(const VectorCRef& theta, const VectorCRef& theta_min, const VectorCRef& theta_max,
+                 VectorRef theta_dot) noexcept {
+  for (int i = 0; i < theta.size(); ++i) {
+    if (theta[i] <= theta_min[i] && theta_dot[i] < 0.0) theta_dot[i] = 0.0;
+    if (theta[i] >= theta_max[i] && theta_dot[i] > 0.0) theta_dot[i] = 0.0;
+  }
+}
+
+}  // namespace apfc

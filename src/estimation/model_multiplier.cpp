@@ -1,0 +1,113 @@
+#include "apfc/estimation/model_multiplier.hpp"
+
+namespace apfc {
+
+namespace {
+
+// reciprocal condition below which S_hat or the fixed-point matrix counts as singular
+constexpr double kMinRcond = 1e-12;
+
+// Cheap reciprocal-condition estimates from the factors' diagonals, (min/max L_ii)^2 for
+// Cholesky and min/max |U_ii| for LU: optimistic estimates (for Cholesky an upper bound of the
+// true rcond), enough to catch a lost rank.
+// (Eigen's rcond() allocates its work vectors for r > 1, so it cannot run in the loop.)
+double rcondEstimate(const Eigen::LLT<Matrix>& llt) noexcept {
+  const auto d = llt.matrixLLT().diagonal();
+  const double lo = d.minCoeff(), hi = d.maxCoeff();
+  return hi > 0.0 ? (lo / hi) * (lo / hi) : 0.0;
+}
+double rcondEstimate(const Eigen::PartialPivLU<Matrix>& lu) noexcept {
+  const auto d = lu.matrixLU().diagonal().cwiseAbs();
+  const double hi = d.maxCoeff();
+  return hi > 0.0 ? d.minCoeff() / hi : 0.0;
+}
+
+}  // namespace
+
+ModelMultiplierEstimator::ModelMultiplierEstimator(const RobotModel& model,
+                                                   const HolonomicConstraint& constraint)
+    : model_(model),
+      constraint_(constraint),
+      n_(model.nq()),
+      r_(constraint.dim()),
+      rdata_(model.createData()),
+      cdata_(constraint.createData()),
+      M_(Matrix::Zero(n_, n_)),
+      J_(Matrix::Zero(r_, n_)),
+      MinvJt_(Matrix::Zero(n_, r_)),
+      S_(Matrix::Zero(r_, r_)),
+      MinvF_(Matrix::Zero(n_, r_)),
+      A_(Matrix::Zero(r_, r_)),
+      L_(Matrix::Zero(r_, n_)),
+      h_(Vector::Zero(n_)),
+      a_(Vector::Zero(n_)),
+      b_(Vector::Zero(r_)),
+      jdqd_(Vector::Zero(r_)),
+      Mllt_(n_),
+      Sllt_(r_),
+      Alu_(r_) {}
+
+Status ModelMultiplierEstimator::prepare(const VectorCRef& theta, const VectorCRef& q,
+                                         const VectorCRef& qd, const VectorCRef& tau) noexcept {
+  // M_hat = L L^T and the unconstrained acceleration a = M_hat^-1 (tau - C_hat qd - G_hat)
+  model_.mass(theta, q, *rdata_, M_);
+  Mllt_.compute(M_);
+  if (Mllt_.info() != Eigen::Success) return Status::NonFinite;
+  model_.bias(theta, q, qd, *rdata_, h_);
+  a_ = tau - h_;
+  Mllt_.solveInPlace(a_);
+  // S_hat = J M_hat^-1 J^T
+  constraint_.jacobian(q, *cdata_, J_);
+  MinvJt_ = J_.transpose();
+  Mllt_.solveInPlace(MinvJt_);
+  S_.noalias() = J_ * MinvJt_;
+  // b = J a + Jdot qd: minus the constraint acceleration the free motion would violate
+  constraint_.jdotQd(q, qd, *cdata_, jdqd_);
+  b_.noalias() = J_ * a_;
+  b_ += jdqd_;
+  return Status::Ok;
+}
+
+Status ModelMultiplierEstimator::estimate(const VectorCRef& theta, const VectorCRef& q,
+                                          const VectorCRef& qd, const VectorCRef& tau,
+                                          VectorRef lambda_hat) noexcept {
+  // real-time safe: preallocated workspace, no exceptions, no I/O
+  const Status st = prepare(theta, q, qd, tau);
+  if (st != Status::Ok) return st;
+  Sllt_.compute(S_);
+  if (Sllt_.info() != Eigen::Success || !(rcondEstimate(Sllt_) > kMinRcond))
+    return Status::SingularConstraint;
+  lambda_hat = b_;
+  Sllt_.solveInPlace(lambda_hat);
+  if (!lambda_hat.allFinite()) return Status::NonFinite;
+  return Status::Ok;
+}
+
+Status ModelMultiplierEstimator::estimateFixedPoint(const VectorCRef& theta, const VectorCRef& q,
+                                                    const VectorCRef& qd, const VectorCRef& tau0,
+                                                    const MatrixCRef& F,
+                                                    VectorRef lambda_hat) noexcept {
+  // real-time safe: preallocated workspace, no exceptions, no I/O
+  const Status st = prepare(theta, q, qd, tau0);
+  if (st != Status::Ok) return st;
+  // (S_hat + J M_hat^-1 F) lambda_hat = J M_hat^-1 (tau0 - h_hat) + Jdot qd
+  MinvF_ = F;
+  Mllt_.solveInPlace(MinvF_);
+  A_ = S_;
+  A_.noalias() += J_ * MinvF_;
+  Alu_.compute(A_);
+  if (!(rcondEstimate(Alu_) > kMinRcond)) return Status::SingularConstraint;
+  lambda_hat = Alu_.solve(b_);
+  if (!lambda_hat.allFinite()) return Status::NonFinite;
+  return Status::Ok;
+}
+
+const Matrix& ModelMultiplierEstimator::torqueMap() noexcept {
+  // L = S^-1 (M^-1 J^T)^T = S^-1 J M^-1 (M symmetric), from the last call's factors
+  Sllt_.compute(S_);
+  L_ = MinvJt_.transpose();
+  Sllt_.solveInPlace(L_);
+  return L_;
+}
+
+}  // namespace apfc

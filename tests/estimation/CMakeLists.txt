@@ -1,0 +1,36 @@
+# Multiplier estimators, composite adaptation and the sensorless configuration (docs/sensorless.md,
+# docs/force-observability.md). Added by tests/CMakeLists.txt with add_subdirectory(estimation).
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one executable per concept, named estimation_<base name of the test file>
+set(apfc_estimation_tests
+  model_multiplier
+  momentum_observer
+  adaptation
+  paper_default
+  sensorless
+  force_observability)
+foreach(name ${apfc_estimation_tests})
+  add_executable(estimation_${name} ${name}.cpp)
+  target_link_libraries(estimation_${name} PRIVATE apfc::apfc GTest::gtest GTest::gtest_main)
+  gtest_discover_tests(estimation_${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+# Real-time safety. Eigen allocates with malloc, which a counting operator new does not see, and
+# its EIGEN_RUNTIME_NO_MALLOC guard is an eigen_assert, compiled out in Release. So the test links
+# its own copy of the core, built with EIGEN_RUNTIME_NO_MALLOC and an eigen_assert that records a
+# failure instead of aborting (eigen_guard.hpp, force-included), active in every build type.
+get_target_property(apfc_estimation_core_sources apfc SOURCES)
+add_library(apfc_estimation_nomalloc STATIC EXCLUDE_FROM_ALL ${apfc_estimation_core_sources})
+target_include_directories(apfc_estimation_nomalloc PUBLIC
+  $<TARGET_PROPERTY:apfc,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(apfc_estimation_nomalloc PUBLIC Eigen3::Eigen Boost::headers)
+target_compile_definitions(apfc_estimation_nomalloc PUBLIC EIGEN_RUNTIME_NO_MALLOC)
+target_compile_options(apfc_estimation_nomalloc PUBLIC
+  -include ${CMAKE_CURRENT_SOURCE_DIR}/eigen_guard.hpp)
+
+add_executable(estimation_realtime realtime.cpp)
+target_link_libraries(estimation_realtime PRIVATE apfc_estimation_nomalloc GTest::gtest
+  GTest::gtest_main)
+gtest_discover_tests(estimation_realtime DISCOVERY_TIMEOUT 60)
