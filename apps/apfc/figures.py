@@ -122,6 +122,29 @@ def main():
     for i in range(n):
         axes[i].plot(t, tau[i], lw=0.5, label=f"tau{i+1}")
     finish(fig, axes, f"Fig. 8: input torques ({name})", "[N m]", os.path.join(out, "fig8.png"))
+
+    # this run beside the comparison run (report.compare_with): force and its estimate
+    cdir = os.path.join(args.run_dir, "compare")
+    if os.path.exists(os.path.join(cdir, "trajectory.csv")):
+        other = read_csv(os.path.join(cdir, "trajectory.csv"))
+        with open(os.path.join(cdir, "summary.json")) as f:
+            oname = json.load(f).get("scenario", {}).get("name", "comparison")
+        fig, axes = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
+        for ax, cols_, label in ((axes[0], other, oname), (axes[1], cols, name)):
+            ax.plot(cols_["t"], cols_["lambda_1"], lw=0.6, label="lambda (true contact force)")
+            ax.plot(cols_["t"], cols_["lambda_hat_1"], lw=0.8, ls=":", label="lambda_hat (estimate)")
+            ax.plot(cols_["t"], cols_["lambda_d_1"], "k--", lw=1.0, label="lambda_d (desired)")
+            ax.set_title(label)
+            ax.set_xlabel("time t [s]")
+            ax.grid(True, alpha=0.3)
+            ax.legend(loc="best", fontsize=8)
+        axes[0].set_ylabel("[N]")
+        lo = min(min(cols["lambda_d_1"]), min(other["lambda_d_1"]))
+        axes[0].set_ylim(lo - 8, lo + 12)
+        fig.suptitle("Contact force and its estimate, side by side")
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "fig_compare.png"), dpi=110)
+        plt.close(fig)
     return 0
 
 

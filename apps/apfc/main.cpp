@@ -28,7 +28,8 @@ constexpr int kExitRunFailed = 3;
 constexpr int kExitOutputFailed = 4;
 
 const char* kResultFiles[] = {"trajectory.csv", "summary.json", "fig3.png", "fig4.png",
-                              "fig5.png",       "fig6.png",     "fig7.png", "fig8.png"};
+                              "fig5.png",       "fig6.png",     "fig7.png", "fig8.png",
+                              "fig_compare.png"};
 
 // Progress on stderr once a run has taken more than a second.
 class Progress {
@@ -65,6 +66,7 @@ class Progress {
 void removeStaleResults(const fs::path& dir) {
   std::error_code ec;
   for (const char* f : kResultFiles) fs::remove(dir / f, ec);
+  fs::remove_all(dir / "compare", ec);
 }
 
 int runCommand(const std::string& file, const std::string& out, const std::vector<std::string>& sets,
@@ -115,6 +117,26 @@ int runCommand(const std::string& file, const std::string& out, const std::vecto
     std::fprintf(stderr, "apfc: %s\n", e.what());
     return abandon(kExitOutputFailed);
   }
+  if (!sc->compare_with.empty()) {
+    // the comparison run, written to compare/ beside this run's files
+    std::unique_ptr<apfc::Scenario> other;
+    try {
+      other = apfc::loadScenario(sc->compare_with);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "apfc: report.compare_with: %s\n", e.what());
+      return abandon(kExitBadInput);
+    }
+    if (!quiet) std::fprintf(stderr, "apfc: running %s for comparison\n", other->name.c_str());
+    apfc::RunOutput o = apfc::runScenario(*other);
+    if (!o.result.ok()) {
+      std::fprintf(stderr, "apfc: %s: comparison run failed: %s\n", sc->compare_with.c_str(),
+                   o.result.message.c_str());
+      return abandon(kExitRunFailed);
+    }
+    fs::create_directories(stage / "compare");
+    apfc::writeCsv(o.result.log, (stage / "compare" / "trajectory.csv").string());
+    apfc::writeFileAtomically((stage / "compare" / "summary.json").string(), o.summary.dump(2) + "\n");
+  }
   if (figures) {
     const std::string err = apfc::cli::drawFigures(stage.string(), stage.string());
     if (!err.empty()) {
@@ -123,8 +145,11 @@ int runCommand(const std::string& file, const std::string& out, const std::vecto
     }
   }
   removeStaleResults(dir);
-  for (const auto& entry : fs::directory_iterator(stage))
-    fs::rename(entry.path(), dir / entry.path().filename());
+  for (const auto& entry : fs::directory_iterator(stage)) {
+    const fs::path target = dir / entry.path().filename();
+    if (fs::is_directory(target)) fs::remove_all(target, ec);
+    fs::rename(entry.path(), target);
+  }
   fs::remove_all(stage, ec);
 
   if (quiet) return 0;

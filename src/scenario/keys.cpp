@@ -111,6 +111,29 @@ const std::vector<KeySpec>& scenarioKeys() {
        "Initial parameter estimate (l). Give this or theta_hat0_scale."},
       {"controller.theta_hat0_scale", "number", "",
        "Initial estimate as a multiple of the true parameters (e.g. 0.8: every one 20% low)."},
+      {"controller.estimator", "string", "taylor",
+       "Multiplier estimate in eq. 30: taylor (the paper, eq. 33), model_multiplier, "
+       "momentum_observer, or blend (docs/sensorless.md)."},
+      {"controller.model_multiplier.torque", "string", "current",
+       "model_multiplier: the torque it uses, current (this evaluation, algebraic loop solved in "
+       "closed form) or held (the previous sample's, sampled mode)."},
+      {"controller.model_multiplier.time_constant", "number", "0",
+       "model_multiplier: first-order filter time constant [s], >= 0 (0: no filter)."},
+      {"controller.momentum_observer.gain", "number", "50",
+       "momentum_observer: observer gain K_O [1/s], > 0 (first-order lag 1 / K_O)."},
+      {"controller.blend.weight", "number", "0.5",
+       "blend: w in lambda_hat = (1 - w) taylor + w observable, in [0, 1]."},
+      {"controller.blend.source", "string", "model_multiplier",
+       "blend: the observable estimate, model_multiplier or momentum_observer."},
+      {"controller.adaptation", "string", "gradient",
+       "Parameter law: gradient (eq. 31, the paper) or composite (tracking + tangent-space "
+       "prediction error, docs/sensorless.md)."},
+      {"controller.composite.gain", "number", "1000",
+       "composite: prediction-error weight k_e [(rad/s)/(N m)], >= 0."},
+      {"controller.composite.filter_bandwidth", "number", "10",
+       "composite: bandwidth of the torque/regressor filter [1/s], > 0."},
+      {"controller.theta_min", "vector", "", "Lower bounds of theta_hat (l), with theta_max."},
+      {"controller.theta_max", "vector", "", "Upper bounds of theta_hat (l), with theta_min."},
       {"controller.taylor.p", "integer", "2", "Taylor terms per multiplier (section II), >= 1."},
       {"controller.taylor.T", "number", "0.4", "Taylor interval length T [s], > 0."},
       {"controller.taylor.continuity", "bool", "false",
@@ -137,6 +160,10 @@ const std::vector<KeySpec>& scenarioKeys() {
        "Project (q, qd) onto Phi = 0, J qd = 0 after every integrator step."},
       {"simulation.baumgarte_alpha", "number", "0", "Baumgarte velocity gain [1/s], >= 0."},
       {"simulation.baumgarte_beta", "number", "0", "Baumgarte position gain [1/s], >= 0."},
+
+      {"report.compare_with", "string", "",
+       "Another scenario file (relative to this one) run alongside; its force and estimate are "
+       "overlaid on this run's in fig_compare.png (results in OUT/compare/)."},
 
       {"disturbance.type", "string", "none",
        "Joint disturbance T_d (eq. 15): none, constant, sinusoidal or friction."},

@@ -33,6 +33,9 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   RunOutput out;
   auto reference = sc.makeReference();
   auto controller = sc.makeController();
+  // observers and filters start from the actual initial state (no start-up spike)
+  if (auto* paper = dynamic_cast<PaperController*>(controller.get()))
+    paper->setInitialJointState(sc.q0, sc.qd0);
   auto dynamics = sc.makeDynamics();
   SimulationOptions opt = sc.sim;
   opt.progress = progress;

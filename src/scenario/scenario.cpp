@@ -683,6 +683,32 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
       rd.record("controller.theta_hat0",
                 std::vector<double>(p.theta_hat0.data(), p.theta_hat0.data() + l));
     }
+    // sensorless extensions (docs/sensorless.md); defaults are the paper's law
+    p.estimator = parseMultiplierEstimator(rd.choice(
+        "controller.estimator", {"taylor", "model_multiplier", "momentum_observer", "blend"}));
+    p.model_multiplier.torque =
+        parseMultiplierTorque(rd.choice("controller.model_multiplier.torque", {"current", "held"}));
+    p.model_multiplier.time_constant = rd.nonnegative("controller.model_multiplier.time_constant");
+    p.momentum_observer.gain = rd.positive("controller.momentum_observer.gain");
+    p.blend.weight = rd.nonnegative("controller.blend.weight");
+    if (p.blend.weight > 1.0) rd.fail("controller.blend.weight", "expected a number in [0, 1]");
+    p.blend.source = parseMultiplierEstimator(
+        rd.choice("controller.blend.source", {"model_multiplier", "momentum_observer"}));
+    p.adaptation =
+        parseAdaptationLaw(rd.choice("controller.adaptation", {"gradient", "composite"}));
+    p.composite.gain = rd.nonnegative("controller.composite.gain");
+    p.composite.filter_bandwidth = rd.positive("controller.composite.filter_bandwidth");
+    if (rd.has("controller.theta_min") != rd.has("controller.theta_max"))
+      rd.fail("controller", "expected both theta_min and theta_max, or neither");
+    if (rd.has("controller.theta_min")) {
+      p.theta_min = rd.vector("controller.theta_min", l);
+      p.theta_max = rd.vector("controller.theta_max", l);
+    }
+    try {
+      p.validate(n, r, l);
+    } catch (const std::invalid_argument& e) {
+      rd.fail("controller", e.what());
+    }
     // Theorem 1's gain condition (46)
     if (!(minEigenvalue(p.K_v) > 0.5))
       sc->warnings.push_back(file + ": controller.K_v: smallest eigenvalue <= 1/2 violates "
@@ -690,6 +716,17 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     if (!(minEigenvalue(p.P) > 0.5))
       sc->warnings.push_back(file + ": controller.P: smallest eigenvalue <= 1/2 violates "
                              "Theorem 1's condition (46) P_m > 1/2");
+  }
+
+  // ---- report
+  {
+    const std::string cw = rd.string("report.compare_with", "");
+    if (!cw.empty()) {
+      std::filesystem::path cp(cw);
+      if (cp.is_relative()) cp = std::filesystem::path(file).parent_path() / cp;
+      if (!std::filesystem::exists(cp)) rd.fail("report.compare_with", "no such file " + cp.string());
+      sc->compare_with = cp.string();
+    }
   }
 
   // ---- disturbance

@@ -51,9 +51,11 @@ Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRe
   Mllt_.solveInPlace(MinvJt_);
   S_.noalias() = J_ * MinvJt_;
   Sllt_.compute(S_);
-  if (Sllt_.info() != Eigen::Success || !(Sllt_.rcond() > opt_.min_rcond))
-    return Status::SingularConstraint;
-  const double pivot = Sllt_.matrixLLT().diagonal().cwiseAbs2().minCoeff();
+  if (Sllt_.info() != Eigen::Success) return Status::SingularConstraint;
+  // conditioning from the factor's pivots (LLT::rcond() allocates for r >= 2)
+  const auto piv = Sllt_.matrixLLT().diagonal().cwiseAbs2();
+  const double pivot = piv.minCoeff();
+  if (!(pivot > opt_.min_rcond * piv.maxCoeff())) return Status::SingularConstraint;
   if (!(pivot * M_.trace() > opt_.min_sigma * opt_.min_sigma)) return Status::SingularConstraint;
 
   // lambda = S^-1 (J a_free + Jdot qd + Baumgarte terms)

@@ -44,6 +44,7 @@ struct Scenario {
   Vector q0, qd0;           // initial state on the manifold
 
   std::string controller_type = "paper";
+  std::string compare_with;  // report.compare_with, resolved against the scenario's folder
   PaperControllerParams paper;
 
   // Trajectory description, kept so each run gets a fresh generator.

@@ -6,8 +6,8 @@
 // solved by the Schur complement: M = L L^T, S = J M^-1 J^T, lambda = S^-1 (J M^-1 (tau - h - T_d)
 // + Jdot qd + stab), qdd = M^-1 (tau - h - T_d - J^T lambda). lambda is the true multiplier: the
 // joint-space force the arm exerts on the environment is f = J^T lambda (eq. 19).
-// Singularity: S counts as singular when its Cholesky factor fails, its reciprocal condition is
-// below min_rcond, or a pivot is below min_sigma^2 / trace(M) (which sigma_min(J) >= min_sigma
+// Singularity: S counts as singular when its Cholesky factor fails, its smallest squared pivot
+// is below min_rcond times the largest, or a pivot is below min_sigma^2 / trace(M) (which sigma_min(J) >= min_sigma
 // rules out, since lambda_min(S) >= sigma_min(J)^2 / lambda_max(M)).
 // Real-time safe after construction.
 #pragma once
@@ -24,7 +24,7 @@ namespace apfc {
 struct DynamicsOptions {
   double baumgarte_alpha = 0.0;  // velocity stabilisation [1/s], >= 0
   double baumgarte_beta = 0.0;   // position stabilisation [1/s], >= 0
-  double min_rcond = 1e-12;      // reciprocal condition below which S counts as singular
+  double min_rcond = 1e-12;      // pivot ratio of S's Cholesky factor below which S is singular
   double min_sigma = 1e-9;       // smallest singular value of J accepted (units of J), > 0
 };
 

@@ -62,7 +62,7 @@ BaseParameters computeBaseParameters(const Chain& model, const Eigen::Vector3d& 
 
   // the independent set in natural order (Gautier 1991): a column is dependent when it lies in the
   // span of the columns before it, so later links' parameters regroup into earlier ones (Khalil's
-  // convention, e.g. ZZ1R = ZZ1 + ...); Gram-Schmidt with one re-orthogonalisation pass
+  // convention, e.g. Izz1R = Izz1 + Iyy2 + ...); Gram-Schmidt with one re-orthogonalisation pass
   std::vector<int> independent;
   std::vector<int> dependent;
   Matrix basis(W.rows(), r);

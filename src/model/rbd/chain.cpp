@@ -7,7 +7,7 @@
 namespace apfc::rbd {
 
 Eigen::Matrix<double, 10, 1> inertialParameters(const Body& body) {
-  // rotational inertia about the frame origin by the parallel-axis theorem (Featherstone eq. 2.63)
+  // rotational inertia about the frame origin by the parallel-axis theorem
   const Eigen::Vector3d& c = body.com;
   const Eigen::Matrix3d I_O =
       body.inertia +

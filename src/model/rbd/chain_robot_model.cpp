@@ -36,10 +36,9 @@ ChainRobotModel::ChainRobotModel(std::shared_ptr<const Chain> chain, const Eigen
     }
   }
 
+  options_.base.friction = options_.friction;  // the map's columns are the regressor's
   if (options_.parameterisation == Parameterisation::Base) {
-    BaseParameterOptions base_options = options_.base;
-    base_options.friction = options_.friction;
-    base_ = computeBaseParameters(*chain_, gravity_, base_options);
+    base_ = computeBaseParameters(*chain_, gravity_, options_.base);
     theta_.resize(base_.rank());
     fullToBase(base_, full, theta_);
   } else {

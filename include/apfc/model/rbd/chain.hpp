@@ -13,8 +13,8 @@
 // is a fixed pose in the frame of the last body.
 //
 // Inertial parameters. Body i carries mass m, centre of mass c and rotational inertia I_C about c,
-// all in body i's frame. The algorithms take the linear 10-vector per body (Featherstone eq. 2.63;
-// Atkeson, An and Hollerbach 1986)
+// all in body i's frame. The algorithms take the linear 10-vector per body (Atkeson, An
+// and Hollerbach 1986; Featherstone 2008, ch. 2)
 //   pi_i = [m, m c_x, m c_y, m c_z, Ixx, Ixy, Ixz, Iyy, Iyz, Izz]
 // with the inertia entries those of I_O = I_C + m (|c|^2 1 - c c^T), the rotational inertia about
 // the BODY FRAME ORIGIN (not the centre of mass), Ixy the tensor entry (I_O)_xy = -sum m x y.

@@ -1,5 +1,5 @@
 // Forward kinematics of a serial Chain: joint placements, body and tip poses, the tip Jacobian and
-// the tip's velocity-product acceleration Jdot qd (Featherstone 2008, ch. 3 and sec. 4.1-4.2).
+// the tip's velocity-product acceleration Jdot qd (Featherstone 2008, ch. 2-4).
 //
 // All results are in the base frame ("world"). The tip Jacobian stacks the LINEAR velocity of the
 // tip point on top of the angular velocity:
@@ -21,7 +21,7 @@ void updateJointPlacements(const Chain& model, ChainData& data, const VectorCRef
 void updateSubspacesInBodies(const Chain& model, ChainData& data);
 
 // Poses of every body (data.oX) and of the tip (data.oXtip) in the base frame at q (n).
-// Returns data.oXtip. Featherstone sec. 4.1.
+// Returns data.oXtip.
 const Pose& forwardKinematics(const Chain& model, ChainData& data, const VectorCRef& q);
 
 // Tip Jacobian J (6 x n) in the base frame at q (n): rows 0-2 the linear velocity of the tip point,
@@ -31,9 +31,9 @@ void tipJacobian(const Chain& model, ChainData& data, const VectorCRef& q, Matri
 
 // Velocity product Jdot(q, qd) qd (6) in the base frame: rows 0-2 the classical acceleration of the
 // tip point, rows 3-5 the angular acceleration, both at qdd = 0 (so J qdd + Jdot qd is the tip
-// acceleration). Recursion of body bias accelerations a_i = X_i a_{i-1} + v_i x S_i qd_i,
-// shifted to the tip point, with the classical term omega x v added (Featherstone eq. 2.47).
-// q, qd (n). Also fills data.v (body velocities) and runs forwardKinematics().
+// acceleration). Recursion of body bias accelerations a_i = X_i a_{i-1} + v_i x S_i qd_i, shifted
+// to the tip point, plus the term omega x v that turns a spatial acceleration into a classical
+// one (Featherstone 2008, ch. 2). q, qd (n). Fills data.v, data.a and runs forwardKinematics().
 void tipJdotQd(const Chain& model, ChainData& data, const VectorCRef& q, const VectorCRef& qd,
                VectorRef out);
 

@@ -5,11 +5,11 @@
 // of Eigen::Vector3d in the coordinates of one body frame; v is the velocity of the body-fixed
 // point at the frame origin and n the moment about that origin. Working with 3D pairs instead of
 // 6x6 matrices keeps every operation to the few multiplications it needs (Featherstone 2008,
-// sec. 2.8 and 4.4).
+// ch. 2).
 //
 // A Pose (R, p) of frame B in frame A maps coordinates x_A = R x_B + p. As a spatial transform
 // from A to B it acts on motion vectors as
-//   w_B = R^T w_A,   v_B = R^T (v_A + w_A x p)                (Featherstone eq. 2.24, inverse)
+//   w_B = R^T w_A,   v_B = R^T (v_A + w_A x p)                (Plucker transform, inverse)
 // and its transpose carries force vectors from B back to A:
 //   f_A = R f_B,     n_A = R n_B + p x (R f_B).
 #pragma once
@@ -27,20 +27,20 @@ struct Pose {
   Eigen::Vector3d p = Eigen::Vector3d::Zero();
 };
 
-// Motion vector (Featherstone sec. 2.2): angular velocity w and linear velocity v of the point at
+// Motion vector: angular velocity w and linear velocity v of the point at
 // the frame origin (or the accelerations thereof), both in the frame's coordinates.
 struct Motion {
   Eigen::Vector3d w = Eigen::Vector3d::Zero();
   Eigen::Vector3d v = Eigen::Vector3d::Zero();
 };
 
-// Force vector (Featherstone sec. 2.3): moment n about the frame origin and force f.
+// Force vector: moment n about the frame origin and force f.
 struct Force {
   Eigen::Vector3d n = Eigen::Vector3d::Zero();
   Eigen::Vector3d f = Eigen::Vector3d::Zero();
 };
 
-// Spatial inertia about the frame origin in its 10 inertial parameters (Featherstone eq. 2.63):
+// Spatial inertia about the frame origin in its 10 inertial parameters:
 // mass m, first mass moment h = m c (c the centre of mass), rotational inertia I about the origin.
 struct Inertia {
   double m = 0.0;
@@ -73,7 +73,7 @@ inline Force toParent(const Pose& X, const Force& f) {
 }
 
 // Spatial inertia given about B's origin in B's axes, expressed about A's origin in A's axes
-// (Featherstone eq. 2.66 in 10-parameter form):
+// (the X^* I X^-1 rule of Featherstone 2008, ch. 2, in 10-parameter form):
 //   h_A = R h + m p,   I_A = R I R^T + m(|p|^2 1 - p p^T) - (u p^T + p u^T) + 2 (p.u) 1,  u = R h.
 inline Inertia toParent(const Pose& X, const Inertia& in) {
   Inertia out;
@@ -98,7 +98,7 @@ inline Inertia operator+(const Inertia& a, const Inertia& b) {
   return out;
 }
 
-// Momentum I m of a spatial inertia times a motion vector (Featherstone eq. 2.63):
+// Momentum I m of a spatial inertia times a motion vector:
 //   n = I w + h x v,   f = m v + w x h.
 inline Force operator*(const Inertia& in, const Motion& m) {
   Force out;
@@ -113,12 +113,12 @@ inline Motion operator*(const Motion& a, double s) { return {a.w * s, a.v * s}; 
 inline Force operator+(const Force& a, const Force& b) { return {a.n + b.n, a.f + b.f}; }
 inline Force operator*(const Force& a, double s) { return {a.n * s, a.f * s}; }
 
-// Spatial cross product of motion vectors a x b (Featherstone eq. 2.31).
+// Spatial cross product of motion vectors a x b.
 inline Motion cross(const Motion& a, const Motion& b) {
   return {a.w.cross(b.w), a.w.cross(b.v) + a.v.cross(b.w)};
 }
 
-// Spatial cross product of a motion and a force vector a x* f (Featherstone eq. 2.32).
+// Spatial cross product of a motion and a force vector a x* f (the dual of a x).
 inline Force crossStar(const Motion& a, const Force& f) {
   return {a.w.cross(f.n) + a.v.cross(f.f), a.w.cross(f.f)};
 }
