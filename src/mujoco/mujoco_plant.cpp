@@ -5,9 +5,7 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <cstdarg>
 #include <cstdio>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 

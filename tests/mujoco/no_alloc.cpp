@@ -19,12 +19,15 @@
 namespace {
 std::atomic<bool> g_counting{false};
 std::atomic<long> g_allocations{0};
+}  // namespace
+
+#if APFC_COUNT_MALLOC
+namespace {
 void count() {
   if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1);
 }
 }  // namespace
 
-#if APFC_COUNT_MALLOC
 // glibc's own entry points, under the names it exports for this purpose
 extern "C" {
 void* __libc_malloc(std::size_t size);
