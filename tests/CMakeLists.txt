@@ -28,3 +28,19 @@ endforeach()
 add_test(NAME install_and_find_package
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 300)
+
+# every scenario file runs end to end with `apfc run`, figures included (scenarios/*.yaml; the
+# MuJoCo ones only in a build with the MuJoCo plant)
+if(TARGET apfc_cli)
+  file(GLOB apfc_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scenarios/*.yaml)
+  foreach(file ${apfc_scenarios})
+    get_filename_component(stem ${file} NAME_WE)
+    if(stem MATCHES "mujoco" AND NOT TARGET apfc_mujoco)
+      continue()
+    endif()
+    add_test(NAME scenario_${stem}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_scenario.sh $<TARGET_FILE:apfc_cli> ${file}
+              ${CMAKE_CURRENT_BINARY_DIR}/scenario_runs/${stem})
+    set_tests_properties(scenario_${stem} PROPERTIES TIMEOUT 600)
+  endforeach()
+endif()

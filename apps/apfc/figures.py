@@ -123,6 +123,35 @@ def main():
         axes[i].plot(t, tau[i], lw=0.5, label=f"tau{i+1}")
     finish(fig, axes, f"Fig. 8: input torques ({name})", "[N m]", os.path.join(out, "fig8.png"))
 
+    # MuJoCo plant: the contact force MuJoCo measures, the controller's estimate and the set-point
+    plant = summary.get("plant", {})
+    if plant.get("type") == "mujoco":
+        fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True,
+                                 gridspec_kw={"height_ratios": [2, 1]})
+        for j in range(r):
+            axes[0].plot(t, lam[j], lw=0.6, label=f"lambda{j+1}: MuJoCo contact force")
+            axes[0].plot(t, lam_hat[j], lw=0.8, ls=":", label=f"lambda_hat{j+1}: estimate")
+            axes[0].plot(t, lam_d[j], "k--", lw=1.0, label=f"lambda{j+1}_d: desired")
+            axes[1].plot(t, [a - b for a, b in zip(lam[j], lam_hat[j])], lw=0.6,
+                         label=f"lambda{j+1} - lambda_hat{j+1}")
+        for ev in plant.get("contact_events", []):
+            end = ev.get("regained_at") or t[-1]
+            for ax in axes:
+                ax.axvspan(ev["t"], end, color="red", alpha=0.15, lw=0)
+        if plant.get("contact_events"):
+            axes[0].plot([], [], color="red", alpha=0.3, lw=6, label="no contact")
+        axes[0].set_ylabel("[N]")
+        axes[1].set_ylabel("[N]")
+        axes[1].set_xlabel("time t [s]")
+        for ax in axes:
+            ax.grid(True, alpha=0.3)
+            ax.legend(loc="best", fontsize=8)
+        fig.suptitle(f"MuJoCo contact force, estimate and set-point ({name}, "
+                     f"{plant.get('contact', '')} contact, {plant.get('contact_losses', 0)} losses)")
+        fig.tight_layout()
+        fig.savefig(os.path.join(out, "fig_mujoco_force.png"), dpi=110)
+        plt.close(fig)
+
     # this run beside the comparison run (report.compare_with): force and its estimate
     cdir = os.path.join(args.run_dir, "compare")
     if os.path.exists(os.path.join(cdir, "trajectory.csv")):

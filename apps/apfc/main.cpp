@@ -29,7 +29,7 @@ constexpr int kExitOutputFailed = 4;
 
 const char* kResultFiles[] = {"trajectory.csv", "summary.json", "fig3.png", "fig4.png",
                               "fig5.png",       "fig6.png",     "fig7.png", "fig8.png",
-                              "fig_compare.png"};
+                              "fig_compare.png", "fig_mujoco_force.png"};
 
 // Progress on stderr once a run has taken more than a second.
 class Progress {

@@ -576,8 +576,31 @@ Status MujocoPlant::reset(double t0, const Vector& q0, const Vector& qd0) {
   last_dt_ = -1.0;
   last_nsub_ = 0;
   no_contact_time_ = 0.0;
+  losses_ = 0;
+  contact_at_reset_ = in_contact_;
+  stepped_contact_ = in_contact_;
+  first_contact_ = -1.0;
   newFatalWarning();
   return s;
+}
+
+void MujocoPlant::noteContactChange(double t) noexcept {
+  // against the state of the previous step (multipliers() rescans contacts for logging, so
+  // in_contact_ itself is not the previous step's)
+  const bool was = stepped_contact_;
+  stepped_contact_ = in_contact_;
+  if (was == in_contact_) return;
+  if (!in_contact_) {
+    // contact lost: a new event
+    if (losses_ < kMaxContactEvents) events_[static_cast<size_t>(losses_)] = ContactLoss{t, -1.0};
+    ++losses_;
+  } else if (losses_ > 0) {
+    // regained after a loss
+    if (losses_ <= kMaxContactEvents) events_[static_cast<size_t>(losses_ - 1)].regained_at = t;
+  } else if (first_contact_ < 0.0) {
+    // the first contact of a run that started without one
+    first_contact_ = t;
+  }
 }
 
 Status MujocoPlant::advance(double dt, const VectorCRef& tau) {
@@ -611,6 +634,7 @@ Status MujocoPlant::advance(double dt, const VectorCRef& tau) {
     // the contact-loss policy: no tool-table contact for longer than the timeout
     if (!bilateral()) {
       scanContacts();
+      noteContactChange(d->time);
       no_contact_time_ = in_contact_ ? 0.0 : no_contact_time_ + h;
       if (no_contact_time_ > opt_.contact_loss_timeout) {
         readState();

@@ -9,6 +9,10 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"name", "string", "(file stem)", "Scenario name, used in outputs."},
       {"description", "string", "\"\"", "Free text."},
 
+      {"plant", "string", "analytic",
+       "The plant the controller acts on: analytic (apfc's constrained dynamics, eq. 15, "
+       "rigid and bilateral) or mujoco (MuJoCo 2.2.2, the mujoco.* keys; sampled mode only)."},
+
       {"robot.type", "string", "two_link",
        "Robot model: two_link (paper eq. 60) or urdf (any serial chain of a URDF file)."},
       {"robot.masses", "vector", "[1, 1]", "two_link: link masses m1, m2 [kg], > 0."},
@@ -72,6 +76,11 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"force.F_sd", "vector", "",
        "Desired Cartesian force at the sensor frame (eq. 37, Remark 1) [N]; f_d = J_s^T F_sd. For "
        "the worktable: [F_x, F_y] (the paper's [0, 6])."},
+
+      {"force.schedule", "list", "[]",
+       "Steps of lambda_d: a list of {t: time [s], lambda_d: [r values]}, times increasing; "
+       "lambda_d(t) is the last step's value due at t (force.lambda_d before the first). With "
+       "lambda_d only."},
 
       {"initial.q", "vector", "(required unless from_reference)",
        "Initial joint position (n) [rad]; with a task trajectory also the IK seed."},
@@ -160,6 +169,54 @@ const std::vector<KeySpec>& scenarioKeys() {
        "Project (q, qd) onto Phi = 0, J qd = 0 after every integrator step."},
       {"simulation.baumgarte_alpha", "number", "0", "Baumgarte velocity gain [1/s], >= 0."},
       {"simulation.baumgarte_beta", "number", "0", "Baumgarte position gain [1/s], >= 0."},
+
+      {"mujoco.model", "string", "",
+       "mujoco: the MJCF (or URDF) file, relative to the scenario file; the tool and table geoms "
+       "and one motor per controlled joint (docs/mujoco-plant.md)."},
+      {"mujoco.joints", "list", "(every motor-driven joint)",
+       "mujoco: the controlled joints, in the order of q (n names)."},
+      {"mujoco.actuation", "string", "motors",
+       "mujoco: motors (ctrl of the MJCF motors) or applied (qfrc_applied); the same tau."},
+      {"mujoco.timestep", "number", "(the model's)",
+       "mujoco: MuJoCo's step [s], > 0, dividing 1 / simulation.control_rate."},
+      {"mujoco.integrator", "string", "(the model's)", "mujoco: euler, rk4 or implicit."},
+      {"mujoco.solver_tolerance", "number", "(the model's)", "mujoco: solver tolerance, > 0."},
+      {"mujoco.solver_iterations", "integer", "(the model's)", "mujoco: solver iterations, >= 1."},
+      {"mujoco.tool_geom", "string", "tool", "mujoco: the tool geom."},
+      {"mujoco.table_geom", "string", "table", "mujoco: the table geom (unilateral contact)."},
+      {"mujoco.equality", "string", "\"\"",
+       "mujoco: \"\" for the unilateral table contact, or the name of the connect equality that "
+       "holds the tool on the plane (bilateral, models/two_link_bilateral.xml)."},
+      {"mujoco.normal", "vector", "[0, 1, 0]",
+       "mujoco, bilateral: unit world direction from the tool into the table (3)."},
+      {"mujoco.table_shift", "vector", "[0, 0, 0]",
+       "mujoco: moves the table geom (or the bilateral follower) in the world [m] (3)."},
+      {"mujoco.solref", "vector", "(the model's)",
+       "mujoco: contact (or equality) solref: [timeconst > 0, dampratio > 0] or [-stiffness, "
+       "-damping]."},
+      {"mujoco.solimp", "vector", "(the model's)",
+       "mujoco: solimp [dmin, dmax, width, midpoint, power], 0 < dmin <= dmax < 1."},
+      {"mujoco.friction", "vector", "(the model's)",
+       "mujoco: contact friction [sliding, torsional, rolling] >= 0."},
+      {"mujoco.condim", "integer", "(the model's)",
+       "mujoco: contact dimension 1 (frictionless), 3, 4 or 6."},
+      {"mujoco.check_reachable", "bool", "true",
+       "mujoco: refuse a table the tool can never reach (checked when the scenario loads)."},
+      {"mujoco.contact_loss_timeout", "number", "0.25",
+       "mujoco: end the run after this long without tool-table contact [s], > 0 (.inf: never); "
+       "shorter losses are events in summary.json."},
+      {"mujoco.bilateral_tolerance", "number", "1e-6",
+       "mujoco, bilateral: the largest accepted distance of the tool from the plane at reset [m]."},
+      {"mujoco.sensor.counts_per_turn", "integer", "0",
+       "mujoco: encoder resolution [counts per 2 pi] (0: no quantisation)."},
+      {"mujoco.sensor.q_noise_std", "number", "0", "mujoco: white position noise [rad], >= 0."},
+      {"mujoco.sensor.qd_noise_std", "number", "0", "mujoco: white velocity noise [rad/s], >= 0."},
+      {"mujoco.sensor.delay_samples", "integer", "0",
+       "mujoco: the controller sees the readings this many samples late, >= 0."},
+      {"mujoco.sensor.velocity", "string", "direct",
+       "mujoco: velocity reading: direct (MuJoCo's qvel plus noise) or difference (finite "
+       "difference of the quantised positions)."},
+      {"mujoco.sensor.seed", "integer", "1", "mujoco: noise seed."},
 
       {"report.compare_with", "string", "",
        "Another scenario file (relative to this one) run alongside; its force and estimate are "

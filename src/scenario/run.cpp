@@ -6,6 +6,10 @@
 #include <stdexcept>
 
 #include "apfc/sim/analytic_plant.hpp"
+#ifdef APFC_HAVE_MUJOCO
+#include "apfc/mujoco/mujoco_plant.hpp"
+#include "apfc/mujoco/sensed_plant.hpp"
+#endif
 
 namespace apfc {
 
@@ -29,6 +33,55 @@ nlohmann::json metricsJson(const RunMetrics& m) {
   };
 }
 
+namespace {
+
+#ifdef APFC_HAVE_MUJOCO
+// The plant's description and its contact events (unilateral table).
+nlohmann::json mujocoSummary(const MujocoPlant& plant, const SimulationResult& res) {
+  nlohmann::json j;
+  j["type"] = "mujoco";
+  j["model"] = plant.options().model;
+  j["contact"] = plant.bilateral() ? "bilateral" : "unilateral";
+  j["timestep"] = plant.timestep();
+  j["mujoco_steps"] = res.steps;
+  if (!plant.bilateral()) {
+    nlohmann::json events = nlohmann::json::array();
+    for (const auto& e : plant.contactLossEvents()) {
+      nlohmann::json ev{{"event", "contact_lost"}, {"t", e.lost_at}};
+      if (e.regained_at >= 0.0) {
+        ev["regained_at"] = e.regained_at;
+        ev["duration"] = e.regained_at - e.lost_at;
+      } else {
+        ev["regained_at"] = nullptr;
+        ev["duration"] = res.t_end - e.lost_at;
+      }
+      events.push_back(ev);
+    }
+    j["in_contact_at_start"] = plant.inContactAtReset();
+    j["first_contact_at"] = plant.firstContactTime() >= 0.0 ? nlohmann::json(plant.firstContactTime())
+                                                            : nlohmann::json(nullptr);
+    j["contact_losses"] = plant.contactLosses();
+    j["contact_events"] = events;
+    j["events_truncated"] = plant.contactLosses() > MujocoPlant::kMaxContactEvents;
+  }
+  return j;
+}
+#endif
+
+// The force comparison against MuJoCo's measured contact force (lambda_1 of the log), under the
+// names of the MuJoCo report.
+nlohmann::json mujocoForceMetrics(const RunMetrics& m) {
+  return {{"max_abs_lambda_mujoco_minus_lambda_hat_after_1s", m.max_est_err_after_1s},
+          {"max_abs_lambda_mujoco_minus_lambda_hat_second_half", m.max_est_err_second_half},
+          {"rms_lambda_mujoco_minus_lambda_hat_second_half", m.rms_est_err_second_half},
+          {"max_abs_lambda_mujoco_minus_lambda_d_after_1s", m.max_force_err_after_1s},
+          {"max_abs_lambda_mujoco_minus_lambda_d_second_half", m.max_force_err_second_half},
+          {"rms_lambda_mujoco_minus_lambda_d_second_half", m.rms_force_err_second_half},
+          {"mean_lambda_mujoco_second_half", m.mean_lambda_second_half}};
+}
+
+}  // namespace
+
 RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& progress) {
   RunOutput out;
   auto reference = sc.makeReference();
@@ -36,13 +89,28 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   // observers and filters start from the actual initial state (no start-up spike)
   if (auto* paper = dynamic_cast<PaperController*>(controller.get()))
     paper->setInitialJointState(sc.q0, sc.qd0);
-  auto dynamics = sc.makeDynamics();
   SimulationOptions opt = sc.sim;
   opt.progress = progress;
-  if (opt.mode == SimulationOptions::Mode::Continuous) {
+  nlohmann::json plant_info;
+  if (sc.plant == "mujoco") {
+#ifdef APFC_HAVE_MUJOCO
+    // MuJoCo as the plant; the controller sees the encoder readings (SensedPlant)
+    MujocoPlant plant(*sc.mujoco, sc.constraint.get());
+    SensedPlant sensed(plant);
+    out.result =
+        simulateSampled(sensed, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
+    if (!out.result.ok() && plant.lastError()[0] != '\0')
+      out.result.message += ": " + std::string(plant.lastError());
+    plant_info = mujocoSummary(plant, out.result);
+#else
+    throw std::runtime_error("plant: mujoco: this build has no MuJoCo support");
+#endif
+  } else if (opt.mode == SimulationOptions::Mode::Continuous) {
+    auto dynamics = sc.makeDynamics();
     out.result =
         simulateContinuous(*dynamics, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
   } else {
+    auto dynamics = sc.makeDynamics();
     AnalyticPlant plant(*dynamics, opt.integrator, opt.project);
     out.result =
         simulateSampled(plant, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
@@ -59,6 +127,8 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
                 {"parameter_names", sc.model->parameterNames()},
                 {"true_parameters", std::vector<double>(sc.model->parameters().data(),
                                                         sc.model->parameters().data() + l)}};
+  s["plant"] = plant_info.is_null() ? nlohmann::json{{"type", "analytic"}} : plant_info;
+  if (out.result.ok() && sc.plant == "mujoco") s["mujoco"] = mujocoForceMetrics(out.metrics);
   s["warnings"] = sc.warnings;
   s["status"] = out.result.ok() ? "ok" : toString(out.result.status);
   if (!out.result.ok()) s["error"] = out.result.message;

@@ -13,6 +13,9 @@
 #include "apfc/constraint/worktable.hpp"
 #include "apfc/model/two_link.hpp"
 #include "apfc/scenario/keys.hpp"
+#ifdef APFC_HAVE_MUJOCO
+#include "apfc/mujoco/mujoco_plant.hpp"
+#endif
 #ifdef APFC_HAVE_URDF
 #include "apfc/constraint/task_line.hpp"
 #include "apfc/constraint/task_plane.hpp"
@@ -310,6 +313,12 @@ double minEigenvalue(const Matrix& A) {
 }  // namespace
 
 std::unique_ptr<ReferenceGenerator> Scenario::makeReference() const {
+  auto motion = makeMotionReference();
+  if (force_steps.empty()) return motion;
+  return std::make_unique<ForceSchedule>(std::move(motion), ref_template.lambda_d, force_steps);
+}
+
+std::unique_ptr<ReferenceGenerator> Scenario::makeMotionReference() const {
   if (trajectory_type == "joint")
     return std::make_unique<ConstrainedReference>(*constraint, independent, JointTrajectory(laws),
                                                   q_guess);
@@ -541,7 +550,31 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     rd.fail("force", "expected exactly one of lambda_d or F_sd");
   if (rd.has("force.lambda_d")) {
     sc->ref_template.lambda_d = rd.vector("force.lambda_d", r);
+    if (rd.has("force.schedule")) {
+      const YAML::Node steps = rd.node("force.schedule");
+      if (!steps.IsSequence())
+        rd.fail("force.schedule", "expected a list of {t: time, lambda_d: [values]}");
+      nlohmann::json rec = nlohmann::json::array();
+      for (size_t k = 0; k < steps.size(); ++k) {
+        const YAML::Node st = steps[k];
+        if (!st.IsMap() || st.size() != 2 || !st["t"] || !st["lambda_d"])
+          rd.fail("force.schedule", "step " + std::to_string(k + 1) +
+                                        ": expected a map with keys t and lambda_d");
+        ForceStep fs;
+        fs.t = rd.toNumber("force.schedule", st["t"]);
+        fs.lambda_d = rd.toVector("force.schedule", st["lambda_d"], r);
+        if (!sc->force_steps.empty() && !(fs.t > sc->force_steps.back().t))
+          rd.fail("force.schedule", "step " + std::to_string(k + 1) +
+                                        ": expected times increasing");
+        rec.push_back({{"t", fs.t},
+                       {"lambda_d", std::vector<double>(fs.lambda_d.data(),
+                                                        fs.lambda_d.data() + r)}});
+        sc->force_steps.push_back(std::move(fs));
+      }
+      rd.record("force.schedule", rec);
+    }
   } else {
+    if (rd.has("force.schedule")) rd.fail("force.schedule", "needs force.lambda_d, not F_sd");
     if (sc->constraint->sensorDim() == 0)
       rd.fail("force.F_sd", "this constraint has no sensor frame; give lambda_d");
     sc->ref_template.F_sd = rd.vector("force.F_sd", sc->constraint->sensorDim());
@@ -716,6 +749,119 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     if (!(minEigenvalue(p.P) > 0.5))
       sc->warnings.push_back(file + ": controller.P: smallest eigenvalue <= 1/2 violates "
                              "Theorem 1's condition (46) P_m > 1/2");
+  }
+
+  // ---- plant
+  sc->plant = rd.choice("plant", {"analytic", "mujoco"});
+  if (sc->plant == "analytic") {
+    if (rd.has("mujoco")) rd.fail("mujoco", "given, but plant is analytic (set plant: mujoco)");
+  } else {
+#ifdef APFC_HAVE_MUJOCO
+    if (sc->sim.mode != SimulationOptions::Mode::Sampled)
+      rd.fail("simulation.mode", "plant: mujoco runs in sampled mode only (simulation.mode: "
+                                 "sampled): MuJoCo steps with the torque held over each sample");
+    auto o = std::make_shared<MujocoPlantOptions>();
+    std::string model = rd.string("mujoco.model", "");
+    if (model.empty()) rd.fail("mujoco.model", "missing required key (the MJCF file)");
+    if (std::filesystem::path(model).is_relative())
+      model = (std::filesystem::path(file).parent_path() / model).string();
+    o->model = std::filesystem::path(model).lexically_normal().string();
+    if (rd.has("mujoco.joints")) {
+      const YAML::Node js = rd.node("mujoco.joints");
+      if (!js.IsSequence() || static_cast<int>(js.size()) != n)
+        rd.fail("mujoco.joints", "expected a list of " + std::to_string(n) + " joint names");
+      for (const auto& j : js) o->joints.push_back(j.as<std::string>());
+      rd.record("mujoco.joints", o->joints);
+    }
+    o->actuation = rd.choice("mujoco.actuation", {"motors", "applied"}) == "motors"
+                       ? MujocoPlantOptions::Actuation::Motors
+                       : MujocoPlantOptions::Actuation::Applied;
+    if (rd.has("mujoco.timestep")) o->timestep = rd.positive("mujoco.timestep");
+    if (rd.has("mujoco.integrator")) {
+      const std::string in = rd.choice("mujoco.integrator", {"euler", "rk4", "implicit"});
+      o->integrator = in == "euler" ? MujocoPlantOptions::Integrator::Euler
+                      : in == "rk4" ? MujocoPlantOptions::Integrator::Rk4
+                                    : MujocoPlantOptions::Integrator::Implicit;
+    }
+    if (rd.has("mujoco.solver_tolerance"))
+      o->solver_tolerance = rd.positive("mujoco.solver_tolerance");
+    if (rd.has("mujoco.solver_iterations"))
+      o->solver_iterations = static_cast<int>(rd.integer("mujoco.solver_iterations", 1));
+    o->tool_geom = rd.string("mujoco.tool_geom", "tool");
+    o->table_geom = rd.string("mujoco.table_geom", "table");
+    o->equality = rd.string("mujoco.equality", "");
+    if (rd.has("mujoco.normal")) o->normal = rd.vector("mujoco.normal", 3);
+    if (rd.has("mujoco.table_shift")) o->table_shift = rd.vector("mujoco.table_shift", 3);
+    if (rd.has("mujoco.solref")) {
+      const Vector v = rd.vector("mujoco.solref", 2);
+      o->solref = std::array<double, 2>{v[0], v[1]};
+    }
+    if (rd.has("mujoco.solimp")) {
+      const Vector v = rd.vector("mujoco.solimp", 5);
+      o->solimp = std::array<double, 5>{v[0], v[1], v[2], v[3], v[4]};
+    }
+    if (rd.has("mujoco.friction")) {
+      const Vector v = rd.vector("mujoco.friction", 3);
+      o->friction = std::array<double, 3>{v[0], v[1], v[2]};
+    }
+    if (rd.has("mujoco.condim")) o->condim = static_cast<int>(rd.integer("mujoco.condim", 1));
+    o->check_reachable = rd.boolean("mujoco.check_reachable");
+    {
+      // a number > 0, or .inf (never)
+      const YAML::Node t = rd.valueOrDefault("mujoco.contact_loss_timeout");
+      double v = 0.0;
+      try {
+        v = t.as<double>();
+      } catch (const YAML::Exception&) {
+        rd.fail("mujoco.contact_loss_timeout", "expected a number > 0 or .inf");
+      }
+      if (!(v > 0.0)) rd.fail("mujoco.contact_loss_timeout", "expected a number > 0 or .inf");
+      o->contact_loss_timeout = v;
+      if (std::isfinite(v))
+        rd.record("mujoco.contact_loss_timeout", v);
+      else
+        rd.record("mujoco.contact_loss_timeout", ".inf");
+    }
+    o->bilateral_tolerance = rd.positive("mujoco.bilateral_tolerance");
+    JointSensorParams& js = o->sensor;
+    js.counts_per_turn = rd.integer("mujoco.sensor.counts_per_turn", 0);
+    js.q_noise_std = rd.nonnegative("mujoco.sensor.q_noise_std");
+    js.qd_noise_std = rd.nonnegative("mujoco.sensor.qd_noise_std");
+    js.delay_samples = static_cast<int>(rd.integer("mujoco.sensor.delay_samples", 0));
+    js.velocity = rd.choice("mujoco.sensor.velocity", {"direct", "difference"}) == "direct"
+                      ? JointSensorParams::Velocity::Direct
+                      : JointSensorParams::Velocity::Difference;
+    js.seed = static_cast<std::uint64_t>(rd.integer("mujoco.sensor.seed", 0));
+    // every bound at once, then the model itself: loading it here turns a bad file, a missing
+    // geom or joint, an unreachable table or a timestep that does not divide the control period
+    // into an input error before anything runs
+    const auto bad = o->violations();
+    if (!bad.empty()) {
+      const auto colon = bad.front().find(':');
+      rd.fail("mujoco." + bad.front().substr(0, colon), bad.front().substr(colon + 2));
+    }
+    try {
+      MujocoPlant probe(*o, sc->constraint.get());
+      if (probe.nq() != n)
+        rd.fail("mujoco.joints", "the MuJoCo model drives " + std::to_string(probe.nq()) +
+                                     " joints, the robot has " + std::to_string(n));
+      try {
+        probe.stepsPerPeriod(sc->sim.control_period);
+      } catch (const std::invalid_argument& e) {
+        rd.fail(rd.has("mujoco.timestep") ? "mujoco.timestep" : "simulation.control_rate",
+                e.what());
+      }
+    } catch (const ScenarioError&) {
+      throw;
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      rd.fail(what.find("reach") != std::string::npos ? "mujoco.table_shift" : "mujoco.model",
+              what);
+    }
+    sc->mujoco = std::move(o);
+#else
+    rd.fail("plant", "this build has no MuJoCo support (APFC_WITH_MUJOCO=OFF)");
+#endif
   }
 
   // ---- report

@@ -26,3 +26,10 @@ apfc_mujoco_test(test_mujoco
   iiwa.cpp
   joint_sensor.cpp)
 apfc_mujoco_test(test_mujoco_no_alloc no_alloc.cpp)
+
+# the MuJoCo scenarios end to end (scenario files, runScenario, the command-line tool)
+apfc_mujoco_test(test_mujoco_scenarios scenarios.cpp)
+if(TARGET apfc_cli)
+  target_compile_definitions(test_mujoco_scenarios PRIVATE APFC_CLI="$<TARGET_FILE:apfc_cli>")
+  add_dependencies(test_mujoco_scenarios apfc_cli)
+endif()

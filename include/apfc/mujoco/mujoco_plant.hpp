@@ -31,6 +31,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <optional>
@@ -143,6 +144,24 @@ class MujocoPlant final : public Plant {
   };
   const Reach& reach() const { return reach_; }
 
+  // ---- contact events (unilateral): every change between contact and no contact of the tool
+  // and the table, detected at each MuJoCo step from MuJoCo's contact list (the ground truth, not
+  // what the controller sees). Recorded without allocation: the first kMaxContactEvents losses
+  // are kept, all are counted. reset() clears them.
+  struct ContactLoss {
+    double lost_at = 0.0;       // time of the first step without contact [s]
+    double regained_at = -1.0;  // time of the first step with contact again [s] (-1: not yet)
+  };
+  static constexpr int kMaxContactEvents = 64;
+  int contactLosses() const { return losses_; }
+  // The stored losses (min(contactLosses(), kMaxContactEvents)), in time order.
+  std::vector<ContactLoss> contactLossEvents() const {
+    return {events_.begin(), events_.begin() + std::min(losses_, kMaxContactEvents)};
+  }
+  bool inContactAtReset() const { return contact_at_reset_; }
+  // Time of the first step in contact after a reset without contact (-1: none or in contact).
+  double firstContactTime() const { return first_contact_; }
+
   // ---- diagnostics
   // Penetration of the tool into the table at the last step or forward pass [m] (unilateral).
   double penetration() const { return penetration_; }
@@ -172,6 +191,7 @@ class MujocoPlant final : public Plant {
   void applyTorque(const VectorCRef& tau) noexcept;
   void readState() noexcept;
   void scanContacts() noexcept;
+  void noteContactChange(double t) noexcept;
   double normalForce() const noexcept;
   Status placeFollower() noexcept;
   // Records the reason (printf-style, into a fixed buffer: no allocation) and returns s.
@@ -206,6 +226,11 @@ class MujocoPlant final : public Plant {
   double no_contact_time_ = 0.0;
   double penetration_ = 0.0;
   bool in_contact_ = false;
+  int losses_ = 0;
+  std::array<ContactLoss, kMaxContactEvents> events_{};
+  bool contact_at_reset_ = false;
+  bool stepped_contact_ = false;  // contact at the last MuJoCo step (event detection)
+  double first_contact_ = -1.0;
   std::array<int, 6> warnings_{};  // counts of MuJoCo's fatal warnings (bad numbers, full buffers)
   std::array<char, 256> error_{};
 };

@@ -19,9 +19,12 @@
 #include "apfc/sim/disturbance.hpp"
 #include "apfc/sim/simulation.hpp"
 #include "apfc/trajectory/constrained_reference.hpp"
+#include "apfc/trajectory/force_schedule.hpp"
 #include "apfc/trajectory/task_space_reference.hpp"
 
 namespace apfc {
+
+struct MujocoPlantOptions;  // apfc/mujoco/mujoco_plant.hpp (builds with MuJoCo)
 
 // Bad scenario input; what() is the one-line message.
 class ScenarioError : public std::runtime_error {
@@ -43,6 +46,11 @@ struct Scenario {
   Reference ref_template;   // sized, with the force set-point filled in
   Vector q0, qd0;           // initial state on the manifold
 
+  // The plant: "analytic" (ConstrainedDynamics, makeDynamics) or "mujoco" (MujocoPlant built
+  // from these options, validated when the scenario loaded; sampled mode).
+  std::string plant = "analytic";
+  std::shared_ptr<const MujocoPlantOptions> mujoco;
+
   std::string controller_type = "paper";
   std::string compare_with;  // report.compare_with, resolved against the scenario's folder
   PaperControllerParams paper;
@@ -55,11 +63,14 @@ struct Scenario {
   TaskPathParams task_path;       // task
   Vector posture;                 // task
   TaskReferenceOptions task_options;
+  std::vector<ForceStep> force_steps;  // force.schedule (empty: lambda_d constant)
   // The tool point of the constraint (task trajectories).
   std::function<void(const VectorCRef&, ConstraintData&, VectorRef)> tool_point;
 
   // Fresh per-run objects (a run mutates them). makeReference may solve the IK (allocates).
   std::unique_ptr<ReferenceGenerator> makeReference() const;
+  // The motion alone (no force schedule).
+  std::unique_ptr<ReferenceGenerator> makeMotionReference() const;
   std::unique_ptr<Controller> makeController() const;
   std::unique_ptr<ConstrainedDynamics> makeDynamics() const;
 };

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Runs one scenario file with `apfc run` (figures included) and checks that every result file is
+# there and the summary says ok. Usage: run_scenario.sh APFC SCENARIO.yaml OUT_DIR
+set -euo pipefail
+apfc=$1 file=$2 out=$3
+rm -rf "$out"
+"$apfc" run "$file" --out "$out" --quiet
+for f in trajectory.csv summary.json fig3.png fig4.png fig5.png fig6.png fig7.png fig8.png; do
+  [ -s "$out/$f" ] || { echo "run_scenario: $file: missing $out/$f" >&2; exit 1; }
+done
+if grep -q '^plant: mujoco' "$file"; then
+  [ -s "$out/fig_mujoco_force.png" ] || { echo "run_scenario: $file: missing fig_mujoco_force.png" >&2; exit 1; }
+fi
+if grep -q '^  compare_with:' "$file"; then
+  [ -s "$out/fig_compare.png" ] || { echo "run_scenario: $file: missing fig_compare.png" >&2; exit 1; }
+fi
+/usr/bin/python3 - "$out/summary.json" <<'PY'
+import json, sys
+s = json.load(open(sys.argv[1]))
+if s["status"] != "ok":
+    sys.exit(f"run_scenario: status {s['status']}: {s.get('error', '')}")
+print(f"{s['scenario']['name']}: max|q - q_d| last quarter {s['metrics']['max_abs_q_error_last_quarter']:.3g} rad, "
+      f"max|lambda - lambda_d| 2nd half {s['metrics']['max_abs_lambda_minus_lambda_d_second_half']:.3g} N, "
+      f"real-time factor {s['run']['real_time_factor']:.3g}")
+PY
