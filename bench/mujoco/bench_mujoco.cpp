@@ -5,7 +5,7 @@
 // five repetitions, medians reported: real_time_factor = 20 s / wall time, real_time_factor_cpu =
 // 20 s / process CPU time (the same on an idle machine; the CPU one is robust to a loaded one).
 // Plus the per-sample cost of the MuJoCo plant alone (advance of 1 ms = 10 mj_step, and
-// multipliers = one mj_forward).
+// multipliers = one mj_forward). And the same for the iiwa14 table scenario (8 s, 7 joints).
 #include <benchmark/benchmark.h>
 
 #include <ctime>
@@ -31,11 +31,12 @@ MujocoPlantOptions twoLink(bool bilateral) {
   return o;
 }
 
-// Whole 20 s runs of simulateSampled on plant; the counter is simulated time per wall time.
+// Whole runs of simulateSampled on plant; the counter is simulated time per wall time. The
+// reference is built once (the iiwa's inverse kinematics is solved before a run, not in it).
 void runLoop(benchmark::State& st, const Scenario& sc, Plant& plant) {
+  auto reference = sc.makeReference();
   const std::clock_t cpu0 = std::clock();
   for (auto _ : st) {
-    auto reference = sc.makeReference();
     auto controller = sc.makeController();
     const SimulationResult r =
         simulateSampled(plant, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, sc.sim);
@@ -87,6 +88,24 @@ void BM_RealTimeFactor_Analytic_Rk4(benchmark::State& st) {
   runLoop(st, *sc, plant);
 }
 BENCHMARK(BM_RealTimeFactor_Analytic_Rk4)->Apply(wholeRuns);
+
+// The iiwa14 scenarios: 8 s at 1 kHz, the paper's law with 7 joints, on MuJoCo
+// (scenarios/iiwa14_table_mujoco.yaml) and on the analytic plant (iiwa14_table.yaml, sampled).
+void BM_RealTimeFactor_Iiwa_Mujoco_Euler(benchmark::State& st) {
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_mujoco.yaml");
+  MujocoPlant plant(*sc->mujoco, sc->constraint.get());
+  runLoop(st, *sc, plant);
+}
+BENCHMARK(BM_RealTimeFactor_Iiwa_Mujoco_Euler)->Apply(wholeRuns);
+
+void BM_RealTimeFactor_Iiwa_Analytic_Rk4(benchmark::State& st) {
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table.yaml",
+                         {"simulation.mode=sampled"});
+  auto dyn = sc->makeDynamics();
+  AnalyticPlant plant(*dyn, sc->sim.integrator, sc->sim.project);
+  runLoop(st, *sc, plant);
+}
+BENCHMARK(BM_RealTimeFactor_Iiwa_Analytic_Rk4)->Apply(wholeRuns);
 
 // One control sample of the plant alone: 1 ms with the tool pressed on the table.
 void BM_MujocoAdvance1ms(benchmark::State& st) {
