@@ -34,6 +34,32 @@ void BM_SampledUpdate_TwoLink(benchmark::State& st) {
 }
 BENCHMARK(BM_SampledUpdate_TwoLink);
 
+#ifdef APFC_HAVE_URDF
+// One SampledController::update on the iiwa14 (scenarios/iiwa14_table.yaml: 7 joints, 43 base
+// parameters, a plane constraint), the paper's law (Arg 0) and the sensorless law (Arg 1: model
+// multiplier + composite adaptation), at a state of the reference.
+void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
+  std::vector<std::string> sets;
+  if (st.range(0) == 1) {
+    sets = {"controller.estimator=model_multiplier", "controller.adaptation=composite"};
+  }
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table.yaml", sets);
+  auto c = sc->makeController();
+  auto refgen = sc->makeReference();
+  SampledController s(*c, 1e-3);
+  Reference ref = sc->ref_template;
+  refgen->evaluate(0.5, ref);
+  Eigen::VectorXd q = ref.q, qd = ref.qd, tau(7);
+  double t = 0.0;
+  for (auto _ : st) {
+    s.update(t, q, qd, ref, tau);
+    benchmark::DoNotOptimize(tau.data());
+    t += 1e-6;
+  }
+}
+BENCHMARK(BM_SampledUpdate_Iiwa14)->Arg(0)->Arg(1)->ArgName("sensorless");
+#endif
+
 // The reference generator (Newton completion of q2, velocity and acceleration), per sample.
 void BM_ConstrainedReference_TwoLink(benchmark::State& st) {
   auto sc = paper();
