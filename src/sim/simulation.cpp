@@ -1,6 +1,7 @@
 #include "apfc/sim/simulation.hpp"
 
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <string>
 
@@ -105,6 +106,31 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   ctrl.initialState(opt.t0, xz);
   Vector tau(n), zdot(nz), qdd(n), lambda(r);
 
+  // force measurement: the multiplier of the last accepted step (see simulation.hpp)
+  const bool sensing = ctrl.usesForceMeasurement();
+  std::unique_ptr<ForceSensor> sensor;
+  double t_read = opt.t0;
+  if (sensing) {
+    sensor = std::make_unique<ForceSensor>(r, opt.force_sensor);
+    const Vector zero = Vector::Zero(n);
+    const Status s0 = dyn.solve(opt.t0, xq, xqd, zero, qdd, lambda);
+    if (s0 != Status::Ok) {
+      fail(res, s0, opt.t0, "initial force reading");
+      return res;
+    }
+    sensor->reset(lambda);
+    ctrl.setForceMeasurement(sensor->last());
+  }
+  auto readForce = [&](const VectorCRef& q, const VectorCRef& qd, const VectorCRef& z, double t) {
+    Status st = reference.evaluate(t, ref);
+    if (st == Status::Ok) st = ctrl.evaluate(t, q, qd, ref, z, tau, zdot);
+    if (st == Status::Ok) st = dyn.solve(t, q, qd, tau, qdd, lambda);
+    if (st != Status::Ok) return st;
+    ctrl.setForceMeasurement(sensor->measure(t - t_read, lambda));
+    t_read = t;
+    return Status::Ok;
+  };
+
   auto rhs = [&](const OdeIntegrator::State& s, OdeIntegrator::State& ds, double t) {
     Eigen::Map<const Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
     Eigen::Map<Vector> dq(ds.data(), n), dqd(ds.data() + n, n), dz(ds.data() + 2 * n, nz);
@@ -115,15 +141,17 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
     dq = qd;
     return dyn.solve(t, q, qd, tau, dqd, lambda);
   };
-  auto post = [&](OdeIntegrator::State& s, double) {
+  auto post = [&](OdeIntegrator::State& s, double t) {
     Eigen::Map<Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
     ctrl.normalize(z);
     if (!bounded(q, opt.divergence_bound) || !bounded(qd, opt.divergence_bound))
       return Status::Diverged;
-    if (!opt.project) return Status::Ok;
-    Status st = projector.projectConfiguration(q);
-    if (st != Status::Ok) return st;
-    return projector.projectVelocity(q, qd);
+    if (opt.project) {
+      Status st = projector.projectConfiguration(q);
+      if (st == Status::Ok) st = projector.projectVelocity(q, qd);
+      if (st != Status::Ok) return st;
+    }
+    return sensing ? readForce(q, qd, z, t) : Status::Ok;
   };
   // the row at time t: the law re-evaluated at the state (it is a function of the state)
   auto record = [&](double t) {
@@ -197,11 +225,26 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
     return res;
   }
   sampled.reset(opt.t0);
-  Vector tau(n), lambda(r), z_before(ctrl.stateSize());
+  Vector tau = Vector::Zero(n), lambda(r), z_before(ctrl.stateSize()), lambda_read(r);
+  const bool sensing = ctrl.usesForceMeasurement();
+  std::unique_ptr<ForceSensor> sensor;
+  if (sensing) sensor = std::make_unique<ForceSensor>(r, opt.force_sensor);
 
   for (long k = 0; k <= nsamples; ++k) {
     const double t = opt.t0 + static_cast<double>(k) * opt.control_period;
     st = reference.evaluate(t, ref);
+    // the force sensor's reading: the multiplier now under the torque held over the last sample
+    // (tau is still that torque; zero before the first sample)
+    if (sensing && st == Status::Ok) {
+      st = plant.multipliers(tau, lambda_read);
+      if (st == Status::Ok) {
+        if (k == 0)
+          sensor->reset(lambda_read);
+        else
+          sensor->measure(opt.control_period, lambda_read);
+        ctrl.setForceMeasurement(sensor->last());
+      }
+    }
     // one controller sample on what the encoders read
     z_before = sampled.state();
     if (st == Status::Ok) st = sampled.update(t, plant.q(), plant.qd(), ref, tau);

@@ -43,6 +43,13 @@ class Controller {
   // Keeps z in its domain after an integration step (e.g. eps >= eps_min).
   virtual void normalize(VectorRef /*z*/) const noexcept {}
 
+  // Force measurement (controllers with a force sensor, docs/baselines.md). When
+  // usesForceMeasurement(), the loop passes the sensor's reading of the multipliers (r) before
+  // each evaluate(): sampled mode, the force at the sample under the torque held over the last
+  // sample; continuous mode, the force at the last accepted integrator step (one step of lag).
+  virtual bool usesForceMeasurement() const { return false; }
+  virtual void setForceMeasurement(const VectorCRef& /*lambda_meas*/) noexcept {}
+
   // Signals of the last evaluate(), for logging: the multiplier estimate lambda_hat (r), the
   // desired multipliers in effect (r), the parameter estimate (l) read from z, the actuator torque
   // Gamma = B^-1 tau (n), and extra named scalars.

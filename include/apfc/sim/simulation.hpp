@@ -5,6 +5,17 @@
 //   sampled:    the controller updates at a fixed period (SampledController), torque held in
 //               between, the plant (any Plant back-end) integrated over each sample.
 //
+// A controller that usesForceMeasurement() reads the true multipliers through a ForceSensor
+// (options.force_sensor) before each evaluation:
+//   sampled:    at each sample, the plant's multipliers under the torque held over the last sample
+//               (zero torque before the first), read over one control period;
+//   continuous: the true lambda depends on the current torque (an algebraic loop), so the reading
+//               is the multiplier at the last accepted integrator step: after each step, the law
+//               is evaluated at the new state with the previous reading and the plant's lambda
+//               under that torque is read (one step of lag, h = simulation.dt); it is held over the
+//               next step. At t0 the sensor reads the multiplier under zero torque.
+// The sensor filter is at steady state at its first reading.
+//
 // Each output instant appends one row to the log: t, q, dq, qd (desired), dqd, lambda (true),
 // lambda_hat, lambda_d, theta_hat, tau, then Gamma (actuator), phi (|Phi|) and the controller's
 // named signals.
@@ -15,6 +26,7 @@
 
 #include "apfc/control/controller.hpp"
 #include "apfc/sim/constrained_dynamics.hpp"
+#include "apfc/sim/force_sensor.hpp"
 #include "apfc/sim/integrator.hpp"
 #include "apfc/sim/log.hpp"
 #include "apfc/sim/plant.hpp"
@@ -31,6 +43,7 @@ struct SimulationOptions {
   IntegratorOptions integrator;  // plant (and, continuous, controller) integration
   bool project = true;           // project (q, qd) onto the manifold after each step
   double divergence_bound = 1e6; // |q|, |qd| or |tau| beyond this ends the run (Diverged)
+  ForceSensorParams force_sensor;  // for controllers that use a force measurement
   // Called now and then with the fraction done (from the loop, not in real-time code).
   std::function<void(double)> progress;
 };
