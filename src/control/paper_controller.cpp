@@ -185,6 +185,7 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
     off_gram_ = nz_;
     nz_ += l_ * l_;
   }
+  lambda_meas_.setZero(r_);
   lambda_taylor_.setZero(r_);
   lambda_obs_.setZero(r_);
   lambda_raw_.setZero(r_);
@@ -227,6 +228,10 @@ void PaperController::setInitialJointState(const Vector& q0, const Vector& qd0) 
   q0_ = q0;
   qd0_ = qd0;
   have_q0_ = true;
+}
+
+void PaperController::setForceMeasurement(const VectorCRef& lambda_meas) noexcept {
+  if (lambda_meas.size() == r_) lambda_meas_ = lambda_meas;
 }
 
 double PaperController::nextEventTime() const {
@@ -326,7 +331,9 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
       taylor_.estimate(t, psi_hat, lambda_taylor_);
       tau.noalias() -= (1.0 - w_) * (Y2_ * lambda_taylor_);
     }
-    if (usesObserver()) {
+    if (prm_.estimator == MultiplierEstimator::Measured) {
+      lambda_obs_ = lambda_meas_;  // the sensor's reading in place of W_lambda psi_hat
+    } else if (usesObserver()) {
       const Status st = obs_->residual(theta_hat, q, qd, z.segment(off_obs_, n_), r_obs_,
                                        lambda_obs_);
       if (st != Status::Ok) return st;

@@ -14,6 +14,8 @@ const char* toString(MultiplierEstimator e) noexcept {
       return "momentum_observer";
     case MultiplierEstimator::Blend:
       return "blend";
+    case MultiplierEstimator::Measured:
+      return "measured";
   }
   return "unknown";
 }
@@ -30,10 +32,11 @@ const char* toString(MultiplierTorque m) noexcept {
 
 MultiplierEstimator parseMultiplierEstimator(const std::string& name) {
   for (auto e : {MultiplierEstimator::Taylor, MultiplierEstimator::ModelMultiplier,
-                 MultiplierEstimator::MomentumObserver, MultiplierEstimator::Blend})
+                 MultiplierEstimator::MomentumObserver, MultiplierEstimator::Blend,
+                 MultiplierEstimator::Measured})
     if (name == toString(e)) return e;
   throw std::invalid_argument("estimator: unknown value '" + name +
-                              "' (taylor, model_multiplier, momentum_observer, blend)");
+                              "' (taylor, model_multiplier, momentum_observer, blend, measured)");
 }
 
 MultiplierTorque parseMultiplierTorque(const std::string& name) {

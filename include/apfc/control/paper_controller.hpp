@@ -19,7 +19,10 @@
 // Sensorless extensions (docs/sensorless.md, docs/force-observability.md), all off by default:
 //   estimator   the lambda_hat that replaces W_lambda psi_hat in eq. 30 (rest of eq. 30 unchanged):
 //               taylor (the paper), model_multiplier, momentum_observer, or
-//               blend: lambda_hat = (1 - w) W_lambda psi_hat + w lambda_obs
+//               blend: lambda_hat = (1 - w) W_lambda psi_hat + w lambda_obs, or
+//               measured: lambda_hat = lambda_meas, a force sensor's reading passed in by
+//               setForceMeasurement() (not sensorless: the adaptive controller with a force
+//               sensor, controller.type adaptive_sensor, docs/baselines.md; cf. Carelli & Kelly)
 //   adaptation  gradient (eq. 31, the paper) or composite (tracking term + tangent-space
 //               prediction error)
 //   theta_min, theta_max  optional box for theta_hat (projection)
@@ -63,7 +66,8 @@ struct PaperControllerParams {
   TaylorParams taylor;      // p, T, continuity of the multiplier expansion
 
   // ---- sensorless extensions (docs/sensorless.md); the defaults are the paper's law
-  // Multiplier estimate used in eq. 30: taylor | model_multiplier | momentum_observer | blend.
+  // Multiplier estimate used in eq. 30: taylor | model_multiplier | momentum_observer | blend |
+  // measured (a force sensor's reading).
   MultiplierEstimator estimator = MultiplierEstimator::Taylor;
   // Model multiplier: torque current | held; filter time constant [s], >= 0.
   ModelMultiplierParams model_multiplier;
@@ -116,6 +120,11 @@ class PaperController final : public Controller {
   void applyEvent(VectorRef z) noexcept override;
   void advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept override;
   void normalize(VectorRef z) const noexcept override;
+  // The measured estimator: lambda_meas (r) for the next evaluate(). Real-time safe.
+  bool usesForceMeasurement() const override {
+    return prm_.estimator == MultiplierEstimator::Measured;
+  }
+  void setForceMeasurement(const VectorCRef& lambda_meas) noexcept override;
 
   const Vector& lambdaHat() const override { return lambda_hat_; }
   const Vector& lambdaDesired() const override { return lambda_d_; }
@@ -179,6 +188,7 @@ class PaperController final : public Controller {
   int nz_;                                            // state size
   int off_mmf_ = -1, off_held_ = -1, off_obs_ = -1;   // optional blocks of z
   int off_cmp_ = -1, off_gram_ = -1;
+  Vector lambda_meas_;  // the last force measurement (measured estimator), r
   Vector lambda_taylor_, lambda_obs_, lambda_raw_, r_obs_, tau_last_, pe_, tf_, tmp_l_;
   Matrix Yf_, Fmm_, gram_;
   mutable Eigen::SelfAdjointEigenSolver<Matrix> gram_eig_;

@@ -1,0 +1,146 @@
+#include "apfc/control/reduced_state_controller.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <stdexcept>
+#include <string>
+
+namespace apfc {
+
+namespace {
+
+void requireSize(const Matrix& A, int rows, int cols, const std::string& name) {
+  if (A.rows() != rows || A.cols() != cols)
+    throw std::invalid_argument(name + ": expected a " + std::to_string(rows) + "x" +
+                                std::to_string(cols) + " matrix, got " +
+                                std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
+  if (!A.allFinite()) throw std::invalid_argument(name + ": non-finite entry");
+  if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
+    throw std::invalid_argument(name + ": expected a symmetric matrix");
+}
+
+double minEig(const Matrix& A) {
+  Eigen::SelfAdjointEigenSolver<Matrix> es(A, Eigen::EigenvaluesOnly);
+  return es.eigenvalues().minCoeff();
+}
+
+}  // namespace
+
+void ReducedStateParams::validate(int n, int r, int l) const {
+  requireSize(K_p, n, n, "reduced_state.K_p");
+  if (!(minEig(K_p) > 0.0)) throw std::invalid_argument("reduced_state.K_p: expected SPD");
+  requireSize(K_d, n, n, "reduced_state.K_d");
+  if (!(minEig(K_d) > 0.0)) throw std::invalid_argument("reduced_state.K_d: expected SPD");
+  requireSize(K_F, r, r, "reduced_state.K_F");
+  if (!(minEig(K_F) >= 0.0))
+    throw std::invalid_argument("reduced_state.K_F: expected a positive semidefinite matrix");
+  if (theta.size() != l || !theta.allFinite())
+    throw std::invalid_argument("reduced_state.theta: expected " + std::to_string(l) +
+                                " finite entries");
+}
+
+ReducedStateController::ReducedStateController(const RobotModel& model,
+                                               const HolonomicConstraint& constraint,
+                                               const ReducedStateParams& params)
+    : model_(model),
+      constraint_(constraint),
+      prm_(params),
+      n_(model.nq()),
+      r_(constraint.dim()),
+      l_(model.numParameters()) {
+  if (constraint.nq() != n_)
+    throw std::invalid_argument("constraint and model disagree on the number of joints");
+  prm_.validate(n_, r_, l_);
+  rdata_ = model.createData();
+  cdata_ = constraint.createData();
+  M_.setZero(n_, n_);
+  J_.setZero(r_, n_);
+  Js_.setZero(constraint.sensorDim(), n_);
+  MinvJt_.setZero(n_, r_);
+  S_.setZero(r_, r_);
+  JJt_.setZero(r_, r_);
+  h_.setZero(n_);
+  qdd_c_.setZero(n_);
+  e_.setZero(n_);
+  ed_.setZero(n_);
+  f_d_.setZero(n_);
+  b_.setZero(r_);
+  jdqd_.setZero(r_);
+  lambda_meas_.setZero(r_);
+  lambda_d_.setZero(r_);
+  lambda_c_.setZero(r_);
+  tmp_r_.setZero(r_);
+  tau_.setZero(n_);
+  Mllt_ = Eigen::LLT<Matrix>(n_);
+  Sllt_ = Eigen::LLT<Matrix>(r_);
+  JJt_llt_ = Eigen::LLT<Matrix>(r_);
+}
+
+void ReducedStateController::setForceMeasurement(const VectorCRef& lambda_meas) noexcept {
+  if (lambda_meas.size() == r_) lambda_meas_ = lambda_meas;
+}
+
+Status ReducedStateController::evaluate(double /*t*/, const VectorCRef& q, const VectorCRef& qd,
+                                        const Reference& ref, const VectorCRef& /*z*/,
+                                        VectorRef tau, VectorRef /*zdot*/) noexcept {
+  // real-time safe: preallocated workspace, no exceptions, no I/O
+  // commanded acceleration qdd_c = qdd_d - K_d ed - K_p e
+  e_ = q - ref.q;
+  ed_ = qd - ref.qd;
+  qdd_c_ = ref.qdd;
+  qdd_c_.noalias() -= prm_.K_d * ed_;
+  qdd_c_.noalias() -= prm_.K_p * e_;
+
+  // exact dynamics M, h = C qd + G; constraint J, Jdot qd; S = J M^-1 J^T
+  model_.mass(prm_.theta, q, *rdata_, M_);
+  model_.bias(prm_.theta, q, qd, *rdata_, h_);
+  constraint_.jacobian(q, *cdata_, J_);
+  constraint_.jdotQd(q, qd, *cdata_, jdqd_);
+  Mllt_.compute(M_);
+  if (Mllt_.info() != Eigen::Success) return Status::NonFinite;
+  MinvJt_ = J_.transpose();
+  Mllt_.solveInPlace(MinvJt_);
+  S_.noalias() = J_ * MinvJt_;
+  Sllt_.compute(S_);
+  if (Sllt_.info() != Eigen::Success) return Status::SingularConstraint;
+
+  // desired multipliers (eq. 37): given, or from F_sd by lambda_d = (J J^T)^-1 J J_s^T F_sd
+  if (ref.cartesian_force) {
+    constraint_.sensorJacobian(q, *cdata_, Js_);
+    f_d_.noalias() = Js_.transpose() * ref.F_sd;
+    JJt_.noalias() = J_ * J_.transpose();
+    JJt_llt_.compute(JJt_);
+    if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
+    lambda_d_.noalias() = J_ * f_d_;
+    JJt_llt_.solveInPlace(lambda_d_);
+  } else {
+    lambda_d_ = ref.lambda_d;
+  }
+  // commanded multipliers lambda_c = lambda_d - K_F (lambda_meas - lambda_d)
+  tmp_r_ = lambda_meas_ - lambda_d_;
+  lambda_c_ = lambda_d_;
+  lambda_c_.noalias() -= prm_.K_F * tmp_r_;
+
+  // tau = M qdd_c + h - J^T S^-1 (J qdd_c + Jdot qd) + J^T lambda_c
+  b_.noalias() = J_ * qdd_c_;
+  b_ += jdqd_;
+  Sllt_.solveInPlace(b_);
+  tmp_r_ = lambda_c_ - b_;
+  tau.noalias() = M_ * qdd_c_;
+  tau += h_;
+  tau.noalias() += J_.transpose() * tmp_r_;
+  tau_ = tau;
+  if (!tau.allFinite()) return Status::NonFinite;
+  return Status::Ok;
+}
+
+std::vector<std::string> ReducedStateController::signalNames() const {
+  std::vector<std::string> names;
+  for (int i = 0; i < r_; ++i) names.push_back("lambda_c_" + std::to_string(i + 1));
+  return names;
+}
+
+void ReducedStateController::signals(VectorRef out) const noexcept {
+  for (int i = 0; i < r_; ++i) out[i] = lambda_c_[i];
+}
+
+}  // namespace apfc
