@@ -86,7 +86,12 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"initial.tolerance", "number", "1e-9",
        "With complete: false and project: false, the largest accepted |Phi(q0)| and |J qd0|."},
 
-      {"controller.type", "string", "paper", "Control law: paper (eq. 30-35)."},
+      {"controller.type", "string", "paper",
+       "Control law: paper (eq. 30-35, sensorless), or a baseline (docs/baselines.md): "
+       "reduced_state (McClamroch & Wang computed torque on the manifold, exact model, force "
+       "sensor), adaptive_sensor (the paper's law with the measured multiplier in place of the "
+       "Taylor estimate: controller.estimator = measured) or impedance (joint impedance, force "
+       "set-point by an assumed environment stiffness, sensorless)."},
       {"controller.K_v", "matrix", "30", "Velocity-error gain K_v (n x n), SPD; eq. 46 wants its "
        "smallest eigenvalue > 1/2. Scalar, diagonal list or full rows."},
       {"controller.P", "matrix", "3", "Position-error gain P in xb2 (n x n), SPD; eq. 46 wants "
@@ -113,7 +118,8 @@ const std::vector<KeySpec>& scenarioKeys() {
        "Initial estimate as a multiple of the true parameters (e.g. 0.8: every one 20% low)."},
       {"controller.estimator", "string", "taylor",
        "Multiplier estimate in eq. 30: taylor (the paper, eq. 33), model_multiplier, "
-       "momentum_observer, or blend (docs/sensorless.md)."},
+       "momentum_observer, blend (docs/sensorless.md), or measured (a force sensor's reading, "
+       "see force_sensor; what controller.type adaptive_sensor sets)."},
       {"controller.model_multiplier.torque", "string", "current",
        "model_multiplier: the torque it uses, current (this evaluation, algebraic loop solved in "
        "closed form) or held (the previous sample's, sampled mode)."},
@@ -139,6 +145,31 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"controller.taylor.continuity", "bool", "false",
        "false: each interval's coefficients start at 0 (the paper); true: from the previous "
        "interval's polynomial re-expanded at t_j."},
+
+      {"controller.reduced_state.K_p", "matrix", "100",
+       "reduced_state: position gain K_p (n x n) [1/s^2], SPD."},
+      {"controller.reduced_state.K_d", "matrix", "20",
+       "reduced_state: velocity gain K_d (n x n) [1/s], SPD."},
+      {"controller.reduced_state.K_F", "matrix", "0.5",
+       "reduced_state: gain K_F (r x r) on the measured force error, symmetric positive "
+       "semidefinite; the sensor loop needs a (1 + K_F) < 2 (a: the sensor filter's gain per "
+       "reading, 1 unfiltered)."},
+      {"controller.impedance.K", "matrix", "400",
+       "impedance: joint stiffness K (n x n) [N m/rad], SPD."},
+      {"controller.impedance.D", "matrix", "40",
+       "impedance: joint damping D (n x n) [N m s/rad], SPD."},
+      {"controller.impedance.k_env", "number", "80",
+       "impedance: assumed environment stiffness along Phi [N/m], > 0; the reference is pushed "
+       "lambda_d / k_env into the surface. The default is the paper arm's normal stiffness "
+       "(J K^-1 J^T)^-1 = 400 / |J|^2 at q = 0 (docs/baselines.md)."},
+
+      {"force_sensor.bandwidth", "number", "100",
+       "Simulated force sensor (reduced_state, adaptive_sensor): first-order low-pass cut-off "
+       "[Hz], >= 0 (0: unfiltered)."},
+      {"force_sensor.noise_std", "number", "0",
+       "Force sensor white-noise standard deviation per reading [N], >= 0."},
+      {"force_sensor.bias", "number", "0", "Force sensor constant bias [N]."},
+      {"force_sensor.seed", "integer", "1", "Force sensor noise seed, >= 0 (deterministic runs)."},
 
       {"simulation.mode", "string", "continuous",
        "continuous (plant and controller states in one ODE, the paper) or sampled (controller "

@@ -4,6 +4,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <set>
@@ -321,7 +322,11 @@ std::unique_ptr<ReferenceGenerator> Scenario::makeReference() const {
 }
 
 std::unique_ptr<Controller> Scenario::makeController() const {
-  return std::make_unique<PaperController>(*model, *constraint, paper);
+  if (controller_type == "reduced_state")
+    return std::make_unique<ReducedStateController>(*model, *constraint, reduced_state);
+  if (controller_type == "impedance")
+    return std::make_unique<ImpedanceController>(*model, *constraint, impedance);
+  return std::make_unique<PaperController>(*model, *constraint, paper);  // paper, adaptive_sensor
 }
 
 std::unique_ptr<ConstrainedDynamics> Scenario::makeDynamics() const {
@@ -639,7 +644,8 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
   }
 
   // ---- controller
-  sc->controller_type = rd.choice("controller.type", {"paper"});
+  sc->controller_type =
+      rd.choice("controller.type", {"paper", "reduced_state", "adaptive_sensor", "impedance"});
   {
     PaperControllerParams& p = sc->paper;
     p.taylor.p = static_cast<int>(rd.integer("controller.taylor.p", 1));
@@ -684,8 +690,17 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
                 std::vector<double>(p.theta_hat0.data(), p.theta_hat0.data() + l));
     }
     // sensorless extensions (docs/sensorless.md); defaults are the paper's law
-    p.estimator = parseMultiplierEstimator(rd.choice(
-        "controller.estimator", {"taylor", "model_multiplier", "momentum_observer", "blend"}));
+    p.estimator = parseMultiplierEstimator(
+        rd.choice("controller.estimator",
+                  {"taylor", "model_multiplier", "momentum_observer", "blend", "measured"}));
+    if (sc->controller_type == "adaptive_sensor") {
+      // the paper's law with the force sensor's reading in place of W_lambda psi_hat
+      if (p.estimator != MultiplierEstimator::Taylor && p.estimator != MultiplierEstimator::Measured)
+        sc->warnings.push_back(file + ": controller.estimator: " + toString(p.estimator) +
+                               " replaced by measured (controller.type adaptive_sensor)");
+      p.estimator = MultiplierEstimator::Measured;
+      rd.record("controller.estimator", "measured");
+    }
     p.model_multiplier.torque =
         parseMultiplierTorque(rd.choice("controller.model_multiplier.torque", {"current", "held"}));
     p.model_multiplier.time_constant = rd.nonnegative("controller.model_multiplier.time_constant");
@@ -716,6 +731,67 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     if (!(minEigenvalue(p.P) > 0.5))
       sc->warnings.push_back(file + ": controller.P: smallest eigenvalue <= 1/2 violates "
                              "Theorem 1's condition (46) P_m > 1/2");
+  }
+
+  // ---- baselines (docs/baselines.md)
+  {
+    auto spd = [&](const char* key, int dim) {
+      Matrix A = rd.matrix(key, dim, dim);
+      if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
+        rd.fail(key, "expected a symmetric matrix");
+      if (!(minEigenvalue(A) > 0.0)) rd.fail(key, "expected a positive definite matrix");
+      return A;
+    };
+    ReducedStateParams& rs = sc->reduced_state;
+    rs.K_p = spd("controller.reduced_state.K_p", n);
+    rs.K_d = spd("controller.reduced_state.K_d", n);
+    rs.K_F = rd.matrix("controller.reduced_state.K_F", r, r);
+    if ((rs.K_F - rs.K_F.transpose()).norm() > 1e-12 * (1.0 + rs.K_F.norm()))
+      rd.fail("controller.reduced_state.K_F", "expected a symmetric matrix");
+    if (!(minEigenvalue(rs.K_F) >= 0.0))
+      rd.fail("controller.reduced_state.K_F", "expected a positive semidefinite matrix");
+    rs.theta = sc->model->parameters();
+    ImpedanceParams& im = sc->impedance;
+    im.K = spd("controller.impedance.K", n);
+    im.D = spd("controller.impedance.D", n);
+    im.k_env = rd.positive("controller.impedance.k_env");
+    im.theta_hat0 = sc->paper.theta_hat0;
+
+    ForceSensorParams& fs = sc->sim.force_sensor;
+    fs.bandwidth = rd.nonnegative("force_sensor.bandwidth");
+    fs.noise_std = rd.nonnegative("force_sensor.noise_std");
+    fs.bias = rd.any("force_sensor.bias");
+    fs.seed = static_cast<std::uint64_t>(rd.integer("force_sensor.seed", 0));
+
+    // the sensor loop: a reading one step (continuous) or one sample (sampled) old feeds back
+    // through a gain k, with the filter gain a per reading: e_k+1 = (1 - a (1 + k)) e_k, stable
+    // for a (1 + k) < 2 (k = max K_f for adaptive_sensor, whose loop gain is K_f when K_f = k I)
+    double k_loop = -1.0;
+    const char* k_key = "";
+    if (sc->controller_type == "reduced_state") {
+      Eigen::SelfAdjointEigenSolver<Matrix> es(rs.K_F, Eigen::EigenvaluesOnly);
+      k_loop = es.eigenvalues().maxCoeff();
+      k_key = "controller.reduced_state.K_F";
+    } else if (sc->paper.estimator == MultiplierEstimator::Measured) {
+      k_loop = sc->paper.K_f.diagonal().maxCoeff();
+      k_key = "controller.K_f";
+    }
+    if (k_loop >= 0.0) {
+      const SimulationOptions& so = sc->sim;
+      const double dt = so.mode == SimulationOptions::Mode::Sampled ? so.control_period
+                        : so.integrator.kind == IntegratorOptions::Kind::Rk4
+                            ? so.integrator.dt
+                            : so.integrator.dt_max;
+      const double a = ForceSensor::filterGain(fs.bandwidth, dt);
+      if (a * (1.0 + k_loop) >= 2.0) {
+        std::ostringstream os;
+        os << "the force-sensor loop e_k+1 = (1 - a (1 + k)) e_k is unstable: k = " << k_loop
+           << " (" << k_key << "), a = " << a << " (force_sensor.bandwidth " << fs.bandwidth
+           << " Hz over " << dt << " s); expected a (1 + k) < 2 (lower the gain or set a "
+           << "bandwidth > 0)";
+        rd.fail("force_sensor.bandwidth", os.str());
+      }
+    }
   }
 
   // ---- report

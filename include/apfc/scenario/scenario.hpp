@@ -13,7 +13,9 @@
 #include <vector>
 
 #include "apfc/constraint/constraint.hpp"
+#include "apfc/control/impedance_controller.hpp"
 #include "apfc/control/paper_controller.hpp"
+#include "apfc/control/reduced_state_controller.hpp"
 #include "apfc/model/robot_model.hpp"
 #include "apfc/sim/constrained_dynamics.hpp"
 #include "apfc/sim/disturbance.hpp"
@@ -43,9 +45,12 @@ struct Scenario {
   Reference ref_template;   // sized, with the force set-point filled in
   Vector q0, qd0;           // initial state on the manifold
 
+  // paper | reduced_state | adaptive_sensor (paper with estimator measured) | impedance
   std::string controller_type = "paper";
   std::string compare_with;  // report.compare_with, resolved against the scenario's folder
-  PaperControllerParams paper;
+  PaperControllerParams paper;          // paper, adaptive_sensor
+  ReducedStateParams reduced_state;     // reduced_state (theta: the true parameters)
+  ImpedanceParams impedance;            // impedance (theta_hat0: controller.theta_hat0)
 
   // Trajectory description, kept so each run gets a fresh generator.
   std::string trajectory_type = "joint";
