@@ -138,8 +138,9 @@ TEST(Baselines, SensorBiasShiftsTheReducedStateForceAsPredicted) {
   // lambda = lambda_d - K_F (lambda + b - lambda_d)  =>  lambda - lambda_d = -K_F b / (1 + K_F)
   const double b = 0.6, KF = 0.5;
   for (const char* mode : {"continuous", "sampled"}) {
-    auto sc = loadScenario(kPaper, {"controller.type=reduced_state", "force_sensor.bias=0.6",
-                                    "simulation.duration=4", std::string("simulation.mode=") + mode});
+    auto sc =
+        loadScenario(kPaper, {"controller.type=reduced_state", "force_sensor.bias=0.6",
+                              "simulation.duration=4", std::string("simulation.mode=") + mode});
     const RunOutput r = runScenario(*sc);
     ASSERT_TRUE(r.result.ok()) << r.result.message;
     const ForceStats f = forceError(r.result.log, 2.0);

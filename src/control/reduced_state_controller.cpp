@@ -11,8 +11,8 @@ namespace {
 void requireSize(const Matrix& A, int rows, int cols, const std::string& name) {
   if (A.rows() != rows || A.cols() != cols)
     throw std::invalid_argument(name + ": expected a " + std::to_string(rows) + "x" +
-                                std::to_string(cols) + " matrix, got " +
-                                std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
+                                std::to_string(cols) + " matrix, got " + std::to_string(A.rows()) +
+                                "x" + std::to_string(A.cols()));
   if (!A.allFinite()) throw std::invalid_argument(name + ": non-finite entry");
   if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
     throw std::invalid_argument(name + ": expected a symmetric matrix");

@@ -11,7 +11,8 @@ void ForceSensorParams::validate() const {
     throw std::invalid_argument("force_sensor.bandwidth: expected a finite number >= 0 [Hz]");
   if (!(noise_std >= 0.0) || !std::isfinite(noise_std))
     throw std::invalid_argument("force_sensor.noise_std: expected a finite number >= 0 [N]");
-  if (!std::isfinite(bias)) throw std::invalid_argument("force_sensor.bias: expected a finite number [N]");
+  if (!std::isfinite(bias))
+    throw std::invalid_argument("force_sensor.bias: expected a finite number [N]");
 }
 
 ForceSensor::ForceSensor(int r, const ForceSensorParams& params)

@@ -6,8 +6,8 @@
 //   tau = K (q_r - q) + D (qd_d - qd) + G(q; theta_hat0)                          (n)
 //
 // K, D: joint stiffness and damping; k_env: the stiffness the environment is assumed to have
-// along Phi (units of lambda per unit of Phi, N/m for the worktable); G(q; theta_hat0): gravity with
-// the controller's parameter estimate (no adaptation: with a wrong theta_hat0 the gravity
+// along Phi (units of lambda per unit of Phi, N/m for the worktable); G(q; theta_hat0): gravity
+// with the controller's parameter estimate (no adaptation: with a wrong theta_hat0 the gravity
 // compensation is wrong). No inertia or Coriolis compensation, no force measurement.
 //
 // What force it produces (Hogan 1985 with a rigid environment): at rest on the surface,
@@ -33,10 +33,10 @@
 namespace apfc {
 
 struct ImpedanceParams {
-  Matrix K;            // joint stiffness (n x n) [N m/rad], SPD
-  Matrix D;            // joint damping (n x n) [N m s/rad], SPD
-  double k_env = 80.0; // assumed environment stiffness along Phi [N/m (lambda per unit Phi)], > 0
-  Vector theta_hat0;   // parameter estimate for the gravity compensation (l)
+  Matrix K;             // joint stiffness (n x n) [N m/rad], SPD
+  Matrix D;             // joint damping (n x n) [N m s/rad], SPD
+  double k_env = 80.0;  // assumed environment stiffness along Phi [N/m (lambda per unit Phi)], > 0
+  Vector theta_hat0;    // parameter estimate for the gravity compensation (l)
 
   // Throws std::invalid_argument naming the first field that is out of range or mis-sized.
   void validate(int n, int l) const;

@@ -7,8 +7,8 @@
 // Each reading advances the filter over the time dt since the previous one, exactly for an input
 // held over dt: y += (1 - exp(-2 pi f_c dt)) (lambda - y). The noise comes from a seeded
 // std::mt19937_64, so a run is reproducible; reset() restarts the sequence.
-// Lifecycle: construct (validates, sizes, may throw), reset(), then measure() in the loop: real-time
-// safe (no allocation, no exceptions, no I/O).
+// Lifecycle: construct (validates, sizes, may throw), reset(), then measure() in the loop:
+// real-time safe (no allocation, no exceptions, no I/O).
 #pragma once
 
 #include <cstdint>
