@@ -14,7 +14,6 @@ set_target_properties(mujoco::mujoco PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${apfc_mujoco_existing_dirs}")
 
 add_library(apfc_mujoco
-  ${CMAKE_CURRENT_SOURCE_DIR}/joint_sensor.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_plant.cpp)
 add_library(apfc::mujoco ALIAS apfc_mujoco)
 set_target_properties(apfc_mujoco PROPERTIES EXPORT_NAME mujoco)

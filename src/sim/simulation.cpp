@@ -10,6 +10,25 @@ namespace apfc {
 
 namespace {
 
+using Clock = std::chrono::steady_clock;
+
+// Accumulates the time of the timed calls (the controller's), a cheap clock read either side.
+class CallTimer {
+ public:
+  explicit CallTimer(SimulationResult& res) : res_(res) {}
+  template <typename F>
+  Status operator()(F&& call) {
+    const auto c0 = Clock::now();
+    const Status st = call();
+    res_.controller_time_s += std::chrono::duration<double>(Clock::now() - c0).count();
+    ++res_.controller_calls;
+    return st;
+  }
+
+ private:
+  SimulationResult& res_;
+};
+
 std::vector<std::string> logColumns(int n, int r, int l, const Controller& c) {
   std::vector<std::string> cols{"t"};
   auto add = [&](const std::string& base, int k) {
@@ -104,13 +123,14 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   xqd = qd0;
   ctrl.initialState(opt.t0, xz);
   Vector tau(n), zdot(nz), qdd(n), lambda(r);
+  CallTimer timed(res);
 
   auto rhs = [&](const OdeIntegrator::State& s, OdeIntegrator::State& ds, double t) {
     Eigen::Map<const Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
     Eigen::Map<Vector> dq(ds.data(), n), dqd(ds.data() + n, n), dz(ds.data() + 2 * n, nz);
     Status st = reference.evaluate(t, ref);
     if (st != Status::Ok) return st;
-    st = ctrl.evaluate(t, q, qd, ref, z, tau, dz);
+    st = timed([&] { return ctrl.evaluate(t, q, qd, ref, z, tau, dz); });
     if (st != Status::Ok) return st;
     dq = qd;
     return dyn.solve(t, q, qd, tau, dqd, lambda);
@@ -128,7 +148,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   // the row at time t: the law re-evaluated at the state (it is a function of the state)
   auto record = [&](double t) {
     Status st = reference.evaluate(t, ref);
-    if (st == Status::Ok) st = ctrl.evaluate(t, xq, xqd, ref, xz, tau, zdot);
+    if (st == Status::Ok) st = timed([&] { return ctrl.evaluate(t, xq, xqd, ref, xz, tau, zdot); });
     if (st == Status::Ok) st = dyn.solve(t, xq, xqd, tau, qdd, lambda);
     if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
     if (st == Status::Ok) writer.write(t, xq, xqd, ref, lambda, xz, tau, projector.residual(xq));
@@ -198,13 +218,23 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
   }
   sampled.reset(opt.t0);
   Vector tau(n), lambda(r), z_before(ctrl.stateSize());
+  // the encoders: the controller reads these, the log keeps the truth
+  const bool sensed = !opt.sensor.ideal();
+  JointSensor sensor(n, opt.sensor);
+  CallTimer timed(res);
 
   for (long k = 0; k <= nsamples; ++k) {
     const double t = opt.t0 + static_cast<double>(k) * opt.control_period;
     st = reference.evaluate(t, ref);
     // one controller sample on what the encoders read
     z_before = sampled.state();
-    if (st == Status::Ok) st = sampled.update(t, plant.q(), plant.qd(), ref, tau);
+    if (sensed) {
+      if (k == 0) sensor.reset(plant.q(), plant.qd());
+      else sensor.sample(plant.q(), plant.qd(), opt.control_period);
+    }
+    const Vector& q_read = sensed ? sensor.q() : plant.q();
+    const Vector& qd_read = sensed ? sensor.qd() : plant.qd();
+    if (st == Status::Ok) st = timed([&] { return sampled.update(t, q_read, qd_read, ref, tau); });
     ++res.controller_updates;
     if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
     if (st != Status::Ok) {

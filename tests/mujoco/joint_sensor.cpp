@@ -1,7 +1,7 @@
 // JointSensor: the ideal sensor is the identity, quantisation rounds to 2 pi / counts, the noise
 // has the asked standard deviation and repeats with its seed, the delay shifts by whole samples,
 // the difference velocity is the counts' backward difference, and bad parameters are all listed.
-#include "apfc/mujoco/joint_sensor.hpp"
+#include "apfc/sim/joint_sensor.hpp"
 
 #include <gtest/gtest.h>
 

@@ -38,7 +38,7 @@
 #include <vector>
 
 #include "apfc/constraint/constraint.hpp"
-#include "apfc/mujoco/joint_sensor.hpp"
+#include "apfc/sim/joint_sensor.hpp"
 #include "apfc/sim/plant.hpp"
 
 // MuJoCo's types (mujoco/mjmodel.h, mjdata.h); the header of this plant does not need them

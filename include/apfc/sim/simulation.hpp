@@ -16,6 +16,7 @@
 #include "apfc/control/controller.hpp"
 #include "apfc/sim/constrained_dynamics.hpp"
 #include "apfc/sim/integrator.hpp"
+#include "apfc/sim/joint_sensor.hpp"
 #include "apfc/sim/log.hpp"
 #include "apfc/sim/plant.hpp"
 #include "apfc/trajectory/reference_generator.hpp"
@@ -31,6 +32,9 @@ struct SimulationOptions {
   IntegratorOptions integrator;  // plant (and, continuous, controller) integration
   bool project = true;           // project (q, qd) onto the manifold after each step
   double divergence_bound = 1e6; // |q|, |qd| or |tau| beyond this ends the run (Diverged)
+  // Sampled mode: what the controller reads of the joint state at each control instant (ideal by
+  // default: the true state). The log keeps the true state.
+  JointSensorParams sensor;
   // Called now and then with the fraction done (from the loop, not in real-time code).
   std::function<void(double)> progress;
 };
@@ -44,6 +48,11 @@ struct SimulationResult {
   double min_step = 0.0;     // smallest integrator step taken [s]
   double wall_time = 0.0;    // [s]
   long controller_updates = 0;
+  // Time spent inside the controller alone, measured in the loop with steady_clock around each
+  // SampledController::update (sampled) or Controller::evaluate (continuous) [s], and the number
+  // of those calls.
+  double controller_time_s = 0.0;
+  long controller_calls = 0;
   TrajectoryLog log;
   bool ok() const { return status == Status::Ok; }
 };

@@ -1,4 +1,4 @@
-#include "apfc/mujoco/joint_sensor.hpp"
+#include "apfc/sim/joint_sensor.hpp"
 
 #include <cmath>
 #include <sstream>
@@ -23,6 +23,8 @@ std::vector<std::string> JointSensorParams::violations() const {
     bad("sensor.q_noise_std", "a finite number >= 0", q_noise_std);
   if (!(qd_noise_std >= 0.0) || !std::isfinite(qd_noise_std))
     bad("sensor.qd_noise_std", "a finite number >= 0", qd_noise_std);
+  if (!(qd_filter_time_constant >= 0.0) || !std::isfinite(qd_filter_time_constant))
+    bad("sensor.velocity_filter", "a finite number >= 0", qd_filter_time_constant);
   if (delay_samples < 0 || delay_samples > 16)
     bad("sensor.delay_samples", "an integer in 0..16", delay_samples);
   return v;
@@ -30,7 +32,7 @@ std::vector<std::string> JointSensorParams::violations() const {
 
 bool JointSensorParams::ideal() const {
   return counts_per_turn == 0 && q_noise_std == 0.0 && qd_noise_std == 0.0 && delay_samples == 0 &&
-         velocity == Velocity::Direct;
+         velocity == Velocity::Direct && qd_filter_time_constant == 0.0;
 }
 
 JointSensor::JointSensor(int n, const JointSensorParams& params)
@@ -41,6 +43,7 @@ JointSensor::JointSensor(int n, const JointSensorParams& params)
       q_line_(Matrix::Zero(n, params.delay_samples + 1)),
       qd_line_(Matrix::Zero(n, params.delay_samples + 1)),
       q_prev_(Vector::Zero(n)),
+      qd_filt_(Vector::Zero(n)),
       q_out_(Vector::Zero(n)),
       qd_out_(Vector::Zero(n)) {
   if (n < 1) throw std::invalid_argument("JointSensor: expected n >= 1 joints");
@@ -92,6 +95,12 @@ void JointSensor::measure(const VectorCRef& q, const VectorCRef& qd, double dt,
       // direct reading (and the first sample of the difference, which has no predecessor)
       const double wqd = p_.qd_noise_std > 0.0 ? p_.qd_noise_std * normal_(gen_) : 0.0;
       qdm = qd[i] + wqd;
+    }
+    // the optional low-pass, started on the first reading
+    const double tf = p_.qd_filter_time_constant;
+    if (tf > 0.0) {
+      qd_filt_[i] = first || !(dt > 0.0) ? qdm : qd_filt_[i] + dt / (tf + dt) * (qdm - qd_filt_[i]);
+      qdm = qd_filt_[i];
     }
     q_prev_[i] = qm;
     q_line_(i, head_) = qm;
