@@ -6,7 +6,7 @@
 
 namespace apfc {
 
-RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
+RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l, double transient) {
   RunMetrics m;
   const long rows = log.numRows();
   if (rows < 2) return m;
@@ -23,6 +23,9 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
   const int cphi = log.column("phi");
   const double t0 = log.at(0, 0), t1 = log.at(rows - 1, 0), dur = t1 - t0;
   const double t_quarter = t1 - 0.25 * dur, t_half = t0 + 0.5 * dur, t_1s = t0 + 1.0;
+  m.t_transient = transient < 0.0 ? t_half : t0 + transient;
+  double sum_pt = 0, sum_ft = 0, sum_et = 0;
+  long n_tr = 0;
 
   double sum_xb1 = 0, sum_tau = 0, sum_f = 0, sum_e = 0, sum_lam = 0, tv = 0;
   long n_half = 0;
@@ -60,6 +63,15 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
         m.max_est_err_second_half = std::max(m.max_est_err_second_half, ee);
       }
     }
+    if (t >= m.t_transient) {
+      sum_pt += xb1sq;
+      sum_ft += fsq;
+      sum_et += esq;
+      ++n_tr;
+      m.max_pos_err_after_transient = std::max(m.max_pos_err_after_transient, std::sqrt(xb1sq));
+      m.max_force_err_after_transient = std::max(m.max_force_err_after_transient, std::sqrt(fsq));
+      m.max_est_err_after_transient = std::max(m.max_est_err_after_transient, std::sqrt(esq));
+    }
     if (t >= t_half) {
       sum_f += fsq;
       sum_e += esq;
@@ -74,6 +86,11 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l) {
     m.rms_force_err_second_half = std::sqrt(sum_f / n_half);
     m.rms_est_err_second_half = std::sqrt(sum_e / n_half);
     m.mean_lambda_second_half = sum_lam / n_half;
+  }
+  if (n_tr > 0) {
+    m.rms_pos_err_after_transient = std::sqrt(sum_pt / n_tr);
+    m.rms_force_err_after_transient = std::sqrt(sum_ft / n_tr);
+    m.rms_est_err_after_transient = std::sqrt(sum_et / n_tr);
   }
   m.tau_total_variation_per_s = dur > 0 ? tv / dur : 0.0;
   for (int i = 0; i < l; ++i) m.final_theta_hat.push_back(log.at(rows - 1, cth[i]));

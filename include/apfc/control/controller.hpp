@@ -47,6 +47,9 @@ class Controller {
   // desired multipliers in effect (r), the parameter estimate (l) read from z, the actuator torque
   // Gamma = B^-1 tau (n), and extra named scalars.
   virtual const Vector& lambdaHat() const = 0;
+  // False for a law that forms no estimate of lambda (its lambdaHat() is then not an estimate
+  // and comparisons report the estimation error as n/a).
+  virtual bool estimatesMultipliers() const { return true; }
   virtual const Vector& lambdaDesired() const = 0;
   virtual void thetaHat(const VectorCRef& z, VectorRef theta_hat) const = 0;
   virtual const Vector& actuatorTorque() const = 0;

@@ -22,10 +22,19 @@ struct RunMetrics {
   double max_tau = 0;                   // max_i |tau_i| [N m]
   double rms_tau = 0;                   // RMS of |tau| (2-norm) [N m]
   double tau_total_variation_per_s = 0; // sum_k |tau(t_k+1) - tau(t_k)|_1 / duration [N m/s]
+  // After the transient, t >= t_transient; all on the 2-norm of the error vector.
+  double t_transient = 0;                // start of the "after the transient" window [s]
+  double rms_pos_err_after_transient = 0;    // RMS |q - q_d| [rad]
+  double max_pos_err_after_transient = 0;    // max |q - q_d| [rad]
+  double rms_force_err_after_transient = 0;  // RMS |lambda - lambda_d| [N]
+  double max_force_err_after_transient = 0;  // max |lambda - lambda_d| [N]
+  double rms_est_err_after_transient = 0;    // RMS |lambda - lambda_hat| [N]
+  double max_est_err_after_transient = 0;    // max |lambda - lambda_hat| [N]
   std::vector<double> final_theta_hat;  // theta_hat at the end
 };
 
-// n joints, r multipliers, l parameters. The log must hold at least two rows.
-RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l);
+// n joints, r multipliers, l parameters. The log must hold at least two rows. transient: length
+// of the transient from the log's first time [s]; < 0: half the run.
+RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l, double transient = -1.0);
 
 }  // namespace apfc
