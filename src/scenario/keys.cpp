@@ -161,6 +161,24 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"simulation.baumgarte_alpha", "number", "0", "Baumgarte velocity gain [1/s], >= 0."},
       {"simulation.baumgarte_beta", "number", "0", "Baumgarte position gain [1/s], >= 0."},
 
+      {"sensor.counts_per_turn", "integer", "0",
+       "Sampled mode: encoder counts per revolution the controller reads q through, >= 0 (0: no "
+       "quantisation)."},
+      {"sensor.q_noise_std", "number", "0", "Sampled mode: white noise on the q reading [rad], >= 0."},
+      {"sensor.qd_noise_std", "number", "0",
+       "Sampled mode: white noise on the qd reading [rad/s], >= 0 (direct velocity)."},
+      {"sensor.velocity", "string", "direct",
+       "Sampled mode: qd reading, direct (true qd + noise) or difference (backward difference of "
+       "the q readings)."},
+      {"sensor.velocity_filter", "number", "0",
+       "Sampled mode: time constant of a first-order low-pass on the qd reading [s], >= 0 (0: "
+       "none)."},
+      {"sensor.delay_samples", "integer", "0",
+       "Sampled mode: pure delay of the readings [control samples], 0..16."},
+      {"sensor.seed", "integer", "1", "Sampled mode: noise seed (same seed, same readings)."},
+
+      {"report.t_transient", "number", "(half the duration)",
+       "Metrics `*_after_transient` use t >= t0 + t_transient [s], in [0, duration)."},
       {"report.compare_with", "string", "",
        "Another scenario file (relative to this one) run alongside; its force and estimate are "
        "overlaid on this run's in fig_compare.png (results in OUT/compare/)."},

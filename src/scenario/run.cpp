@@ -26,6 +26,13 @@ nlohmann::json metricsJson(const RunMetrics& m) {
       {"max_abs_tau", m.max_tau},
       {"rms_tau", m.rms_tau},
       {"tau_total_variation_per_s", m.tau_total_variation_per_s},
+      {"t_transient", m.t_transient},
+      {"rms_q_error_after_transient", m.rms_pos_err_after_transient},
+      {"max_q_error_after_transient", m.max_pos_err_after_transient},
+      {"rms_lambda_minus_lambda_d_after_transient", m.rms_force_err_after_transient},
+      {"max_lambda_minus_lambda_d_after_transient", m.max_force_err_after_transient},
+      {"rms_lambda_minus_lambda_hat_after_transient", m.rms_est_err_after_transient},
+      {"max_lambda_minus_lambda_hat_after_transient", m.max_est_err_after_transient},
   };
 }
 
@@ -48,7 +55,7 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
         simulateSampled(plant, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
   }
   const int n = sc.model->nq(), r = sc.constraint->dim(), l = sc.model->numParameters();
-  if (out.result.ok()) out.metrics = computeMetrics(out.result.log, n, r, l);
+  if (out.result.ok()) out.metrics = computeMetrics(out.result.log, n, r, l, sc.t_transient);
 
   nlohmann::json& s = out.summary;
   s["scenario"] = sc.values;
@@ -63,14 +70,31 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   s["status"] = out.result.ok() ? "ok" : toString(out.result.status);
   if (!out.result.ok()) s["error"] = out.result.message;
   s["metrics"] = metricsJson(out.metrics);
+  // a law without a multiplier estimate has no estimation error
+  const bool estimates = controller->estimatesMultipliers();
+  s["estimates_multipliers"] = estimates;
+  if (!estimates)
+    for (const char* k : {"max_abs_lambda_minus_lambda_hat_after_1s",
+                          "max_abs_lambda_minus_lambda_hat_second_half",
+                          "rms_lambda_minus_lambda_hat_second_half",
+                          "rms_lambda_minus_lambda_hat_after_transient",
+                          "max_lambda_minus_lambda_hat_after_transient"})
+      s["metrics"][k] = nullptr;
   s["run"] = {{"steps", out.result.steps},
               {"rejected_steps", out.result.rejected},
               {"min_step", out.result.min_step},
               {"controller_updates", out.result.controller_updates},
+              {"controller_calls", out.result.controller_calls},
+              {"controller_time_s", out.result.controller_time_s},
+              {"controller_time_per_call_s",
+               out.result.controller_calls > 0
+                   ? out.result.controller_time_s / static_cast<double>(out.result.controller_calls)
+                   : 0.0},
               {"wall_time_s", out.result.wall_time},
               {"real_time_factor",
                out.result.wall_time > 0 ? sc.sim.duration / out.result.wall_time : 0.0},
-              {"output_rows", out.result.log.numRows()}};
+              {"output_rows", out.result.log.numRows()},
+              {"t_end", out.result.t_end}};
   return out;
 }
 

@@ -578,6 +578,23 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     sc->dynamics.baumgarte_beta = rd.nonnegative("simulation.baumgarte_beta");
   }
 
+  // ---- joint sensor (sampled mode)
+  {
+    JointSensorParams& js = sc->sim.sensor;
+    js.counts_per_turn = rd.integer("sensor.counts_per_turn", 0);
+    js.q_noise_std = rd.nonnegative("sensor.q_noise_std");
+    js.qd_noise_std = rd.nonnegative("sensor.qd_noise_std");
+    js.velocity = rd.choice("sensor.velocity", {"direct", "difference"}) == "direct"
+                      ? JointSensorParams::Velocity::Direct
+                      : JointSensorParams::Velocity::Difference;
+    js.qd_filter_time_constant = rd.nonnegative("sensor.velocity_filter");
+    js.delay_samples = static_cast<int>(rd.integer("sensor.delay_samples", 0));
+    if (js.delay_samples > 16) rd.fail("sensor.delay_samples", "expected an integer in 0..16");
+    js.seed = static_cast<std::uint64_t>(rd.integer("sensor.seed", 0));
+    if (!js.ideal() && sc->sim.mode != SimulationOptions::Mode::Sampled)
+      rd.fail("sensor", "a non-ideal joint sensor needs simulation.mode: sampled");
+  }
+
   // ---- initial state
   {
     const bool from_ref = rd.boolean("initial.from_reference");
@@ -720,6 +737,13 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
 
   // ---- report
   {
+    if (rd.has("report.t_transient")) {
+      sc->t_transient = rd.nonnegative("report.t_transient");
+      if (!(sc->t_transient < sc->sim.duration))
+        rd.fail("report.t_transient", "expected a time < simulation.duration");
+    } else {
+      rd.record("report.t_transient", 0.5 * sc->sim.duration);
+    }
     const std::string cw = rd.string("report.compare_with", "");
     if (!cw.empty()) {
       std::filesystem::path cp(cw);

@@ -45,6 +45,7 @@ struct Scenario {
 
   std::string controller_type = "paper";
   std::string compare_with;  // report.compare_with, resolved against the scenario's folder
+  double t_transient = -1.0; // report.t_transient [s]; < 0: half the duration
   PaperControllerParams paper;
 
   // Trajectory description, kept so each run gets a fresh generator.
