@@ -54,4 +54,24 @@ std::string drawFigures(const std::string& run_dir, const std::string& out_dir) 
   return "";
 }
 
+std::string runFigureScript(const std::string& name, const std::vector<std::string>& args) {
+  const std::string python = findPythonWithMatplotlib();
+  if (python.empty())
+    return "no Python interpreter with matplotlib found (tried $APFC_PYTHON, /usr/bin/python3, "
+           "python3); install Debian's python3-matplotlib or pass --no-figures";
+  std::string script;
+  for (const std::string dir : {APFC_SCRIPTS_SOURCE_DIR, APFC_SCRIPTS_INSTALLED_DIR})
+    if (std::filesystem::exists(dir + "/" + name)) {
+      script = dir + "/" + name;
+      break;
+    }
+  if (script.empty())
+    return name + " not found (looked in " APFC_SCRIPTS_SOURCE_DIR " and " APFC_SCRIPTS_INSTALLED_DIR
+                  ")";
+  std::string cmd = quote(python) + " " + quote(script);
+  for (const auto& a : args) cmd += " " + quote(a);
+  if (std::system(cmd.c_str()) != 0) return "figure script failed: " + cmd;
+  return "";
+}
+
 }  // namespace apfc::cli

@@ -1,6 +1,8 @@
 // apfc: adaptive position/force control of constrained manipulators without a force sensor.
 //
 //   apfc run SCENARIO.yaml --out DIR     simulate a scenario; write the CSV, summary and figures
+//   apfc compare SCENARIO.yaml --out DIR  every registered controller on one scenario, side by side
+//   apfc study NAME --out DIR             a parameter sweep (kf, taylor, mismatch, noise, rate, ...)
 //   apfc keys                             print the scenario file reference (Markdown)
 //   apfc model --urdf FILE --q ...        dynamics of a URDF chain at one state, as JSON
 //
@@ -18,6 +20,7 @@
 #include "apfc/scenario/scenario.hpp"
 #include "figures.hpp"
 #include "model_command.hpp"
+#include "study_command.hpp"
 
 namespace fs = std::filesystem;
 
@@ -69,11 +72,19 @@ void removeStaleResults(const fs::path& dir) {
   fs::remove_all(dir / "compare", ec);
 }
 
-int runCommand(const std::string& file, const std::string& out, const std::vector<std::string>& sets,
-               bool figures, bool quiet) {
+struct RunRequest {
+  std::string file, out;
+  std::vector<std::string> sets;
+  bool no_figures = false, no_csv = false, keep_failed = false, quiet = false;
+};
+
+int runCommand(const RunRequest& req) {
+  const std::string& file = req.file;
+  const std::string& out = req.out;
+  const bool figures = !req.no_figures && !req.no_csv, quiet = req.quiet;
   std::unique_ptr<apfc::Scenario> sc;
   try {
-    sc = apfc::loadScenario(file, sets);
+    sc = apfc::loadScenario(file, req.sets);
   } catch (const apfc::ScenarioError& e) {
     std::fprintf(stderr, "apfc: %s\n", e.what());
     return kExitBadInput;
@@ -106,12 +117,26 @@ int runCommand(const std::string& file, const std::string& out, const std::vecto
   apfc::RunOutput run = apfc::runScenario(*sc, [&](double f) { progress(f); });
   progress.done();
   if (!run.result.ok()) {
+    if (req.keep_failed) {
+      // the failure is the result: its summary (status, error) is written, nothing else
+      std::fprintf(stderr, "apfc: %s: run failed: %s; summary.json written\n", file.c_str(),
+                   run.result.message.c_str());
+      try {
+        fs::remove_all(stage, ec);
+        removeStaleResults(dir);
+        apfc::writeFileAtomically((dir / "summary.json").string(), run.summary.dump(2) + "\n");
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "apfc: %s\n", e.what());
+        return kExitOutputFailed;
+      }
+      return kExitRunFailed;
+    }
     std::fprintf(stderr, "apfc: %s: run failed: %s; no results written\n", file.c_str(),
                  run.result.message.c_str());
     return abandon(kExitRunFailed);
   }
   try {
-    apfc::writeCsv(run.result.log, (stage / "trajectory.csv").string());
+    if (!req.no_csv) apfc::writeCsv(run.result.log, (stage / "trajectory.csv").string());
     apfc::writeFileAtomically((stage / "summary.json").string(), run.summary.dump(2) + "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "apfc: %s\n", e.what());
@@ -178,16 +203,23 @@ int main(int argc, char** argv) {
 
   auto* run = app.add_subcommand("run", "Simulate a scenario and write trajectory.csv, "
                                         "summary.json and fig3.png..fig8.png into --out");
-  std::string file, out;
-  std::vector<std::string> sets;
-  bool no_figures = false, quiet = false;
-  run->add_option("scenario", file, "Scenario file (YAML; see `apfc keys`)")->required();
-  run->add_option("--out,-o", out, "Output directory (created if missing)")->required();
-  run->add_option("--set", sets,
+  RunRequest rreq;
+  run->add_option("scenario", rreq.file, "Scenario file (YAML; see `apfc keys`)")->required();
+  run->add_option("--out,-o", rreq.out, "Output directory (created if missing)")->required();
+  run->add_option("--set", rreq.sets,
                   "Override a scenario key, KEY=VALUE with VALUE in YAML (repeatable), e.g. "
                   "--set controller.K_f=2");
-  run->add_flag("--no-figures", no_figures, "Write the CSV and summary only");
-  run->add_flag("--quiet,-q", quiet, "No progress or report on the terminal");
+  run->add_flag("--no-figures", rreq.no_figures, "Write the CSV and summary only");
+  run->add_flag("--no-csv", rreq.no_csv, "Write summary.json only (no CSV, no figures)");
+  run->add_flag("--keep-failed", rreq.keep_failed,
+                "A numerically failed run still writes summary.json (its status and error); the "
+                "exit status stays 3 (how study cases record where a method breaks)");
+  run->add_flag("--quiet,-q", rreq.quiet, "No progress or report on the terminal");
+
+  apfc::cli::CompareRequest creq;
+  apfc::cli::addCompareCommand(app, creq);
+  apfc::cli::StudyRequest sreq;
+  apfc::cli::addStudyCommand(app, sreq);
 
   auto* keys = app.add_subcommand("keys", "Print the scenario file reference (Markdown)");
 
@@ -211,7 +243,9 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? 0 : kExitBadInput;
   }
-  if (*run) return runCommand(file, out, sets, !no_figures, quiet);
+  if (*run) return runCommand(rreq);
+  if (app.got_subcommand("compare")) return apfc::cli::compareCommand(creq);
+  if (app.got_subcommand("study")) return apfc::cli::studyCommand(sreq);
   if (*model) return apfc::cli::modelCommand(mreq);
   if (*keys) {
     std::cout << apfc::scenarioReferenceMarkdown();
