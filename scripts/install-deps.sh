@@ -10,6 +10,7 @@ packages=(
   liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
   libmujoco-dev
   python3-matplotlib python3-numpy
+  parallel
 )
 
 missing=()
