@@ -4,7 +4,7 @@ include(GoogleTest)
 # one executable per test file: tests/<name>.cpp -> test_<name>
 function(apfc_add_test name)
   add_executable(test_${name} ${name}.cpp ${ARGN})
-  target_link_libraries(test_${name} PRIVATE apfc_scenario GTest::gtest GTest::gtest_main)
+  target_link_libraries(test_${name} PRIVATE apfc_scenario apfc_study GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_${name} PRIVATE
     APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     APFC_BINARY_DIR="${PROJECT_BINARY_DIR}"
