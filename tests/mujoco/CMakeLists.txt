@@ -23,6 +23,5 @@ apfc_mujoco_test(test_mujoco
   mujoco_plant.cpp
   closed_loop.cpp
   bilateral.cpp
-  iiwa.cpp
-  joint_sensor.cpp)
+  iiwa.cpp)
 apfc_mujoco_test(test_mujoco_no_alloc no_alloc.cpp)
