@@ -74,6 +74,8 @@ TEST(CliOutputs, TwoRunsGiveIdenticalFiles) {
   for (auto* s : {&sa, &sb}) {
     (*s)["run"].erase("wall_time_s");
     (*s)["run"].erase("real_time_factor");
+    (*s)["run"].erase("controller_time_s");
+    (*s)["run"].erase("controller_time_per_call_s");
   }
   EXPECT_EQ(sa, sb);
   fs::remove_all(a);
