@@ -31,7 +31,8 @@ std::string slurp(const fs::path& p) {
 }
 
 fs::path scratch(const std::string& tag) {
-  const fs::path p = fs::temp_directory_path() / ("apfc-study-" + std::to_string(getpid()) + "-" + tag);
+  const fs::path p =
+      fs::temp_directory_path() / ("apfc-study-" + std::to_string(getpid()) + "-" + tag);
   fs::remove_all(p);
   return p;
 }
@@ -162,7 +163,8 @@ TEST(StudyCommand, KfStudyWritesEveryCaseRowAndColumn) {
   const auto study = apfc::study::makeStudy("kf", {"paper"});
   ASSERT_EQ(study.cases.size(), 7u);
   for (const auto& c : study.cases) EXPECT_TRUE(fs::exists(out / "cases" / c.id / "summary.json"));
-  for (const char* f : {"study.json", "study.md", "study.png"}) EXPECT_TRUE(fs::exists(out / f)) << f;
+  for (const char* f : {"study.json", "study.md", "study.png"})
+    EXPECT_TRUE(fs::exists(out / f)) << f;
   const json st = readJson(out / "study.json");
   EXPECT_EQ(st["count"]["cases"], 7);
   EXPECT_EQ(st["count"]["ok"], 7);
@@ -247,6 +249,10 @@ TEST(StudyCommand, ShardRunsThenCollectEqualsThePool) {
   // collecting with other options than the directory was made with is refused
   EXPECT_EQ(sh(cli() + " study kf --collect --out " + sharded.string() + " --quiet", nullptr, &err),
             2);
+  // and so is a shard that would mix its cases into them
+  EXPECT_EQ(
+      sh(cli() + " study kf --shard 1/2 --out " + sharded.string() + " --quiet", nullptr, &err), 2);
+  EXPECT_NE(err.find("another --out"), std::string::npos) << err;
   fs::remove_all(pool);
   fs::remove_all(sharded);
 }
@@ -256,9 +262,9 @@ TEST(StudyCommand, GnuParallelGivesThePoolsTable) {
   const fs::path pool = scratch("ppool"), par = scratch("par");
   const std::string tail = " --controllers paper" + kShort + " --no-figures --quiet";
   ASSERT_EQ(sh(cli() + " study kf --out " + pool.string() + tail), 0);
-  ASSERT_EQ(sh(cli() + " study kf --list --out " + par.string() + tail +
-               " | parallel --will-cite -j2"),
-            0);
+  ASSERT_EQ(
+      sh(cli() + " study kf --list --out " + par.string() + tail + " | parallel --will-cite -j2"),
+      0);
   ASSERT_EQ(sh(cli() + " study kf --collect --out " + par.string() + tail), 0);
   EXPECT_EQ(slurp(pool / "study.md"), slurp(par / "study.md"));
   EXPECT_EQ(withoutWallTimes(readJson(pool / "study.json")),

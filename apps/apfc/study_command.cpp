@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cctype>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -51,8 +52,8 @@ std::string selfPath() {
 std::string shellWord(const std::string& s) {
   bool plain = !s.empty();
   for (char c : s)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || std::string("_./=+-,:@%^").find(c) !=
-                                                             std::string::npos))
+    if (!(std::isalnum(static_cast<unsigned char>(c)) ||
+          std::string("_./=+-,:@%^").find(c) != std::string::npos))
       plain = false;
   if (plain) return s;
   std::string out = "'";
@@ -71,8 +72,7 @@ class CaseProgress {
   }
   void finish(int total, int failed) {
     if (quiet_) return;
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
     std::fprintf(stderr, "%sapfc: %s: %d cases in %.1f s (%d ok, %d failed)\n", tty_ ? "\r" : "",
                  what_.c_str(), total, s, total - failed, failed);
   }
@@ -103,9 +103,9 @@ void addCompareCommand(CLI::App& app, CompareRequest& req) {
       "Run registered controllers on the same scenario (plant, disturbance, sensor) and write "
       "comparison.json, comparison.md, overlay figures and each run's files in --out/<name>/");
   c->add_option("scenario", req.scenario, "Base scenario file (YAML)")->required();
-  c->add_option("--controllers", req.controllers,
-                "Comma-separated registry names (default: all of " +
-                    apfc::study::controllerNames() + ")");
+  c->add_option(
+      "--controllers", req.controllers,
+      "Comma-separated registry names (default: all of " + apfc::study::controllerNames() + ")");
   c->add_option("--out,-o", req.out, "Output directory (created if missing)")->required();
   c->add_option("--set", req.sets, "Override a scenario key for every controller, KEY=VALUE");
   c->add_option("--jobs,-j", req.jobs, "Parallel runs (default: hardware threads)")
@@ -232,23 +232,30 @@ int studyCommand(const StudyRequest& req) {
   auto caseDir = [&](const StudyCase& c) { return (dir / "cases" / c.id).string(); };
 
   // the options the case directories are made with, so --collect sees the same study
-  const json manifest = {{"study", study.name}, {"base_scenario", opt.base}, {"sets", opt.sets},
+  const json manifest = {{"study", study.name},
+                         {"base_scenario", opt.base},
+                         {"sets", opt.sets},
                          {"controllers", controllers}};
   const fs::path manifest_path = dir / "study-manifest.json";
 
-  if (req.collect) {
-    if (fs::exists(manifest_path)) {
-      std::ifstream in(manifest_path);
-      json m;
-      try {
-        m = json::parse(in);
-      } catch (const json::exception&) {
-        return badInput("study: " + manifest_path.string() + ": unreadable");
-      }
-      if (m != manifest)
-        return badInput("study: " + dir.string() + " holds study " + m.dump() +
-                        "; collect it with the same name, --scenario, --set and --controllers");
+  // a directory made with other options: refused by --collect and by shards (their cases would
+  // mix), replaced by a full run
+  bool other_study = false;
+  if (fs::exists(manifest_path)) {
+    std::ifstream in(manifest_path);
+    json m;
+    try {
+      m = json::parse(in);
+    } catch (const json::exception&) {
+      return badInput("study: " + manifest_path.string() + ": unreadable");
     }
+    other_study = m != manifest;
+    if (other_study && (req.collect || req.list || shard.n > 1))
+      return badInput("study: " + dir.string() + " holds study " + m.dump() +
+                      "; use the same name, --scenario, --set and --controllers, or another --out");
+  }
+
+  if (req.collect) {
     try {
       const json st = collectStudy(study, dir.string(), opt.base, opt.sets);
       writeText(dir / "study.json", st.dump(2) + "\n");
@@ -280,6 +287,7 @@ int studyCommand(const StudyRequest& req) {
     return badInput(std::string("study ") + study.name + ": " + e.what());
   }
   std::error_code ec;
+  if (other_study) fs::remove_all(dir / "cases", ec);
   fs::create_directories(dir / "cases", ec);
   if (ec) {
     std::fprintf(stderr, "apfc: %s: cannot create the output directory: %s\n", dir.c_str(),
