@@ -16,9 +16,9 @@ using namespace apfc::study;
 TEST(ControllerRegistry, NamesTheSixComparisonControllers) {
   std::vector<std::string> names;
   for (const auto& e : controllerRegistry()) names.push_back(e.name);
-  EXPECT_EQ(names, (std::vector<std::string>{"paper", "paper_model_multiplier",
-                                             "paper_momentum_observer", "reduced_state",
-                                             "adaptive_sensor", "impedance"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"paper", "paper_model_multiplier", "paper_momentum_observer",
+                                      "reduced_state", "adaptive_sensor", "impedance"}));
   EXPECT_EQ(parseControllerList("").size(), 6u);
   EXPECT_EQ(parseControllerList("paper,impedance").size(), 2u);
   EXPECT_THROW(parseControllerList("paper,nope"), std::invalid_argument);
@@ -41,9 +41,10 @@ TEST(Studies, CaseIdsAreUniqueAndEveryCaseLoads) {
     for (const auto& c : s.cases) {
       EXPECT_TRUE(ids.insert(c.id).second) << name << ": " << c.id;
       EXPECT_EQ(c.params.size(), s.params.size()) << c.id;
-      for (char ch : c.id) EXPECT_TRUE(std::isalnum(static_cast<unsigned char>(ch)) ||
-                                       std::string("_.+-").find(ch) != std::string::npos)
-          << c.id;
+      for (char ch : c.id)
+        EXPECT_TRUE(std::isalnum(static_cast<unsigned char>(ch)) ||
+                    std::string("_.+-").find(ch) != std::string::npos)
+            << c.id;
     }
     CaseRunOptions opt;
     opt.base = apfc::test::sourcePath("scenarios/paper_2link.yaml");

@@ -1,5 +1,6 @@
 #include "apfc/study/case_runner.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <mutex>

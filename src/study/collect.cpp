@@ -108,10 +108,11 @@ json collectStudy(const Study& study, const std::string& dir, const std::string&
   out["sets"] = sets;
   out["params"] = study.params;
   out["metrics"] = json::array();
-  for (const auto& m : study.metrics) out["metrics"].push_back({{"key", m.key}, {"header", m.header}});
+  for (const auto& m : study.metrics)
+    out["metrics"].push_back({{"key", m.key}, {"header", m.header}});
   const FigureSpec& f = study.figure;
-  out["figure"] = {{"x", f.x}, {"series", f.series}, {"y", f.y}, {"logx", f.logx},
-                   {"logy", f.logy}, {"categorical", f.categorical}};
+  out["figure"] = {{"x", f.x},       {"series", f.series}, {"y", f.y},
+                   {"logx", f.logx}, {"logy", f.logy},     {"categorical", f.categorical}};
   out["cases"] = json::array();
   int ok = 0;
   double t_tr = 0.0;
@@ -215,7 +216,8 @@ std::string comparisonMarkdown(const json& cmp) {
   }
   md << ". Every controller runs on the same plant, disturbance, sensor and reference; each "
         "run's files are in its own folder.\n\n"
-     << transientNote(cmp["t_transient"].get<double>()) << " n/a: the controller forms no "
+     << transientNote(cmp["t_transient"].get<double>())
+     << " n/a: the controller forms no "
         "estimate of lambda.\n\n"
      << "The time per controller call is measured in the loop with steady_clock around each "
         "SampledController::update (sampled mode) or Controller::evaluate (continuous mode, "

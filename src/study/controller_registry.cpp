@@ -7,7 +7,8 @@ namespace apfc::study {
 
 const std::vector<ControllerEntry>& controllerRegistry() {
   static const std::vector<ControllerEntry> table = {
-      {"paper", "the paper's law: Taylor multiplier estimate (eq. 33), gradient adaptation (eq. 31)",
+      {"paper",
+       "the paper's law: Taylor multiplier estimate (eq. 33), gradient adaptation (eq. 31)",
        {"controller.type=paper", "controller.estimator=taylor", "controller.adaptation=gradient"}},
       {"paper_model_multiplier",
        "paper law, multiplier from the model (docs/sensorless.md), composite adaptation",
@@ -18,7 +19,8 @@ const std::vector<ControllerEntry>& controllerRegistry() {
        {"controller.type=paper", "controller.estimator=momentum_observer",
         "controller.adaptation=composite"}},
       {"reduced_state", "reduced-state position/force control", {"controller.type=reduced_state"}},
-      {"adaptive_sensor", "adaptive position/force control with a force sensor",
+      {"adaptive_sensor",
+       "adaptive position/force control with a force sensor",
        {"controller.type=adaptive_sensor"}},
       {"impedance", "impedance control with a force sensor", {"controller.type=impedance"}},
   };
@@ -48,13 +50,14 @@ std::vector<const ControllerEntry*> parseControllerList(const std::string& list)
   while (std::getline(ss, name, ',')) {
     const ControllerEntry* e = findController(name);
     if (e == nullptr)
-      throw std::invalid_argument("unknown controller '" + name + "' (known: " +
-                                  controllerNames() + ")");
+      throw std::invalid_argument("unknown controller '" + name + "' (known: " + controllerNames() +
+                                  ")");
     for (const auto* seen : out)
       if (seen == e) throw std::invalid_argument("controller '" + name + "' given twice");
     out.push_back(e);
   }
-  if (out.empty()) throw std::invalid_argument("no controller given (known: " + controllerNames() + ")");
+  if (out.empty())
+    throw std::invalid_argument("no controller given (known: " + controllerNames() + ")");
   return out;
 }
 

@@ -53,7 +53,8 @@ std::string num(double v) {
 
 const std::vector<Definition>& definitions() {
   static const std::vector<Definition> defs = {
-      {"kf", "Force gain K_f and the force tracking bound (Remark 2)",
+      {"kf",
+       "Force gain K_f and the force tracking bound (Remark 2)",
        "Remark 2: a proper choice of K_f decreases the bound of the force tracking error. The "
        "force error max |lambda - lambda_d| after the transient is measured for K_f = k I over "
        "k in {0.25 ... 20}, for each multiplier estimator.",
@@ -67,7 +68,8 @@ const std::vector<Definition>& definitions() {
            g.push_back({"Kf" + num(k), {{"K_f", num(k)}}, {"controller.K_f=" + num(k)}});
          return g;
        }},
-      {"taylor", "Taylor order p and interval T of the multiplier estimate",
+      {"taylor",
+       "Taylor order p and interval T of the multiplier estimate",
        "Section II: lambda is expanded in p Taylor terms over intervals of length T. The "
        "estimation error |lambda - lambda_hat| and the torque chattering (total variation of tau "
        "per second) are measured over p in {1, 2, 3, 4} and T in {0.05 ... 0.8} s.",
@@ -79,13 +81,14 @@ const std::vector<Definition>& definitions() {
          std::vector<Point> g;
          for (int p : {1, 2, 3, 4})
            for (double T : {0.05, 0.1, 0.2, 0.4, 0.8})
-             g.push_back({"p" + std::to_string(p) + "_T" + num(T),
-                          {{"p", std::to_string(p)}, {"T", num(T)}},
-                          {"controller.taylor.p=" + std::to_string(p),
-                           "controller.taylor.T=" + num(T)}});
+             g.push_back(
+                 {"p" + std::to_string(p) + "_T" + num(T),
+                  {{"p", std::to_string(p)}, {"T", num(T)}},
+                  {"controller.taylor.p=" + std::to_string(p), "controller.taylor.T=" + num(T)}});
          return g;
        }},
-      {"mismatch", "Initial parameter error",
+      {"mismatch",
+       "Initial parameter error",
        "The adaptation starts from theta_hat(0) = (1 + e) theta_true (controller.theta_hat0_scale) "
        "for e from -80% to +80%; tracking and force errors after the transient and the final "
        "estimate.",
@@ -97,13 +100,15 @@ const std::vector<Definition>& definitions() {
          std::vector<Point> g;
          for (int e : {-80, -60, -40, -20, 0, 20, 40, 60, 80}) {
            const std::string tag = (e < 0 ? "m" : "p") + std::to_string(e < 0 ? -e : e);
-           g.push_back({"err" + tag, {{"error_pct", std::to_string(e)}},
+           g.push_back({"err" + tag,
+                        {{"error_pct", std::to_string(e)}},
                         {"controller.theta_hat0=null",
                          "controller.theta_hat0_scale=" + num(1.0 + e / 100.0)}});
          }
          return g;
        }},
-      {"noise", "Joint measurement: quantisation, finite-difference velocity, white noise",
+      {"noise",
+       "Joint measurement: quantisation, finite-difference velocity, white noise",
        "Sampled mode at 1 kHz; the controller reads the joints through an encoder model "
        "(sensor.*): 2^17 counts per turn, velocity read directly or by backward difference of the "
        "counts (optionally low-passed), white noise on q and qd. The log and the metrics use the "
@@ -121,20 +126,27 @@ const std::vector<Definition>& definitions() {
          };
          return std::vector<Point>{
              {"ideal", {{"sensor", "ideal"}}, sampled},
-             {"q17", {{"sensor", "2^17 counts, direct qd"}}, with({"sensor.counts_per_turn=131072"})},
-             {"q17_diff", {{"sensor", "2^17 counts, difference qd"}},
+             {"q17",
+              {{"sensor", "2^17 counts, direct qd"}},
+              with({"sensor.counts_per_turn=131072"})},
+             {"q17_diff",
+              {{"sensor", "2^17 counts, difference qd"}},
               with({"sensor.counts_per_turn=131072", "sensor.velocity=difference"})},
-             {"q17_diff_lp2ms", {{"sensor", "2^17 counts, difference qd, 2 ms low-pass"}},
+             {"q17_diff_lp2ms",
+              {{"sensor", "2^17 counts, difference qd, 2 ms low-pass"}},
               with({"sensor.counts_per_turn=131072", "sensor.velocity=difference",
                     "sensor.velocity_filter=0.002"})},
-             {"white", {{"sensor", "white noise 1e-4 rad, 1e-2 rad/s"}},
+             {"white",
+              {{"sensor", "white noise 1e-4 rad, 1e-2 rad/s"}},
               with({"sensor.q_noise_std=1e-4", "sensor.qd_noise_std=1e-2"})},
-             {"white_diff_lp5ms", {{"sensor", "white noise 1e-4 rad, difference qd, 5 ms low-pass"}},
+             {"white_diff_lp5ms",
+              {{"sensor", "white noise 1e-4 rad, difference qd, 5 ms low-pass"}},
               with({"sensor.q_noise_std=1e-4", "sensor.velocity=difference",
                     "sensor.velocity_filter=0.005"})},
          };
        }},
-      {"rate", "Control rate and a one-sample measurement delay",
+      {"rate",
+       "Control rate and a one-sample measurement delay",
        "Sampled mode (torque held between samples) at 250 Hz to 10 kHz, with the joint readings "
        "fresh or one sample old (sensor.delay_samples = 1). Logged at the control rate, so the "
        "torque's total variation counts every step of the held torque.",
@@ -146,15 +158,16 @@ const std::vector<Definition>& definitions() {
          std::vector<Point> g;
          for (int d : {0, 1})
            for (int hz : {250, 500, 1000, 4000, 10000})
-             g.push_back({std::to_string(hz) + "Hz_delay" + std::to_string(d),
-                          {{"rate_hz", std::to_string(hz)}, {"delay", std::to_string(d)}},
-                          {"simulation.mode=sampled",
-                           "simulation.control_rate=" + std::to_string(hz),
-                           "simulation.output_dt=" + num(1.0 / hz),
-                           "sensor.delay_samples=" + std::to_string(d)}});
+             g.push_back(
+                 {std::to_string(hz) + "Hz_delay" + std::to_string(d),
+                  {{"rate_hz", std::to_string(hz)}, {"delay", std::to_string(d)}},
+                  {"simulation.mode=sampled", "simulation.control_rate=" + std::to_string(hz),
+                   "simulation.output_dt=" + num(1.0 / hz),
+                   "sensor.delay_samples=" + std::to_string(d)}});
          return g;
        }},
-      {"disturbance", "Joint disturbances T_d and the robust term's bound eta (eq. 16)",
+      {"disturbance",
+       "Joint disturbances T_d and the robust term's bound eta (eq. 16)",
        "T_d constant [0.5, 0.5] N m, sinusoidal 0.5 sin(2 t) N m, or friction (viscous 0.2 N m s, "
        "Coulomb 0.2 N m per joint), each with the controller's eta = 0 (bound ignored) and eta = "
        "a bound of |T_d| (eq. 16): |[0.5, 0.5]| = 0.7071 for the first two, and |0.2 qd_max + "
@@ -172,13 +185,17 @@ const std::vector<Definition>& definitions() {
          };
          const std::vector<Kind> kinds = {
              {"none", "none", {"disturbance.type=none"}, "0"},
-             {"constant", "constant", {"disturbance.type=constant", "disturbance.amplitude=[0.5, 0.5]"},
+             {"constant",
+              "constant",
+              {"disturbance.type=constant", "disturbance.amplitude=[0.5, 0.5]"},
               "0.7071"},
-             {"sine", "sinusoidal",
+             {"sine",
+              "sinusoidal",
               {"disturbance.type=sinusoidal", "disturbance.amplitude=[0.5, 0.5]",
                "disturbance.omega=2"},
               "0.7071"},
-             {"friction", "friction",
+             {"friction",
+              "friction",
               {"disturbance.type=friction", "disturbance.viscous=[0.2, 0.2]",
                "disturbance.coulomb=[0.2, 0.2]"},
               "0.75"},
@@ -194,7 +211,8 @@ const std::vector<Definition>& definitions() {
            }
          return g;
        }},
-      {"eps", "Boundary-layer schedule: k_eps and eps_min (eq. 35)",
+      {"eps",
+       "Boundary-layer schedule: k_eps and eps_min (eq. 35)",
        "eps(t) of the robust terms decays at the rate set by k_eps down to the floor eps_min. "
        "Chattering (total variation of tau per second) against tracking, over k_eps in {0.1, 1, "
        "10} s and eps_min in {0, 0.001, 0.01, 0.1, 1}.",

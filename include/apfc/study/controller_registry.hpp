@@ -8,8 +8,8 @@
 namespace apfc::study {
 
 struct ControllerEntry {
-  const char* name;                  // comparison name, e.g. "paper_model_multiplier"
-  const char* doc;                   // one line: what the law is
+  const char* name;                    // comparison name, e.g. "paper_model_multiplier"
+  const char* doc;                     // one line: what the law is
   std::vector<std::string> overrides;  // scenario overrides selecting it
 };
 

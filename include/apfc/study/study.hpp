@@ -3,6 +3,7 @@
 // here once; the runner (case_runner.hpp) and the tables (collect.hpp) are generic.
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -39,7 +40,7 @@ struct FigureSpec {
 
 struct Study {
   std::string name, title;
-  std::string question;  // what it tests, one paragraph (for study.md)
+  std::string question;             // what it tests, one paragraph (for study.md)
   std::vector<std::string> params;  // parameter names, in column order
   std::vector<StudyCase> cases;
   std::vector<MetricColumn> metrics;
@@ -57,7 +58,9 @@ Study makeStudy(const std::string& name, const std::vector<std::string>& control
 // A shard "K/N" (1 <= K <= N): this process runs the cases i (0-based) with i % N == K - 1.
 struct Shard {
   int k = 1, n = 1;
-  bool contains(std::size_t i) const { return static_cast<int>(i % static_cast<std::size_t>(n)) == k - 1; }
+  bool contains(std::size_t i) const {
+    return static_cast<int>(i % static_cast<std::size_t>(n)) == k - 1;
+  }
 };
 // Parses "K/N". Throws StudyError with a one-line message.
 Shard parseShard(const std::string& text);
