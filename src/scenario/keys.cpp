@@ -238,17 +238,25 @@ const std::vector<KeySpec>& scenarioKeys() {
        "shorter losses are events in summary.json."},
       {"mujoco.bilateral_tolerance", "number", "1e-6",
        "mujoco, bilateral: the largest accepted distance of the tool from the plane at reset [m]."},
-      {"mujoco.sensor.counts_per_turn", "integer", "0",
-       "mujoco: encoder resolution [counts per 2 pi] (0: no quantisation)."},
-      {"mujoco.sensor.q_noise_std", "number", "0", "mujoco: white position noise [rad], >= 0."},
-      {"mujoco.sensor.qd_noise_std", "number", "0", "mujoco: white velocity noise [rad/s], >= 0."},
-      {"mujoco.sensor.delay_samples", "integer", "0",
-       "mujoco: the controller sees the readings this many samples late, >= 0."},
-      {"mujoco.sensor.velocity", "string", "direct",
-       "mujoco: velocity reading: direct (MuJoCo's qvel plus noise) or difference (finite "
-       "difference of the quantised positions)."},
-      {"mujoco.sensor.seed", "integer", "1", "mujoco: noise seed."},
 
+      {"sensor.counts_per_turn", "integer", "0",
+       "Sampled mode: encoder counts per revolution the controller reads q through, >= 0 (0: no "
+       "quantisation)."},
+      {"sensor.q_noise_std", "number", "0", "Sampled mode: white noise on the q reading [rad], >= 0."},
+      {"sensor.qd_noise_std", "number", "0",
+       "Sampled mode: white noise on the qd reading [rad/s], >= 0 (direct velocity)."},
+      {"sensor.velocity", "string", "direct",
+       "Sampled mode: qd reading, direct (true qd + noise) or difference (backward difference of "
+       "the q readings)."},
+      {"sensor.velocity_filter", "number", "0",
+       "Sampled mode: time constant of a first-order low-pass on the qd reading [s], >= 0 (0: "
+       "none)."},
+      {"sensor.delay_samples", "integer", "0",
+       "Sampled mode: pure delay of the readings [control samples], 0..16."},
+      {"sensor.seed", "integer", "1", "Sampled mode: noise seed (same seed, same readings)."},
+
+      {"report.t_transient", "number", "(half the duration)",
+       "Metrics `*_after_transient` use t >= t0 + t_transient [s], in [0, duration)."},
       {"report.compare_with", "string", "",
        "Another scenario file (relative to this one) run alongside; its force and estimate are "
        "overlaid on this run's in fig_compare.png (results in OUT/compare/)."},

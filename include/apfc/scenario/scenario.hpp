@@ -56,6 +56,7 @@ struct Scenario {
   // paper | reduced_state | adaptive_sensor (paper with estimator measured) | impedance
   std::string controller_type = "paper";
   std::string compare_with;  // report.compare_with, resolved against the scenario's folder
+  double t_transient = -1.0; // report.t_transient [s]; < 0: half the duration
   PaperControllerParams paper;          // paper, adaptive_sensor
   ReducedStateParams reduced_state;     // reduced_state (theta: the true parameters)
   ImpedanceParams impedance;            // impedance (theta_hat0: controller.theta_hat0)
