@@ -986,6 +986,9 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
              : type == "constant" ? K::Constant
              : type == "sinusoidal" ? K::Sinusoidal
                                     : K::Friction;
+    if (d.kind != K::None && sc->plant == "mujoco")
+      rd.fail("disturbance.type", "the joint disturbance T_d is applied by the analytic plant "
+                                  "only; with plant: mujoco expected none");
     sc->disturbance = std::make_unique<Disturbance>(d);
   }
   return sc;

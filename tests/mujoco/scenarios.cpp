@@ -180,6 +180,11 @@ TEST(MujocoScenarios, BadMujocoInputIsRefusedWhenTheScenarioLoads) {
   EXPECT_NE(e.find("wrench"), std::string::npos) << e;
   e = loadError("paper_2link_mujoco.yaml", {"mujoco.solimp=[0.9, 0.5, 0.001, 0.5, 2]"});
   EXPECT_NE(e.find("mujoco.solimp"), std::string::npos) << e;
+  // a joint disturbance, which only the analytic plant applies
+  e = loadError("paper_2link_mujoco.yaml", {"disturbance.type=constant"});
+  EXPECT_NE(e.find("disturbance.type: the joint disturbance T_d is applied by the analytic"),
+            std::string::npos)
+      << e;
   // mujoco keys on the analytic plant
   e = loadError("paper_2link.yaml", {"mujoco.timestep=1e-4"});
   EXPECT_NE(e.find("mujoco: given, but plant is analytic"), std::string::npos) << e;
