@@ -122,7 +122,12 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
       r_(constraint.dim()),
       l_(model.numParameters()),
       rp_(constraint.dim() * params.taylor.p),
-      taylor_(constraint.dim(), params.taylor) {
+      taylor_(constraint.dim(), params.taylor),
+      JJt_llt_(constraint.dim()),
+      eig_(constraint.dim()),
+      gram_eig_(model.numParameters()) {
+  // the factorisations above are constructed sized in place: assigning a sized-but-not-computed
+  // Eigen solver would copy its uninitialised info field
   if (constraint.nq() != n_)
     throw std::invalid_argument("constraint and model disagree on the number of joints");
   prm_.validate(n_, r_, l_);
@@ -155,8 +160,6 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
   Y2_.setZero(n_, r_);
   JJt_.setZero(r_, r_);
   Y2tY2_.setZero(r_, r_);
-  JJt_llt_ = Eigen::LLT<Matrix>(r_);
-  eig_ = Eigen::SelfAdjointEigenSolver<Matrix>(r_);
 
   // sensorless extensions: estimators, and the optional blocks of z after [theta; psi; eps]
   w_ = prm_.estimator == MultiplierEstimator::Blend ? prm_.blend.weight : 1.0;
@@ -196,7 +199,6 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
   Yf_.setZero(n_, l_);
   Fmm_.setZero(n_, r_);
   gram_.setZero(l_, l_);
-  gram_eig_ = Eigen::SelfAdjointEigenSolver<Matrix>(l_);
   q0_.setZero(n_);
   qd0_.setZero(n_);
 }
