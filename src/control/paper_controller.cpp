@@ -9,6 +9,9 @@ namespace apfc {
 
 namespace {
 
+// restoring rate k_r of the inertia floor [1/s]; explicit Euler at 1 kHz needs k_r h < 1
+constexpr double kInertiaFloorRate = 100.0;
+
 void requireSize(const Matrix& A, int rows, int cols, const char* name) {
   if (A.rows() != rows || A.cols() != cols)
     throw std::invalid_argument(std::string(name) + ": expected a " + std::to_string(rows) + "x" +
@@ -90,6 +93,7 @@ void PaperControllerParams::validate(int n, int r, int l) const {
   positive(momentum_observer.gain, "momentum_observer.gain");
   nonneg(composite.gain, "composite.gain");
   positive(composite.filter_bandwidth, "composite.filter_bandwidth");
+  nonneg(inertia_floor, "inertia_floor");
   if (theta_min.size() != 0 || theta_max.size() != 0) {
     if (theta_min.size() != l)
       throw std::invalid_argument("theta_min: expected " + std::to_string(l) + " entries");
@@ -125,7 +129,9 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
       taylor_(constraint.dim(), params.taylor),
       JJt_llt_(constraint.dim()),
       eig_(constraint.dim()),
-      gram_eig_(model.numParameters()) {
+      gram_eig_(model.numParameters()),
+      Meig_(model.nq()),
+      Mshift_llt_(model.nq()) {
   // the factorisations above are constructed sized in place: assigning a sized-but-not-computed
   // Eigen solver would copy its uninitialised info field
   if (constraint.nq() != n_)
@@ -201,6 +207,14 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
   gram_.setZero(l_, l_);
   q0_.setZero(n_);
   qd0_.setZero(n_);
+  Mhat_.setZero(n_, n_);
+  Mv_.setZero(n_, l_);
+  Yz_.setZero(n_, l_);
+  Mshift_.setZero(n_, n_);
+  vmin_ = Vector::Ones(n_).normalized();
+  zero_n_.setZero(n_);
+  gmin_.setZero(l_);
+  Ginv_g_.setZero(l_);
 }
 
 bool PaperController::usesTaylor() const {
@@ -427,6 +441,43 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
     gram_ = Eigen::Map<const Matrix>(z.data() + off_gram_, l_, l_);
   }
   zdot.head(l_).noalias() = -Gamma1_inv_ * ytx_;
+  // inertia floor (Ioannou and Sun 1996, 8.5, on the convex set lambda_min(M(theta, q)) >= delta):
+  // with g = d lambda_min / d theta = (M(.) v)^T v, M(theta) v = (Y(q, 0, 0, v) - Y(q, 0, 0, 0))
+  // theta, v the unit eigenvector, below the floor the rate along Gamma1^-1 g is raised so that
+  // g^T theta_hat_dot >= k_r (delta - lambda_min): the rate's part that lowers lambda_min goes,
+  // and what the motion of q took is restored at rate k_r. Both move theta_hat towards the truth
+  // (g^T theta_tilde >= lambda_min(M) - lambda_min(M_hat) > 0 when the truth is above the floor)
+  floor_active_ = false;
+  if (prm_.inertia_floor > 0.0) {
+    model_.mass(theta_hat, q, *rdata_, Mhat_);
+    Meig_.compute(Mhat_, Eigen::EigenvaluesOnly);  // (eigenvectors would allocate: Householder Q)
+    mhat_min_ = Meig_.eigenvalues()[0];
+    if (mhat_min_ <= prm_.inertia_floor) {
+      // v by inverse iteration on the SPD M_hat - mu I, mu just below lambda_min (ratio ~1e-6 per
+      // step), from the last call's v
+      const double mu = mhat_min_ - 1e-6 * std::max(Meig_.eigenvalues()[n_ - 1], 1e-12);
+      Mshift_ = Mhat_;
+      Mshift_.diagonal().array() -= mu;
+      Mshift_llt_.compute(Mshift_);
+      if (Mshift_llt_.info() == Eigen::Success)
+        for (int it = 0; it < 3; ++it) {
+          Mshift_llt_.solveInPlace(vmin_);
+          vmin_.normalize();
+        }
+      model_.regressor(q, zero_n_, zero_n_, vmin_, *rdata_, Mv_);
+      model_.regressor(q, zero_n_, zero_n_, zero_n_, *rdata_, Yz_);
+      Mv_ -= Yz_;
+      gmin_.noalias() = Mv_.transpose() * vmin_;
+      const double rate = gmin_.dot(zdot.head(l_));
+      const double wanted = kInertiaFloorRate * (prm_.inertia_floor - mhat_min_);
+      Ginv_g_.noalias() = Gamma1_inv_ * gmin_;
+      const double gg = gmin_.dot(Ginv_g_);
+      if (rate < wanted && gg > 0.0) {
+        zdot.head(l_) += ((wanted - rate) / gg) * Ginv_g_;
+        floor_active_ = true;
+      }
+    }
+  }
   // box projection of theta_hat
   if (prm_.theta_min.size() == l_)
     projectRate(theta_hat, prm_.theta_min, prm_.theta_max, zdot.head(l_));
@@ -468,7 +519,9 @@ std::vector<std::string> PaperController::signalNames() const {
   if (prm_.adaptation == AdaptationLaw::Composite) {
     names.push_back("pe_norm");       // |Y_f theta_hat - tau_f| [N m]
     names.push_back("id_sigma_min");  // smallest singular value of the stacked Y_f so far
+    names.push_back("id_rank");       // its numerical rank (identifiability(), same threshold)
   }
+  if (prm_.inertia_floor > 0.0) names.push_back("mhat_min");  // lambda_min(M_hat) [kg m^2]
   return names;
 }
 
@@ -487,8 +540,17 @@ void PaperController::signals(VectorRef out) const noexcept {
     out[k++] = pe_.norm();
     // logging path, not the control loop: an l x l eigenvalue solve on a sized solver
     gram_eig_.compute(gram_, Eigen::EigenvaluesOnly);
-    out[k++] = std::sqrt(std::max(0.0, gram_eig_.eigenvalues().minCoeff()));
+    const auto& ev = gram_eig_.eigenvalues();
+    out[k++] = std::sqrt(std::max(0.0, ev.minCoeff()));
+    const double smax = std::sqrt(std::max(0.0, ev.maxCoeff()));
+    int rank = 0;
+    for (int i = 0; i < l_; ++i) {
+      const double si = std::sqrt(std::max(0.0, ev[i]));
+      if (si > 1e-8 * smax && si > 1e-12) ++rank;
+    }
+    out[k++] = rank;
   }
+  if (prm_.inertia_floor > 0.0) out[k++] = mhat_min_;
 }
 
 Identifiability PaperController::identifiability(const VectorCRef& z) const {

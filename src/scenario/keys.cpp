@@ -134,6 +134,9 @@ const std::vector<KeySpec>& scenarioKeys() {
        "composite: bandwidth of the torque/regressor filter [1/s], > 0."},
       {"controller.theta_min", "vector", "", "Lower bounds of theta_hat (l), with theta_max."},
       {"controller.theta_max", "vector", "", "Upper bounds of theta_hat (l), with theta_min."},
+      {"controller.inertia_floor", "number", "0",
+       "Floor delta of lambda_min(M(theta_hat, q)) [kg m^2], >= 0 (0: off): the adaptation is "
+       "projected so that the estimated inertia stays positive definite (docs/sensorless.md)."},
       {"controller.taylor.p", "integer", "2", "Taylor terms per multiplier (section II), >= 1."},
       {"controller.taylor.T", "number", "0.4", "Taylor interval length T [s], > 0."},
       {"controller.taylor.continuity", "bool", "false",

@@ -698,6 +698,7 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
         parseAdaptationLaw(rd.choice("controller.adaptation", {"gradient", "composite"}));
     p.composite.gain = rd.nonnegative("controller.composite.gain");
     p.composite.filter_bandwidth = rd.positive("controller.composite.filter_bandwidth");
+    p.inertia_floor = rd.nonnegative("controller.inertia_floor");
     if (rd.has("controller.theta_min") != rd.has("controller.theta_max"))
       rd.fail("controller", "expected both theta_min and theta_max, or neither");
     if (rd.has("controller.theta_min")) {

@@ -262,6 +262,12 @@ const Config kConfigs[] = {
        p.estimator = MultiplierEstimator::MomentumObserver;
        p.adaptation = AdaptationLaw::Composite;
      }},
+    {"model_multiplier + composite, inertia floor always active",
+     [](PaperControllerParams& p) {
+       p.estimator = MultiplierEstimator::ModelMultiplier;
+       p.adaptation = AdaptationLaw::Composite;
+       p.inertia_floor = 1e3;  // above every eigenvalue: the projection runs at every update
+     }},
 };
 
 }  // namespace

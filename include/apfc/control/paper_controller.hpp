@@ -23,6 +23,7 @@
 //   adaptation  gradient (eq. 31, the paper) or composite (tracking term + tangent-space
 //               prediction error)
 //   theta_min, theta_max  optional box for theta_hat (projection)
+//   inertia_floor         optional projection keeping lambda_min(M(theta_hat, q)) >= delta
 //
 // State z = [theta_hat (l); psi_hat (r p); eps] (the paper), followed by, only when configured:
 //   lambda_mm (r)        filtered model multiplier          (model_multiplier.time_constant > 0)
@@ -82,6 +83,13 @@ struct PaperControllerParams {
   // Box for theta_hat (l each, theta_min <= theta_hat0 <= theta_max), or both empty: no bounds.
   // Bounds need a diagonal Gamma1 (the projection is coordinate-wise).
   Vector theta_min, theta_max;
+  // Floor delta of the smallest eigenvalue of M(theta_hat, q) [kg m^2], finite, >= 0; 0: off.
+  // At lambda_min(M_hat(q)) <= delta the rate along Gamma1^-1 d lambda_min / d theta is raised
+  // so that the adaptation no longer lowers lambda_min and restores the floor at 100 1/s
+  // (projection onto the convex set {theta: lambda_min(M(theta, q)) >= delta}, which holds the
+  // truth when delta is below the plant's smallest inertia eigenvalue along the motion): the
+  // model multiplier and the observer then never meet an indefinite M_hat (docs/sensorless.md).
+  double inertia_floor = 0.0;
 
   // Throws std::invalid_argument naming the first field that is out of range or mis-sized.
   void validate(int n, int r, int l) const;
@@ -138,6 +146,8 @@ class PaperController final : public Controller {
   const Vector& lambdaObservable() const { return lambda_obs_; }
   // The last evaluate()'s composite prediction error e = Y_f theta_hat - tau_f (n; zero otherwise).
   const Vector& predictionError() const { return pe_; }
+  // The last evaluate()'s smallest eigenvalue of M(theta_hat, q) (inertia_floor > 0; else 0).
+  double inertiaMin() const { return mhat_min_; }
   // Identifiability of theta on the constrained motion so far: the Gram integral Y_f^T Y_f dt read
   // from z (composite law; rank 0 otherwise). Allocates; not for the loop.
   Identifiability identifiability(const VectorCRef& z) const;
@@ -182,6 +192,13 @@ class PaperController final : public Controller {
   Vector lambda_taylor_, lambda_obs_, lambda_raw_, r_obs_, tau_last_, pe_, tf_, tmp_l_;
   Matrix Yf_, Fmm_, gram_;
   mutable Eigen::SelfAdjointEigenSolver<Matrix> gram_eig_;
+  // inertia floor: M_hat (n x n), its eigenvalues, M(.) v as a regressor (n x l), gradient (l)
+  Matrix Mhat_, Mv_, Yz_, Mshift_;
+  Eigen::SelfAdjointEigenSolver<Matrix> Meig_;
+  Eigen::LLT<Matrix> Mshift_llt_;  // of M_hat - mu I, for the eigenvector of lambda_min
+  Vector vmin_, zero_n_, gmin_, Ginv_g_;
+  double mhat_min_ = 0.0;  // last evaluate()'s lambda_min(M_hat) (inertia floor on; else 0)
+  bool floor_active_ = false;
 };
 
 }  // namespace apfc
