@@ -17,6 +17,14 @@ foreach(name ${apfc_estimation_tests})
   gtest_discover_tests(estimation_${name} DISCOVERY_TIMEOUT 60)
 endforeach()
 
+# the iiwa sensorless scenario, through the scenario loader
+add_executable(estimation_iiwa_sensorless iiwa_sensorless.cpp)
+target_link_libraries(estimation_iiwa_sensorless PRIVATE apfc_scenario GTest::gtest
+  GTest::gtest_main)
+target_compile_definitions(estimation_iiwa_sensorless PRIVATE
+  APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(estimation_iiwa_sensorless DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
 # Real-time safety. Eigen allocates with malloc, which a counting operator new does not see, and
 # its EIGEN_RUNTIME_NO_MALLOC guard is an eigen_assert, compiled out in Release. So the test links
 # its own copy of the core, built with EIGEN_RUNTIME_NO_MALLOC and an eigen_assert that records a
