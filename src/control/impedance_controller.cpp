@@ -41,7 +41,8 @@ ImpedanceController::ImpedanceController(const RobotModel& model,
       prm_(params),
       n_(model.nq()),
       r_(constraint.dim()),
-      l_(model.numParameters()) {
+      l_(model.numParameters()),
+      desired_(model.nq(), constraint.dim(), constraint.sensorDim()) {
   if (constraint.nq() != n_)
     throw std::invalid_argument("constraint and model disagree on the number of joints");
   prm_.validate(n_, l_);
@@ -50,7 +51,6 @@ ImpedanceController::ImpedanceController(const RobotModel& model,
   Kinv_ = prm_.K.inverse();
   J_.setZero(r_, n_);
   Jd_.setZero(r_, n_);
-  Js_.setZero(constraint.sensorDim(), n_);
   JJt_.setZero(r_, r_);
   KinvJt_.setZero(n_, r_);
   JKJ_.setZero(r_, r_);
@@ -58,8 +58,6 @@ ImpedanceController::ImpedanceController(const RobotModel& model,
   delta_.setZero(n_);
   qr_e_.setZero(n_);
   ed_.setZero(n_);
-  f_d_.setZero(n_);
-  lambda_d_.setZero(r_);
   lambda_spring_.setZero(r_);
   tmp_r_.setZero(r_);
   tau_.setZero(n_);
@@ -73,24 +71,15 @@ Status ImpedanceController::evaluate(double /*t*/, const VectorCRef& q, const Ve
   // real-time safe: preallocated workspace, no exceptions, no I/O
   // desired multipliers (eq. 37): given, or lambda_d = (J J^T)^-1 J J_s^T F_sd at q
   constraint_.jacobian(q, *cdata_, J_);
-  if (ref.cartesian_force) {
-    constraint_.sensorJacobian(q, *cdata_, Js_);
-    f_d_.noalias() = Js_.transpose() * ref.F_sd;
-    JJt_.noalias() = J_ * J_.transpose();
-    JJt_llt_.compute(JJt_);
-    if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
-    lambda_d_.noalias() = J_ * f_d_;
-    JJt_llt_.solveInPlace(lambda_d_);
-  } else {
-    lambda_d_ = ref.lambda_d;
-  }
+  if (const Status s = desired_.evaluate(constraint_, *cdata_, q, J_, ref); s != Status::Ok)
+    return s;
 
   // offset into the surface along the normal at q_d: delta = J_d^T (J_d J_d^T)^-1 lambda_d / k_env
   constraint_.jacobian(ref.q, *cdata_, Jd_);
   JJt_.noalias() = Jd_ * Jd_.transpose();
   JJt_llt_.compute(JJt_);
   if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
-  tmp_r_ = lambda_d_ / prm_.k_env;
+  tmp_r_ = desired_.lambdaD() / prm_.k_env;
   JJt_llt_.solveInPlace(tmp_r_);
   delta_.noalias() = Jd_.transpose() * tmp_r_;
 

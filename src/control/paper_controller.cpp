@@ -127,7 +127,7 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
       l_(model.numParameters()),
       rp_(constraint.dim() * params.taylor.p),
       taylor_(constraint.dim(), params.taylor),
-      JJt_llt_(constraint.dim()),
+      desired_(model.nq(), constraint.dim(), constraint.sensorDim()),
       eig_(constraint.dim()),
       gram_eig_(model.numParameters()),
       Meig_(model.nq()),
@@ -144,14 +144,11 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
   IpKf_ = Matrix::Identity(n_, n_) + prm_.K_f;
   B_identity_ = prm_.B.isIdentity(0.0);
   B_lu_.compute(prm_.B);
-  const int m = constraint.sensorDim();
   xb1_.setZero(n_);
   xb2_.setZero(n_);
   qr_d_.setZero(n_);
   qr_dd_.setZero(n_);
-  f_d_.setZero(n_);
   lambda_hat_.setZero(r_);
-  lambda_d_.setZero(r_);
   Gamma_.setZero(n_);
   du_.setZero(n_);
   s_.setZero(r_);
@@ -162,9 +159,7 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
   ytx_.setZero(l_);
   Y_.setZero(n_, l_);
   J_.setZero(r_, n_);
-  Js_.setZero(m, n_);
   Y2_.setZero(n_, r_);
-  JJt_.setZero(r_, r_);
   Y2tY2_.setZero(r_, r_);
 
   // sensorless extensions: estimators, and the optional blocks of z after [theta; psi; eps]
@@ -366,19 +361,9 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   }
 
   // desired force f_d (eq. 37) and the multipliers it stands for
-  if (ref.cartesian_force) {
-    constraint_.sensorJacobian(q, *cdata_, Js_);
-    f_d_.noalias() = Js_.transpose() * ref.F_sd;
-    JJt_.noalias() = J_ * J_.transpose();
-    JJt_llt_.compute(JJt_);
-    if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
-    lambda_d_.noalias() = J_ * f_d_;
-    JJt_llt_.solveInPlace(lambda_d_);
-  } else {
-    lambda_d_ = ref.lambda_d;
-    f_d_.noalias() = J_.transpose() * lambda_d_;
-  }
-  tau.noalias() += IpKf_ * f_d_;
+  if (const Status s = desired_.evaluate(constraint_, *cdata_, q, J_, ref); s != Status::Ok)
+    return s;
+  tau.noalias() += IpKf_ * desired_.fD();
   tau.noalias() -= prm_.K_v * xb2_;
 
   // robust term (eq. 32, 34): rho = rho_lambda |Y2| + rho_f + eta

@@ -46,7 +46,8 @@ ReducedStateController::ReducedStateController(const RobotModel& model,
       prm_(params),
       n_(model.nq()),
       r_(constraint.dim()),
-      l_(model.numParameters()) {
+      l_(model.numParameters()),
+      desired_(model.nq(), constraint.dim(), constraint.sensorDim()) {
   if (constraint.nq() != n_)
     throw std::invalid_argument("constraint and model disagree on the number of joints");
   prm_.validate(n_, r_, l_);
@@ -54,25 +55,20 @@ ReducedStateController::ReducedStateController(const RobotModel& model,
   cdata_ = constraint.createData();
   M_.setZero(n_, n_);
   J_.setZero(r_, n_);
-  Js_.setZero(constraint.sensorDim(), n_);
   MinvJt_.setZero(n_, r_);
   S_.setZero(r_, r_);
-  JJt_.setZero(r_, r_);
   h_.setZero(n_);
   qdd_c_.setZero(n_);
   e_.setZero(n_);
   ed_.setZero(n_);
-  f_d_.setZero(n_);
   b_.setZero(r_);
   jdqd_.setZero(r_);
   lambda_meas_.setZero(r_);
-  lambda_d_.setZero(r_);
   lambda_c_.setZero(r_);
   tmp_r_.setZero(r_);
   tau_.setZero(n_);
   Mllt_ = Eigen::LLT<Matrix>(n_);
   Sllt_ = Eigen::LLT<Matrix>(r_);
-  JJt_llt_ = Eigen::LLT<Matrix>(r_);
 }
 
 void ReducedStateController::setForceMeasurement(const VectorCRef& lambda_meas) noexcept {
@@ -104,20 +100,11 @@ Status ReducedStateController::evaluate(double /*t*/, const VectorCRef& q, const
   if (Sllt_.info() != Eigen::Success) return Status::SingularConstraint;
 
   // desired multipliers (eq. 37): given, or from F_sd by lambda_d = (J J^T)^-1 J J_s^T F_sd
-  if (ref.cartesian_force) {
-    constraint_.sensorJacobian(q, *cdata_, Js_);
-    f_d_.noalias() = Js_.transpose() * ref.F_sd;
-    JJt_.noalias() = J_ * J_.transpose();
-    JJt_llt_.compute(JJt_);
-    if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
-    lambda_d_.noalias() = J_ * f_d_;
-    JJt_llt_.solveInPlace(lambda_d_);
-  } else {
-    lambda_d_ = ref.lambda_d;
-  }
+  if (const Status s = desired_.evaluate(constraint_, *cdata_, q, J_, ref); s != Status::Ok)
+    return s;
   // commanded multipliers lambda_c = lambda_d - K_F (lambda_meas - lambda_d)
-  tmp_r_ = lambda_meas_ - lambda_d_;
-  lambda_c_ = lambda_d_;
+  tmp_r_ = lambda_meas_ - desired_.lambdaD();
+  lambda_c_ = desired_.lambdaD();
   lambda_c_.noalias() -= prm_.K_F * tmp_r_;
 
   // tau = M qdd_c + h - J^T S^-1 (J qdd_c + Jdot qd) + J^T lambda_c

@@ -28,6 +28,7 @@
 
 #include "apfc/constraint/constraint.hpp"
 #include "apfc/control/controller.hpp"
+#include "apfc/control/desired_force.hpp"
 #include "apfc/model/robot_model.hpp"
 
 namespace apfc {
@@ -60,7 +61,7 @@ class ImpedanceController final : public Controller {
 
   // The static spring force (J K^-1 J^T)^-1 J (q_r - q) (r).
   const Vector& lambdaHat() const override { return lambda_spring_; }
-  const Vector& lambdaDesired() const override { return lambda_d_; }
+  const Vector& lambdaDesired() const override { return desired_.lambdaD(); }
   void thetaHat(const VectorCRef& /*z*/, VectorRef theta_hat) const override {
     theta_hat = prm_.theta_hat0;
   }
@@ -80,8 +81,9 @@ class ImpedanceController final : public Controller {
   std::unique_ptr<ConstraintData> cdata_;
   Matrix Kinv_;
   // workspace
-  Matrix J_, Jd_, Js_, JJt_, KinvJt_, JKJ_;
-  Vector G_, delta_, qr_e_, ed_, f_d_, lambda_d_, lambda_spring_, tmp_r_, tau_;
+  Matrix J_, Jd_, JJt_, KinvJt_, JKJ_;
+  DesiredForce desired_;  // lambda_d (eq. 37)
+  Vector G_, delta_, qr_e_, ed_, lambda_spring_, tmp_r_, tau_;
   Eigen::LLT<Matrix> JJt_llt_, JKJ_llt_;
 };
 

@@ -42,6 +42,7 @@
 #include "apfc/constraint/constraint.hpp"
 #include "apfc/control/adaptation.hpp"
 #include "apfc/control/controller.hpp"
+#include "apfc/control/desired_force.hpp"
 #include "apfc/estimation/model_multiplier.hpp"
 #include "apfc/estimation/momentum_observer.hpp"
 #include "apfc/estimation/multiplier_estimator.hpp"
@@ -135,7 +136,7 @@ class PaperController final : public Controller {
   void setForceMeasurement(const VectorCRef& lambda_meas) noexcept override;
 
   const Vector& lambdaHat() const override { return lambda_hat_; }
-  const Vector& lambdaDesired() const override { return lambda_d_; }
+  const Vector& lambdaDesired() const override { return desired_.lambdaD(); }
   void thetaHat(const VectorCRef& z, VectorRef theta_hat) const override {
     theta_hat = z.head(l_);
   }
@@ -181,10 +182,10 @@ class PaperController final : public Controller {
   Eigen::PartialPivLU<Matrix> B_lu_;
   bool B_identity_;
   // workspace
-  Vector xb1_, xb2_, qr_d_, qr_dd_, f_d_, lambda_hat_, lambda_d_, Gamma_, du_, s_, Jxb2_, Kfxb2_,
+  Vector xb1_, xb2_, qr_d_, qr_dd_, lambda_hat_, Gamma_, du_, s_, Jxb2_, Kfxb2_,
       wts_, tmp_n_, ytx_;
-  Matrix Y_, J_, Js_, Y2_, JJt_, Y2tY2_;
-  Eigen::LLT<Matrix> JJt_llt_;
+  Matrix Y_, J_, Y2_, Y2tY2_;
+  DesiredForce desired_;  // lambda_d and f_d (eq. 37)
   Eigen::SelfAdjointEigenSolver<Matrix> eig_;
   double rho_ = 0.0, eps_ = 0.0;
 

@@ -36,6 +36,7 @@
 
 #include "apfc/constraint/constraint.hpp"
 #include "apfc/control/controller.hpp"
+#include "apfc/control/desired_force.hpp"
 #include "apfc/model/robot_model.hpp"
 
 namespace apfc {
@@ -72,7 +73,7 @@ class ReducedStateController final : public Controller {
 
   // lambda_hat: the measurement the law used (r).
   const Vector& lambdaHat() const override { return lambda_meas_; }
-  const Vector& lambdaDesired() const override { return lambda_d_; }
+  const Vector& lambdaDesired() const override { return desired_.lambdaD(); }
   void thetaHat(const VectorCRef& /*z*/, VectorRef theta_hat) const override {
     theta_hat = prm_.theta;
   }
@@ -91,9 +92,10 @@ class ReducedStateController final : public Controller {
   std::unique_ptr<RobotData> rdata_;
   std::unique_ptr<ConstraintData> cdata_;
   // workspace
-  Matrix M_, J_, Js_, MinvJt_, S_, JJt_;
-  Vector h_, qdd_c_, e_, ed_, f_d_, b_, jdqd_, lambda_meas_, lambda_d_, lambda_c_, tmp_r_, tau_;
-  Eigen::LLT<Matrix> Mllt_, Sllt_, JJt_llt_;
+  Matrix M_, J_, MinvJt_, S_;
+  DesiredForce desired_;  // lambda_d (eq. 37)
+  Vector h_, qdd_c_, e_, ed_, b_, jdqd_, lambda_meas_, lambda_c_, tmp_r_, tau_;
+  Eigen::LLT<Matrix> Mllt_, Sllt_;
 };
 
 }  // namespace apfc

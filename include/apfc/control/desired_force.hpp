@@ -1,0 +1,37 @@
+// The desired contact force of eq. 37 at the current configuration, shared by every controller:
+//
+//   lambda_d given:          f_d = J^T(q) lambda_d                                  (eq. 37)
+//   F_sd given (Remark 1):   f_d = J_s^T(q) F_sd,  lambda_d = (J J^T)^-1 J f_d
+//
+// lambda_d (r) are the multipliers the set-point stands for (the component of f_d along the
+// constraint normals), f_d (n) the joint force. Sized once; evaluate() is real-time safe.
+#pragma once
+
+#include <Eigen/Cholesky>
+
+#include "apfc/constraint/constraint.hpp"
+#include "apfc/core/types.hpp"
+#include "apfc/trajectory/reference.hpp"
+
+namespace apfc {
+
+class DesiredForce {
+ public:
+  // n joints, r constraints, the constraint's sensor dimension (J_s is sensor_dim x n).
+  DesiredForce(int n, int r, int sensor_dim);
+
+  // At q with the constraint Jacobian J (r x n) already evaluated there. Fails with
+  // SingularConstraint if J J^T is singular (Cartesian set-point only). Real-time safe.
+  Status evaluate(const HolonomicConstraint& constraint, ConstraintData& data, const VectorCRef& q,
+                  const Matrix& J, const Reference& ref) noexcept;
+
+  const Vector& lambdaD() const { return lambda_d_; }  // (r)
+  const Vector& fD() const { return f_d_; }            // (n)
+
+ private:
+  Matrix Js_, JJt_;
+  Eigen::LLT<Matrix> JJt_llt_;
+  Vector f_d_, lambda_d_;
+};
+
+}  // namespace apfc

@@ -1,0 +1,32 @@
+#include "apfc/control/desired_force.hpp"
+
+namespace apfc {
+
+DesiredForce::DesiredForce(int n, int r, int sensor_dim)
+    : Js_(Matrix::Zero(sensor_dim, n)),
+      JJt_(Matrix::Zero(r, r)),
+      JJt_llt_(r),
+      f_d_(Vector::Zero(n)),
+      lambda_d_(Vector::Zero(r)) {}
+
+Status DesiredForce::evaluate(const HolonomicConstraint& constraint, ConstraintData& data,
+                              const VectorCRef& q, const Matrix& J, const Reference& ref) noexcept {
+  // real-time safe: preallocated workspace, no exceptions, no I/O
+  if (ref.cartesian_force) {
+    // f_d = J_s^T F_sd and its normal component lambda_d = (J J^T)^-1 J f_d
+    constraint.sensorJacobian(q, data, Js_);
+    f_d_.noalias() = Js_.transpose() * ref.F_sd;
+    JJt_.noalias() = J * J.transpose();
+    JJt_llt_.compute(JJt_);
+    if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
+    lambda_d_.noalias() = J * f_d_;
+    JJt_llt_.solveInPlace(lambda_d_);
+  } else {
+    // f_d = J^T lambda_d (eq. 37)
+    lambda_d_ = ref.lambda_d;
+    f_d_.noalias() = J.transpose() * lambda_d_;
+  }
+  return Status::Ok;
+}
+
+}  // namespace apfc
