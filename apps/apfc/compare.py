@@ -10,7 +10,6 @@ Reads DIR/comparison.json and DIR/<name>/trajectory.csv; writes
 Runs that failed have no CSV and are left out (their row in comparison.md says why).
 """
 import argparse
-import csv
 import json
 import math
 import os
@@ -20,24 +19,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-
-def read_csv(path):
-    with open(path, newline="") as f:
-        reader = csv.reader(f)
-        header = next(reader)
-        cols = {h: [] for h in header}
-        for row in reader:
-            for h, v in zip(header, row):
-                cols[h].append(float(v))
-    return cols
-
-
-def indexed(cols, base):
-    out, i = [], 1
-    while f"{base}_{i}" in cols:
-        out.append(cols[f"{base}_{i}"])
-        i += 1
-    return out
+from figures import indexed, read_csv  # noqa: E402  (beside this script, here and installed)
 
 
 def norm(rows):

@@ -311,6 +311,15 @@ double minEigenvalue(const Matrix& A) {
   return es.eigenvalues().minCoeff();
 }
 
+// A symmetric positive definite dim x dim matrix at key.
+Matrix spdMatrix(const Reader& rd, const char* key, int dim) {
+  Matrix A = rd.matrix(key, dim, dim);
+  if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
+    rd.fail(key, "expected a symmetric matrix");
+  if (!(minEigenvalue(A) > 0.0)) rd.fail(key, "expected a positive definite matrix");
+  return A;
+}
+
 }  // namespace
 
 std::unique_ptr<ReferenceGenerator> Scenario::makeReference() const {
@@ -702,13 +711,7 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     p.taylor.T = rd.positive("controller.taylor.T");
     p.taylor.continuity = rd.boolean("controller.taylor.continuity");
     const int rp = r * p.taylor.p;
-    auto spd = [&](const char* key, int dim) {
-      Matrix A = rd.matrix(key, dim, dim);
-      if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
-        rd.fail(key, "expected a symmetric matrix");
-      if (!(minEigenvalue(A) > 0.0)) rd.fail(key, "expected a positive definite matrix");
-      return A;
-    };
+    auto spd = [&](const char* key, int dim) { return spdMatrix(rd, key, dim); };
     p.K_v = spd("controller.K_v", n);
     p.P = spd("controller.P", n);
     p.K_f = spd("controller.K_f", n);
@@ -890,13 +893,7 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
 
   // ---- baselines (docs/baselines.md)
   {
-    auto spd = [&](const char* key, int dim) {
-      Matrix A = rd.matrix(key, dim, dim);
-      if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
-        rd.fail(key, "expected a symmetric matrix");
-      if (!(minEigenvalue(A) > 0.0)) rd.fail(key, "expected a positive definite matrix");
-      return A;
-    };
+    auto spd = [&](const char* key, int dim) { return spdMatrix(rd, key, dim); };
     ReducedStateParams& rs = sc->reduced_state;
     rs.K_p = spd("controller.reduced_state.K_p", n);
     rs.K_d = spd("controller.reduced_state.K_d", n);
