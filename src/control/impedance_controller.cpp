@@ -42,7 +42,10 @@ ImpedanceController::ImpedanceController(const RobotModel& model,
       n_(model.nq()),
       r_(constraint.dim()),
       l_(model.numParameters()),
-      desired_(model.nq(), constraint.dim(), constraint.sensorDim()) {
+      desired_(model.nq(), constraint.dim(), constraint.sensorDim()),
+      // sized in place: move-assigning a sized, never-computed factorisation reads its unset info
+      JJt_llt_(constraint.dim()),
+      JKJ_llt_(constraint.dim()) {
   if (constraint.nq() != n_)
     throw std::invalid_argument("constraint and model disagree on the number of joints");
   prm_.validate(n_, l_);
@@ -61,8 +64,6 @@ ImpedanceController::ImpedanceController(const RobotModel& model,
   lambda_spring_.setZero(r_);
   tmp_r_.setZero(r_);
   tau_.setZero(n_);
-  JJt_llt_ = Eigen::LLT<Matrix>(r_);
-  JKJ_llt_ = Eigen::LLT<Matrix>(r_);
 }
 
 Status ImpedanceController::evaluate(double /*t*/, const VectorCRef& q, const VectorCRef& qd,

@@ -47,7 +47,10 @@ ReducedStateController::ReducedStateController(const RobotModel& model,
       n_(model.nq()),
       r_(constraint.dim()),
       l_(model.numParameters()),
-      desired_(model.nq(), constraint.dim(), constraint.sensorDim()) {
+      desired_(model.nq(), constraint.dim(), constraint.sensorDim()),
+      // sized in place: move-assigning a sized, never-computed factorisation reads its unset info
+      Mllt_(model.nq()),
+      Sllt_(constraint.dim()) {
   if (constraint.nq() != n_)
     throw std::invalid_argument("constraint and model disagree on the number of joints");
   prm_.validate(n_, r_, l_);
@@ -67,8 +70,6 @@ ReducedStateController::ReducedStateController(const RobotModel& model,
   lambda_c_.setZero(r_);
   tmp_r_.setZero(r_);
   tau_.setZero(n_);
-  Mllt_ = Eigen::LLT<Matrix>(n_);
-  Sllt_ = Eigen::LLT<Matrix>(r_);
 }
 
 void ReducedStateController::setForceMeasurement(const VectorCRef& lambda_meas) noexcept {
