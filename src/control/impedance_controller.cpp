@@ -1,27 +1,14 @@
 #include "apfc/control/impedance_controller.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "matrix_checks.hpp"
+
 namespace apfc {
 
-namespace {
-
-void requireSpd(const Matrix& A, int n, const std::string& name) {
-  if (A.rows() != n || A.cols() != n)
-    throw std::invalid_argument(name + ": expected a " + std::to_string(n) + "x" +
-                                std::to_string(n) + " matrix");
-  if (!A.allFinite()) throw std::invalid_argument(name + ": non-finite entry");
-  if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
-    throw std::invalid_argument(name + ": expected a symmetric matrix");
-  Eigen::SelfAdjointEigenSolver<Matrix> es(A, Eigen::EigenvaluesOnly);
-  if (!(es.eigenvalues().minCoeff() > 0.0))
-    throw std::invalid_argument(name + ": expected a positive definite matrix");
-}
-
-}  // namespace
+using detail::requireSpd;
 
 void ImpedanceParams::validate(int n, int l) const {
   requireSpd(K, n, "impedance.K");

@@ -1,37 +1,17 @@
 #include "apfc/control/reduced_state_controller.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <stdexcept>
 #include <string>
 
+#include "matrix_checks.hpp"
+
 namespace apfc {
 
-namespace {
-
-void requireSize(const Matrix& A, int rows, int cols, const std::string& name) {
-  if (A.rows() != rows || A.cols() != cols)
-    throw std::invalid_argument(name + ": expected a " + std::to_string(rows) + "x" +
-                                std::to_string(cols) + " matrix, got " + std::to_string(A.rows()) +
-                                "x" + std::to_string(A.cols()));
-  if (!A.allFinite()) throw std::invalid_argument(name + ": non-finite entry");
-  if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
-    throw std::invalid_argument(name + ": expected a symmetric matrix");
-}
-
-double minEig(const Matrix& A) {
-  Eigen::SelfAdjointEigenSolver<Matrix> es(A, Eigen::EigenvaluesOnly);
-  return es.eigenvalues().minCoeff();
-}
-
-}  // namespace
-
 void ReducedStateParams::validate(int n, int r, int l) const {
-  requireSize(K_p, n, n, "reduced_state.K_p");
-  if (!(minEig(K_p) > 0.0)) throw std::invalid_argument("reduced_state.K_p: expected SPD");
-  requireSize(K_d, n, n, "reduced_state.K_d");
-  if (!(minEig(K_d) > 0.0)) throw std::invalid_argument("reduced_state.K_d: expected SPD");
-  requireSize(K_F, r, r, "reduced_state.K_F");
-  if (!(minEig(K_F) >= 0.0))
+  detail::requireSpd(K_p, n, "reduced_state.K_p");
+  detail::requireSpd(K_d, n, "reduced_state.K_d");
+  detail::requireSymmetric(K_F, r, r, "reduced_state.K_F");
+  if (!(detail::minEigenvalue(K_F) >= 0.0))
     throw std::invalid_argument("reduced_state.K_F: expected a positive semidefinite matrix");
   if (theta.size() != l || !theta.allFinite())
     throw std::invalid_argument("reduced_state.theta: expected " + std::to_string(l) +
