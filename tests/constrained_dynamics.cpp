@@ -1,5 +1,7 @@
 // The constrained plant (eq. 15, 17, 19): the KKT solve against the closed form, the constraint
 // acceleration identity, energy conservation, and singularity detection.
+#include "apfc/sim/constrained_dynamics.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
@@ -9,7 +11,6 @@
 #include "apfc/constraint/worktable.hpp"
 #include "apfc/model/two_link.hpp"
 #include "apfc/sim/analytic_plant.hpp"
-#include "apfc/sim/constrained_dynamics.hpp"
 #include "test_support.hpp"
 
 using namespace apfc;
@@ -105,7 +106,7 @@ TEST(ConstrainedDynamics, SingularConstraintIsReported) {
   PlanarWorktable table({1.0, 1.0}, 2.0);
   ConstrainedDynamics dyn(model, model.parameters(), table, nullptr, DynamicsOptions{});
   Eigen::VectorXd q(2), qd = Eigen::VectorXd::Zero(2), tau = Eigen::VectorXd::Ones(2), qdd(2),
-      lambda(1);
+                        lambda(1);
   q << M_PI / 2, 0.0;
   EXPECT_EQ(dyn.solve(0.0, q, qd, tau, qdd, lambda), Status::SingularConstraint);
 }

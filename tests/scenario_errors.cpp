@@ -64,7 +64,11 @@ void expectError(const std::string& text, const std::string& key, const std::str
   } catch (const ScenarioError& e) {
     const std::string msg = e.what();
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-    EXPECT_TRUE(std::regex_search(msg, std::regex("^" + std::regex_replace(p.string(), std::regex("[.^$|()\\[\\]{}*+?\\\\]"), "\\$&") + ":[0-9]+: " + key + ": ")))
+    EXPECT_TRUE(std::regex_search(
+        msg,
+        std::regex("^" +
+                   std::regex_replace(p.string(), std::regex("[.^$|()\\[\\]{}*+?\\\\]"), "\\$&") +
+                   ":[0-9]+: " + key + ": ")))
         << msg;
     EXPECT_NE(msg.find(what), std::string::npos) << msg;
   }
@@ -72,7 +76,8 @@ void expectError(const std::string& text, const std::string& key, const std::str
 
 int runCli(const std::string& args, std::string* err = nullptr) {
   const fs::path errf = tmpDir() / "stderr.txt";
-  const std::string cmd = std::string(APFC_CLI) + " " + args + " 2> " + errf.string() + " > /dev/null";
+  const std::string cmd =
+      std::string(APFC_CLI) + " " + args + " 2> " + errf.string() + " > /dev/null";
   const int rc = std::system(cmd.c_str());
   if (err) {
     std::ifstream in(errf);
@@ -97,24 +102,46 @@ TEST(ScenarioErrors, PaperScenarioLoads) {
   EXPECT_EQ(sc->values["disturbance"]["type"], "none");
 }
 
-TEST(ScenarioErrors, UnknownKey) { expectError(withLine("k_eps:", "k_epsilon: 1.0"), "controller.k_epsilon", "unknown key"); }
-TEST(ScenarioErrors, MissingKey) { expectError(withLine("q: [0.1", "# q removed"), "initial.q", "missing required key"); }
+TEST(ScenarioErrors, UnknownKey) {
+  expectError(withLine("k_eps:", "k_epsilon: 1.0"), "controller.k_epsilon", "unknown key");
+}
+TEST(ScenarioErrors, MissingKey) {
+  expectError(withLine("q: [0.1", "# q removed"), "initial.q", "missing required key");
+}
 TEST(ScenarioErrors, MissingRequiredKey) {
   expectError(withLine("theta_hat0:", "# removed"), "controller", "exactly one of theta_hat0");
 }
-TEST(ScenarioErrors, WrongType) { expectError(withLine("k_eps:", "k_eps: fast"), "controller.k_eps", "expected a number"); }
-TEST(ScenarioErrors, NonFinite) { expectError(withLine("eps0:", "eps0: .nan"), "controller.eps0", "finite"); }
-TEST(ScenarioErrors, NonPositiveMass) { expectError(withLine("masses:", "masses: [1.0, 0.0]"), "robot.masses", "masses > 0"); }
+TEST(ScenarioErrors, WrongType) {
+  expectError(withLine("k_eps:", "k_eps: fast"), "controller.k_eps", "expected a number");
+}
+TEST(ScenarioErrors, NonFinite) {
+  expectError(withLine("eps0:", "eps0: .nan"), "controller.eps0", "finite");
+}
+TEST(ScenarioErrors, NonPositiveMass) {
+  expectError(withLine("masses:", "masses: [1.0, 0.0]"), "robot.masses", "masses > 0");
+}
 TEST(ScenarioErrors, NonPositiveInterval) {
-  expectError(withLine("taylor:", "taylor: {p: 2, T: 0.0, continuity: false}"), "controller.taylor.T", "> 0");
+  expectError(withLine("taylor:", "taylor: {p: 2, T: 0.0, continuity: false}"),
+              "controller.taylor.T", "> 0");
 }
 TEST(ScenarioErrors, TooFewTaylorTerms) {
-  expectError(withLine("taylor:", "taylor: {p: 0, T: 0.4, continuity: false}"), "controller.taylor.p", ">= 1");
+  expectError(withLine("taylor:", "taylor: {p: 0, T: 0.4, continuity: false}"),
+              "controller.taylor.p", ">= 1");
 }
-TEST(ScenarioErrors, GainNotPositiveDefinite) { expectError(withLine("K_v:", "K_v: [30, -1]"), "controller.K_v", "positive definite"); }
-TEST(ScenarioErrors, GainNotSymmetric) { expectError(withLine("P:", "P: [[3, 1], [0, 3]]"), "controller.P", "symmetric"); }
-TEST(ScenarioErrors, DimensionMismatch) { expectError(withLine("theta_hat0:", "theta_hat0: [0.5, 0.5, 0.5]"), "controller.theta_hat0", "expected 2 numbers"); }
-TEST(ScenarioErrors, BadChoice) { expectError(withLine("mode:", "mode: realtime"), "simulation.mode", "expected one of continuous, sampled"); }
+TEST(ScenarioErrors, GainNotPositiveDefinite) {
+  expectError(withLine("K_v:", "K_v: [30, -1]"), "controller.K_v", "positive definite");
+}
+TEST(ScenarioErrors, GainNotSymmetric) {
+  expectError(withLine("P:", "P: [[3, 1], [0, 3]]"), "controller.P", "symmetric");
+}
+TEST(ScenarioErrors, DimensionMismatch) {
+  expectError(withLine("theta_hat0:", "theta_hat0: [0.5, 0.5, 0.5]"), "controller.theta_hat0",
+              "expected 2 numbers");
+}
+TEST(ScenarioErrors, BadChoice) {
+  expectError(withLine("mode:", "mode: realtime"), "simulation.mode",
+              "expected one of continuous, sampled");
+}
 TEST(ScenarioErrors, InitialStateOffTheConstraint) {
   std::string text = withLine("complete:", "complete: false");
   expectError(text, "initial.q", "off the constraint");
@@ -179,9 +206,11 @@ TEST(ScenarioErrors, NumericalFailureExitsWithThreeAndLeavesNoResults) {
 TEST(ScenarioErrors, SingularConstraintDuringRunIsReported) {
   // table at the arm's full reach: J = 0 at the only admissible configuration
   std::string text = withLine("y0:", "y0: 2.0");
-  text = std::regex_replace(text, std::regex("q: \\[0\\.1, -0\\.5\\]"), "q: [1.5707963267948966, 0.0]");
+  text = std::regex_replace(text, std::regex("q: \\[0\\.1, -0\\.5\\]"),
+                            "q: [1.5707963267948966, 0.0]");
   text = std::regex_replace(text, std::regex("complete: true"), "complete: false");
-  text = std::regex_replace(text, std::regex("amplitude: 1\\.0, omega: 1\\.0"), "amplitude: 0.0, offset: 1.5707963267948966");
+  text = std::regex_replace(text, std::regex("amplitude: 1\\.0, omega: 1\\.0"),
+                            "amplitude: 0.0, offset: 1.5707963267948966");
   const fs::path q = writeScenario(text);
   const fs::path out = tmpDir() / "out";
   std::string err;

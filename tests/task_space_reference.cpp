@@ -40,11 +40,16 @@ void checkConsistency(const std::string& file, double t_end) {
 
 }  // namespace
 
-TEST(TaskSpaceReference, Planar3OnTheTableConsistent) { checkConsistency("scenarios/planar3_table.yaml", 2.0); }
-TEST(TaskSpaceReference, Iiwa14CircleConsistent) { checkConsistency("scenarios/iiwa14_table.yaml", 1.0); }
+TEST(TaskSpaceReference, Planar3OnTheTableConsistent) {
+  checkConsistency("scenarios/planar3_table.yaml", 2.0);
+}
+TEST(TaskSpaceReference, Iiwa14CircleConsistent) {
+  checkConsistency("scenarios/iiwa14_table.yaml", 1.0);
+}
 
 TEST(TaskSpaceReference, ToolPointFollowsThePath) {
-  auto sc = loadScenario(test::sourcePath("scenarios/iiwa14_table.yaml"), {"simulation.duration=1"});
+  auto sc =
+      loadScenario(test::sourcePath("scenarios/iiwa14_table.yaml"), {"simulation.duration=1"});
   auto gen = sc->makeReference();
   auto cd = sc->constraint->createData();
   TaskPath path(sc->task_path);

@@ -1,10 +1,10 @@
 // The piecewise Taylor representation of section II: exactness for polynomials (eq. 6 with
 // h = 0), the remainder bound (eq. 12), interval handling and the continuity option.
+#include "apfc/estimation/taylor_estimator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "apfc/estimation/taylor_estimator.hpp"
 
 using namespace apfc;
 

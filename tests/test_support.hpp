@@ -17,12 +17,16 @@ class Rng {
     for (int i = 0; i < n; ++i) v[i] = u(gen_);
     return v;
   }
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(gen_); }
+  double uniform(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(gen_);
+  }
 
  private:
   std::mt19937 gen_;
 };
 
-inline std::string sourcePath(const std::string& rel) { return std::string(APFC_SOURCE_DIR) + "/" + rel; }
+inline std::string sourcePath(const std::string& rel) {
+  return std::string(APFC_SOURCE_DIR) + "/" + rel;
+}
 
 }  // namespace apfc::test

@@ -21,8 +21,10 @@ std::vector<Case> cases() {
   TwoLinkParams other;
   other.m1 = 1.7, other.m2 = 0.6, other.l1 = 0.9, other.l2 = 0.7, other.lc1 = 0.3, other.lc2 = 0.4;
   other.I1 = 0.05, other.I2 = 0.02, other.g = 9.81;
-  return {{paper, TwoLinkParameterization::Masses}, {paper, TwoLinkParameterization::Base},
-          {other, TwoLinkParameterization::Masses}, {other, TwoLinkParameterization::Base}};
+  return {{paper, TwoLinkParameterization::Masses},
+          {paper, TwoLinkParameterization::Base},
+          {other, TwoLinkParameterization::Masses},
+          {other, TwoLinkParameterization::Base}};
 }
 
 }  // namespace

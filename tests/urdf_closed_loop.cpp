@@ -30,8 +30,9 @@ Window positionError(const TrajectoryLog& log, int n, double a0, double a1, doub
 }
 
 RunOutput run(const std::string& file, const std::string& mode, double duration) {
-  auto sc = loadScenario(test::sourcePath(file), {"simulation.mode=" + mode,
-                                                   "simulation.duration=" + std::to_string(duration)});
+  auto sc =
+      loadScenario(test::sourcePath(file),
+                   {"simulation.mode=" + mode, "simulation.duration=" + std::to_string(duration)});
   return runScenario(*sc);
 }
 
@@ -59,8 +60,8 @@ TEST(UrdfClosedLoop, Iiwa14TracksTheCircleWithGravityAndParameterError) {
     ASSERT_TRUE(r->result.ok()) << r->result.message;
     EXPECT_LT(r->metrics.max_phi, 1e-9);
     const Window w = positionError(r->result.log, 7, 0.5, 1.5, 3.0, 4.0);
-    EXPECT_LT(w.late, 0.03);           // measured 1.4e-2 rad at 4 s, 1.1e-2 at 8 s
-    EXPECT_LT(w.late, w.early);        // converging
+    EXPECT_LT(w.late, 0.03);     // measured 1.4e-2 rad at 4 s, 1.1e-2 at 8 s
+    EXPECT_LT(w.late, w.early);  // converging
     // the force is bounded but far from 10 N: the 20% gravity-model error presses into the table
     EXPECT_LT(r->metrics.max_force_err_second_half, 40.0);
     EXPECT_GT(r->metrics.mean_lambda_second_half, 10.0);

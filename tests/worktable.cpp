@@ -1,9 +1,10 @@
 // The worktable constraint (eq. 61, 63) for planar chains: J, Jdot qd and J_s against finite
 // differences, and the projections onto the manifold.
+#include "apfc/constraint/worktable.hpp"
+
 #include <gtest/gtest.h>
 
 #include "apfc/constraint/projection.hpp"
-#include "apfc/constraint/worktable.hpp"
 #include "test_support.hpp"
 
 using namespace apfc;

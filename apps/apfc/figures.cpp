@@ -11,8 +11,10 @@ namespace {
 std::string quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -46,8 +48,9 @@ std::string drawFigures(const std::string& run_dir, const std::string& out_dir) 
     return "no Python interpreter with matplotlib found (tried $APFC_PYTHON, /usr/bin/python3, "
            "python3); install Debian's python3-matplotlib or pass --no-figures";
   const std::string script = figureScript();
-  if (script.empty()) return "figures.py not found (looked in " APFC_FIGURES_SOURCE " and "
-                             APFC_FIGURES_INSTALLED ")";
+  if (script.empty())
+    return "figures.py not found (looked in " APFC_FIGURES_SOURCE " and " APFC_FIGURES_INSTALLED
+           ")";
   const std::string cmd =
       quote(python) + " " + quote(script) + " " + quote(run_dir) + " --out " + quote(out_dir);
   if (std::system(cmd.c_str()) != 0) return "figure script failed: " + cmd;
@@ -66,8 +69,8 @@ std::string runFigureScript(const std::string& name, const std::vector<std::stri
       break;
     }
   if (script.empty())
-    return name + " not found (looked in " APFC_SCRIPTS_SOURCE_DIR " and " APFC_SCRIPTS_INSTALLED_DIR
-                  ")";
+    return name + " not found (looked in " APFC_SCRIPTS_SOURCE_DIR
+                  " and " APFC_SCRIPTS_INSTALLED_DIR ")";
   std::string cmd = quote(python) + " " + quote(script);
   for (const auto& a : args) cmd += " " + quote(a);
   if (std::system(cmd.c_str()) != 0) return "figure script failed: " + cmd;

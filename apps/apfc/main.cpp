@@ -2,7 +2,7 @@
 //
 //   apfc run SCENARIO.yaml --out DIR     simulate a scenario; write the CSV, summary and figures
 //   apfc compare SCENARIO.yaml --out DIR  every registered controller on one scenario, side by side
-//   apfc study NAME --out DIR             a parameter sweep (kf, taylor, mismatch, noise, rate, ...)
+//   apfc study NAME --out DIR             a parameter sweep (kf, taylor, mismatch, ...)
 //   apfc keys                             print the scenario file reference (Markdown)
 //   apfc model --urdf FILE --q ...        dynamics of a URDF chain at one state, as JSON
 //
@@ -30,9 +30,9 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitRunFailed = 3;
 constexpr int kExitOutputFailed = 4;
 
-const char* kResultFiles[] = {"trajectory.csv", "summary.json", "fig3.png", "fig4.png",
-                              "fig5.png",       "fig6.png",     "fig7.png", "fig8.png",
-                              "fig_compare.png", "fig_mujoco_force.png"};
+const char* kResultFiles[] = {
+    "trajectory.csv", "summary.json", "fig3.png", "fig4.png",        "fig5.png",
+    "fig6.png",       "fig7.png",     "fig8.png", "fig_compare.png", "fig_mujoco_force.png"};
 
 // Progress on stderr once a run has taken more than a second.
 class Progress {
@@ -53,8 +53,8 @@ class Progress {
     }
   }
   void done() {
-    if (shown_) std::fprintf(stderr, "\r  [%-25s] 100%%  %.1f s\n", std::string(25, '#').c_str(),
-                             elapsed());
+    if (shown_)
+      std::fprintf(stderr, "\r  [%-25s] 100%%  %.1f s\n", std::string(25, '#').c_str(), elapsed());
   }
 
  private:
@@ -160,7 +160,8 @@ int runCommand(const RunRequest& req) {
     }
     fs::create_directories(stage / "compare");
     apfc::writeCsv(o.result.log, (stage / "compare" / "trajectory.csv").string());
-    apfc::writeFileAtomically((stage / "compare" / "summary.json").string(), o.summary.dump(2) + "\n");
+    apfc::writeFileAtomically((stage / "compare" / "summary.json").string(),
+                              o.summary.dump(2) + "\n");
   }
   if (figures) {
     const std::string err = apfc::cli::drawFigures(stage.string(), stage.string());
@@ -201,8 +202,9 @@ int main(int argc, char** argv) {
       "failure."};
   app.require_subcommand(1);
 
-  auto* run = app.add_subcommand("run", "Simulate a scenario and write trajectory.csv, "
-                                        "summary.json and fig3.png..fig8.png into --out");
+  auto* run = app.add_subcommand("run",
+                                 "Simulate a scenario and write trajectory.csv, "
+                                 "summary.json and fig3.png..fig8.png into --out");
   RunRequest rreq;
   run->add_option("scenario", rreq.file, "Scenario file (YAML; see `apfc keys`)")->required();
   run->add_option("--out,-o", rreq.out, "Output directory (created if missing)")->required();
@@ -224,8 +226,9 @@ int main(int argc, char** argv) {
   auto* keys = app.add_subcommand("keys", "Print the scenario file reference (Markdown)");
 
   auto* model = app.add_subcommand(
-      "model", "Print a URDF chain's M, C, C qd, G, RNEA torque, tip Jacobian and regressor at "
-               "one state as JSON (to check a URDF against another tool)");
+      "model",
+      "Print a URDF chain's M, C, C qd, G, RNEA torque, tip Jacobian and regressor at "
+      "one state as JSON (to check a URDF against another tool)");
   apfc::cli::ModelRequest mreq;
   model->add_option("--urdf", mreq.urdf, "URDF file")->required();
   model->add_option("--base", mreq.base, "Base link (default: the URDF's root link)");
@@ -233,7 +236,9 @@ int main(int argc, char** argv) {
   model->add_option("--gravity", mreq.gravity, "Gravity gx,gy,gz in the base frame [m/s^2]")
       ->delimiter(',')
       ->expected(3);
-  model->add_option("--q", mreq.q, "Joint positions q1,...,qn [rad or m]")->delimiter(',')->required();
+  model->add_option("--q", mreq.q, "Joint positions q1,...,qn [rad or m]")
+      ->delimiter(',')
+      ->required();
   model->add_option("--qd", mreq.qd, "Joint velocities (default 0)")->delimiter(',');
   model->add_option("--qdd", mreq.qdd, "Joint accelerations: adds tau_rnea")->delimiter(',');
 

@@ -33,7 +33,8 @@ int modelCommand(const ModelRequest& req) {
 #ifdef APFC_HAVE_URDF
   std::shared_ptr<const rbd::Chain> chain;
   try {
-    chain = std::make_shared<const rbd::Chain>(urdf::loadChainFromUrdf(req.urdf, req.base, req.tip));
+    chain =
+        std::make_shared<const rbd::Chain>(urdf::loadChainFromUrdf(req.urdf, req.base, req.tip));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "apfc: %s\n", e.what());
     return 2;
@@ -42,7 +43,9 @@ int modelCommand(const ModelRequest& req) {
   auto sized = [&](const std::vector<double>& v, const char* name, bool required) {
     if (v.empty() && !required) return Eigen::VectorXd(Eigen::VectorXd::Zero(n));
     if (static_cast<int>(v.size()) != n) {
-      std::fprintf(stderr, "apfc: model: %s: expected %d comma-separated values (the chain %s -> %s has %d joints), got %zu\n",
+      std::fprintf(stderr,
+                   "apfc: model: %s: expected %d comma-separated values (the chain %s -> %s has %d "
+                   "joints), got %zu\n",
                    name, n, chain->baseName().c_str(), chain->tipName().c_str(), n, v.size());
       return Eigen::VectorXd();
     }
@@ -69,7 +72,8 @@ int modelCommand(const ModelRequest& req) {
   model.coriolis(theta, q, qd, *data, C);
   model.gravity(theta, q, *data, G);
   model.bias(theta, q, qd, *data, h);
-  const Eigen::VectorXd qdd_or_zero = qdd.size() == n ? qdd : Eigen::VectorXd(Eigen::VectorXd::Zero(n));
+  const Eigen::VectorXd qdd_or_zero =
+      qdd.size() == n ? qdd : Eigen::VectorXd(Eigen::VectorXd::Zero(n));
   model.regressor(q, qd, qd, qdd_or_zero, *data, Y);
   rbd::ChainData cd(*chain);
   rbd::tipJacobian(*chain, cd, q, J);
@@ -94,7 +98,8 @@ int modelCommand(const ModelRequest& req) {
   out["J_tip"] = matrixJson(J);
   out["J_tip_rows"] = "linear velocity (3) then angular velocity (3), base frame";
   out["regressor"] = matrixJson(Y);
-  out["regressor_arguments"] = "Y(q, qd, qr_d = qd, qr_dd = qdd or 0): Y parameters = M qdd + C qd + G";
+  out["regressor_arguments"] =
+      "Y(q, qd, qr_d = qd, qr_dd = qdd or 0): Y parameters = M qdd + C qd + G";
   out["parameters"] = vec(theta);
   out["parameter_names"] = model.parameterNames();
   std::cout << out.dump(2) << "\n";

@@ -15,8 +15,8 @@ constexpr double kInertiaFloorRate = 100.0;
 void requireSize(const Matrix& A, int rows, int cols, const char* name) {
   if (A.rows() != rows || A.cols() != cols)
     throw std::invalid_argument(std::string(name) + ": expected a " + std::to_string(rows) + "x" +
-                                std::to_string(cols) + " matrix, got " +
-                                std::to_string(A.rows()) + "x" + std::to_string(A.cols()));
+                                std::to_string(cols) + " matrix, got " + std::to_string(A.rows()) +
+                                "x" + std::to_string(A.cols()));
 }
 
 void requireSpd(const Matrix& A, const char* name) {
@@ -345,8 +345,8 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
     if (prm_.estimator == MultiplierEstimator::Measured) {
       lambda_obs_ = lambda_meas_;  // the sensor's reading in place of W_lambda psi_hat
     } else if (usesObserver()) {
-      const Status st = obs_->residual(theta_hat, q, qd, z.segment(off_obs_, n_), r_obs_,
-                                       lambda_obs_);
+      const Status st =
+          obs_->residual(theta_hat, q, qd, z.segment(off_obs_, n_), r_obs_, lambda_obs_);
       if (st != Status::Ok) return st;
     } else if (off_mmf_ >= 0) {
       lambda_obs_ = z.segment(off_mmf_, r_);  // filtered model multiplier: a state
@@ -420,8 +420,8 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   if (prm_.adaptation == AdaptationLaw::Composite) {
     // composite: + k_e Y_f^T e, e = Y_f theta_hat - tau_f in the tangent space of the constraint
     const int nx = tpf_->stateSize();
-    const Status st = tpf_->evaluate(q, qd, tau, z.segment(off_cmp_, nx), Yf_, tf_,
-                                     zdot.segment(off_cmp_, nx));
+    const Status st =
+        tpf_->evaluate(q, qd, tau, z.segment(off_cmp_, nx), Yf_, tf_, zdot.segment(off_cmp_, nx));
     if (st != Status::Ok) return st;
     pe_.noalias() = Yf_ * theta_hat;
     pe_ -= tf_;
@@ -487,8 +487,7 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   zdot[l_ + rp_] = eps_ > prm_.eps_min ? -eps_ / prm_.k_eps : 0.0;
   // momentum observer: sdot = tau + C_hat^T qd - G_hat + r_obs + M(theta_hat_dot) qd
   if (off_obs_ >= 0)
-    obs_->stateDerivative(theta_hat, zdot.head(l_), q, qd, tau, r_obs_,
-                          zdot.segment(off_obs_, n_));
+    obs_->stateDerivative(theta_hat, zdot.head(l_), q, qd, tau, r_obs_, zdot.segment(off_obs_, n_));
 
   // actuator torques Gamma = B^-1 tau (eq. 15)
   if (B_identity_)

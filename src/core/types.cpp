@@ -4,13 +4,20 @@ namespace apfc {
 
 const char* toString(Status s) noexcept {
   switch (s) {
-    case Status::Ok: return "ok";
-    case Status::NonFinite: return "NaN or Inf in the state, torque or multiplier";
-    case Status::SingularConstraint: return "singular constraint system (J M^-1 J^T lost rank)";
-    case Status::ProjectionFailed: return "projection onto the constraint manifold did not converge";
-    case Status::StepTooSmall: return "adaptive integrator reached its minimum step";
-    case Status::TooManySteps: return "adaptive integrator reached its maximum number of steps";
-    case Status::Diverged: return "the state diverged";
+    case Status::Ok:
+      return "ok";
+    case Status::NonFinite:
+      return "NaN or Inf in the state, torque or multiplier";
+    case Status::SingularConstraint:
+      return "singular constraint system (J M^-1 J^T lost rank)";
+    case Status::ProjectionFailed:
+      return "projection onto the constraint manifold did not converge";
+    case Status::StepTooSmall:
+      return "adaptive integrator reached its minimum step";
+    case Status::TooManySteps:
+      return "adaptive integrator reached its maximum number of steps";
+    case Status::Diverged:
+      return "the state diverged";
   }
   return "unknown status";
 }

@@ -19,9 +19,7 @@ TwoLinkModel::TwoLinkModel(const TwoLinkParams& params, TwoLinkParameterization 
   }
 }
 
-int TwoLinkModel::numParameters() const {
-  return kind_ == TwoLinkParameterization::Masses ? 2 : 5;
-}
+int TwoLinkModel::numParameters() const { return kind_ == TwoLinkParameterization::Masses ? 2 : 5; }
 
 std::vector<std::string> TwoLinkModel::parameterNames() const {
   if (kind_ == TwoLinkParameterization::Masses) return {"m1", "m2"};

@@ -20,7 +20,8 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"robot.com", "vector", "[0.5, 0.5]",
        "two_link: joint-to-centre-of-mass distances lc1, lc2 [m], >= 0."},
       {"robot.inertias", "string|vector", "rod",
-       "two_link: link inertias about the centre of mass [kg m^2]: `rod` (I_i = m_i l_i^2 / 12, the "
+       "two_link: link inertias about the centre of mass [kg m^2]: `rod` (I_i = m_i l_i^2 / 12, "
+       "the "
        "paper scenario) or [I1, I2] >= 0."},
       {"robot.gravity", "number|vector", "0 (two_link), [0, 0, -9.81] (urdf)",
        "two_link: gravity along -y of the arm's plane [m/s^2] (0: the paper's horizontal table); "
@@ -101,9 +102,11 @@ const std::vector<KeySpec>& scenarioKeys() {
        "sensor), adaptive_sensor (the paper's law with the measured multiplier in place of the "
        "Taylor estimate: controller.estimator = measured) or impedance (joint impedance, force "
        "set-point by an assumed environment stiffness, sensorless)."},
-      {"controller.K_v", "matrix", "30", "Velocity-error gain K_v (n x n), SPD; eq. 46 wants its "
+      {"controller.K_v", "matrix", "30",
+       "Velocity-error gain K_v (n x n), SPD; eq. 46 wants its "
        "smallest eigenvalue > 1/2. Scalar, diagonal list or full rows."},
-      {"controller.P", "matrix", "3", "Position-error gain P in xb2 (n x n), SPD; eq. 46 wants "
+      {"controller.P", "matrix", "3",
+       "Position-error gain P in xb2 (n x n), SPD; eq. 46 wants "
        "its smallest eigenvalue > 1/2."},
       {"controller.K_f", "matrix", "1", "Force gain K_f (n x n), diagonal positive (eq. 20)."},
       {"controller.Gamma1", "matrix", "10",
@@ -245,7 +248,8 @@ const std::vector<KeySpec>& scenarioKeys() {
       {"sensor.counts_per_turn", "integer", "0",
        "Sampled mode: encoder counts per revolution the controller reads q through, >= 0 (0: no "
        "quantisation)."},
-      {"sensor.q_noise_std", "number", "0", "Sampled mode: white noise on the q reading [rad], >= 0."},
+      {"sensor.q_noise_std", "number", "0",
+       "Sampled mode: white noise on the q reading [rad], >= 0."},
       {"sensor.qd_noise_std", "number", "0",
        "Sampled mode: white noise on the qd reading [rad/s], >= 0 (direct velocity)."},
       {"sensor.velocity", "string", "direct",

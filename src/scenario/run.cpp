@@ -65,8 +65,9 @@ nlohmann::json mujocoSummary(const MujocoPlant& plant, const SimulationResult& r
       events.push_back(ev);
     }
     j["in_contact_at_start"] = plant.inContactAtReset();
-    j["first_contact_at"] = plant.firstContactTime() >= 0.0 ? nlohmann::json(plant.firstContactTime())
-                                                            : nlohmann::json(nullptr);
+    j["first_contact_at"] = plant.firstContactTime() >= 0.0
+                                ? nlohmann::json(plant.firstContactTime())
+                                : nlohmann::json(nullptr);
     j["contact_losses"] = plant.contactLosses();
     j["contact_events"] = events;
     j["events_truncated"] = plant.contactLosses() > MujocoPlant::kMaxContactEvents;
@@ -144,27 +145,26 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   const bool estimates = controller->estimatesMultipliers();
   s["estimates_multipliers"] = estimates;
   if (!estimates)
-    for (const char* k : {"max_abs_lambda_minus_lambda_hat_after_1s",
-                          "max_abs_lambda_minus_lambda_hat_second_half",
-                          "rms_lambda_minus_lambda_hat_second_half",
-                          "rms_lambda_minus_lambda_hat_after_transient",
-                          "max_lambda_minus_lambda_hat_after_transient"})
+    for (const char* k :
+         {"max_abs_lambda_minus_lambda_hat_after_1s", "max_abs_lambda_minus_lambda_hat_second_half",
+          "rms_lambda_minus_lambda_hat_second_half", "rms_lambda_minus_lambda_hat_after_transient",
+          "max_lambda_minus_lambda_hat_after_transient"})
       s["metrics"][k] = nullptr;
-  s["run"] = {{"steps", out.result.steps},
-              {"rejected_steps", out.result.rejected},
-              {"min_step", out.result.min_step},
-              {"controller_updates", out.result.controller_updates},
-              {"controller_calls", out.result.controller_calls},
-              {"controller_time_s", out.result.controller_time_s},
-              {"controller_time_per_call_s",
-               out.result.controller_calls > 0
-                   ? out.result.controller_time_s / static_cast<double>(out.result.controller_calls)
-                   : 0.0},
-              {"wall_time_s", out.result.wall_time},
-              {"real_time_factor",
-               out.result.wall_time > 0 ? sc.sim.duration / out.result.wall_time : 0.0},
-              {"output_rows", out.result.log.numRows()},
-              {"t_end", out.result.t_end}};
+  s["run"] = {
+      {"steps", out.result.steps},
+      {"rejected_steps", out.result.rejected},
+      {"min_step", out.result.min_step},
+      {"controller_updates", out.result.controller_updates},
+      {"controller_calls", out.result.controller_calls},
+      {"controller_time_s", out.result.controller_time_s},
+      {"controller_time_per_call_s",
+       out.result.controller_calls > 0
+           ? out.result.controller_time_s / static_cast<double>(out.result.controller_calls)
+           : 0.0},
+      {"wall_time_s", out.result.wall_time},
+      {"real_time_factor", out.result.wall_time > 0 ? sc.sim.duration / out.result.wall_time : 0.0},
+      {"output_rows", out.result.log.numRows()},
+      {"t_end", out.result.t_end}};
   return out;
 }
 

@@ -133,8 +133,8 @@ class Reader {
     } catch (const YAML::Exception&) {
       fail(path, "expected an integer");
     }
-    if (v < min) fail(path, "expected an integer >= " + std::to_string(min) + ", got " +
-                                std::to_string(v));
+    if (v < min)
+      fail(path, "expected an integer >= " + std::to_string(min) + ", got " + std::to_string(v));
     record(path, v);
     return v;
   }
@@ -203,7 +203,8 @@ class Reader {
                        ", got a list of " + std::to_string(n.size()));
       for (int i = 0; i < rows; ++i) M(i, i) = toNumber(path, n[i]);
     } else if (n.IsSequence()) {
-      if (static_cast<int>(n.size()) != rows) fail(path, "expected " + std::to_string(rows) + " rows");
+      if (static_cast<int>(n.size()) != rows)
+        fail(path, "expected " + std::to_string(rows) + " rows");
       for (int i = 0; i < rows; ++i) {
         const Vector row = toVector(path, n[i], cols);
         M.row(i) = row.transpose();
@@ -290,7 +291,8 @@ void applyOverride(YAML::Node root, const std::string& file, const std::string& 
     throw ScenarioError("--set " + ov + ": value is not YAML: " + e.msg);
   }
   if (findKey(path) == nullptr)
-    throw ScenarioError(file + ": --set " + path + ": unknown key (see docs/scenario-reference.md)");
+    throw ScenarioError(file + ": --set " + path +
+                        ": unknown key (see docs/scenario-reference.md)");
   std::vector<std::string> parts;
   std::stringstream ss(path);
   std::string part;
@@ -335,8 +337,7 @@ std::unique_ptr<ReferenceGenerator> Scenario::makeMotionReference() const {
   // task: the inverse kinematics is solved once, on the run's time span (plus a margin)
   auto kin = makePointKinematics(*constraint, tool_point);
   return std::make_unique<TaskSpaceReference>(*constraint, *kin, TaskPath(task_path), q_guess,
-                                              posture, sim.t0, sim.duration + 0.01,
-                                              task_options);
+                                              posture, sim.t0, sim.duration + 0.01, task_options);
 }
 
 std::unique_ptr<Controller> Scenario::makeController() const {
@@ -360,8 +361,8 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
   } catch (const YAML::BadFile&) {
     throw ScenarioError(file + ": cannot open the scenario file");
   } catch (const YAML::Exception& e) {
-    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " +
-                        e.msg);
+    throw ScenarioError(file + ":" + std::to_string(e.mark.line + 1) +
+                        ": not valid YAML: " + e.msg);
   }
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   for (const auto& ov : overrides) applyOverride(root, file, ov);
@@ -459,8 +460,9 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
 #ifdef APFC_HAVE_URDF
     if (!chain) rd.fail("constraint.type", ctype + " needs robot.type: urdf");
     auto unit3 = [&](const char* key, const char* fallback) {
-      Eigen::Vector3d v = rd.has(key) ? Eigen::Vector3d(rd.vector(key, 3))
-                                      : Eigen::Vector3d(YAML::Load(fallback).as<std::vector<double>>().data());
+      Eigen::Vector3d v =
+          rd.has(key) ? Eigen::Vector3d(rd.vector(key, 3))
+                      : Eigen::Vector3d(YAML::Load(fallback).as<std::vector<double>>().data());
       if (!rd.has(key)) rd.record(key, std::vector<double>{v[0], v[1], v[2]});
       if (!(v.norm() > 0.0)) rd.fail(key, "expected a nonzero direction");
       return v;
@@ -499,9 +501,8 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     for (int k = 0; k < iv.size(); ++k) {
       const int j = static_cast<int>(std::lround(iv[k]));
       if (j != iv[k] || j < 1 || j > n || !seen.insert(j).second)
-        rd.fail("trajectory.independent",
-                "expected " + std::to_string(n - r) + " distinct joint numbers in 1.." +
-                    std::to_string(n));
+        rd.fail("trajectory.independent", "expected " + std::to_string(n - r) +
+                                              " distinct joint numbers in 1.." + std::to_string(n));
       sc->independent.push_back(j - 1);
     }
     const YAML::Node laws = rd.valueOrDefault("trajectory.laws");
@@ -515,17 +516,26 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
       for (auto it = law.begin(); it != law.end(); ++it) {
         const std::string key = it->first.as<std::string>();
         const double v = rd.toNumber("trajectory.laws." + key, it->second);
-        if (key == "amplitude") sl.amplitude = v;
-        else if (key == "omega") sl.omega = v;
-        else if (key == "phase") sl.phase = v;
-        else if (key == "offset") sl.offset = v;
-        else if (key == "rate") sl.rate = v;
-        else rd.fail("trajectory.laws", "unknown law key '" + key +
-                                            "' (expected amplitude, omega, phase, offset, rate)");
+        if (key == "amplitude")
+          sl.amplitude = v;
+        else if (key == "omega")
+          sl.omega = v;
+        else if (key == "phase")
+          sl.phase = v;
+        else if (key == "offset")
+          sl.offset = v;
+        else if (key == "rate")
+          sl.rate = v;
+        else
+          rd.fail("trajectory.laws",
+                  "unknown law key '" + key + "' (expected amplitude, omega, phase, offset, rate)");
       }
       sc->laws.push_back(sl);
-      rec.push_back({{"amplitude", sl.amplitude}, {"omega", sl.omega}, {"phase", sl.phase},
-                     {"offset", sl.offset}, {"rate", sl.rate}});
+      rec.push_back({{"amplitude", sl.amplitude},
+                     {"omega", sl.omega},
+                     {"phase", sl.phase},
+                     {"offset", sl.offset},
+                     {"rate", sl.rate}});
     }
     rd.record("trajectory.laws", rec);
   } else {
@@ -572,17 +582,17 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
       for (size_t k = 0; k < steps.size(); ++k) {
         const YAML::Node st = steps[k];
         if (!st.IsMap() || st.size() != 2 || !st["t"] || !st["lambda_d"])
-          rd.fail("force.schedule", "step " + std::to_string(k + 1) +
-                                        ": expected a map with keys t and lambda_d");
+          rd.fail("force.schedule",
+                  "step " + std::to_string(k + 1) + ": expected a map with keys t and lambda_d");
         ForceStep fs;
         fs.t = rd.toNumber("force.schedule", st["t"]);
         fs.lambda_d = rd.toVector("force.schedule", st["lambda_d"], r);
         if (!sc->force_steps.empty() && !(fs.t > sc->force_steps.back().t))
-          rd.fail("force.schedule", "step " + std::to_string(k + 1) +
-                                        ": expected times increasing");
-        rec.push_back({{"t", fs.t},
-                       {"lambda_d", std::vector<double>(fs.lambda_d.data(),
-                                                        fs.lambda_d.data() + r)}});
+          rd.fail("force.schedule",
+                  "step " + std::to_string(k + 1) + ": expected times increasing");
+        rec.push_back(
+            {{"t", fs.t},
+             {"lambda_d", std::vector<double>(fs.lambda_d.data(), fs.lambda_d.data() + r)}});
         sc->force_steps.push_back(std::move(fs));
       }
       rd.record("force.schedule", rec);
@@ -679,7 +689,8 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
       const Status s = completion.complete(sc->q0, sc->qd0);
       if (s != Status::Ok)
         rd.fail("initial.q", std::string("cannot complete the dependent coordinates from "
-                                         "Phi(q) = 0: ") + toString(s));
+                                         "Phi(q) = 0: ") +
+                                 toString(s));
     } else {
       ManifoldProjector proj(*sc->constraint);
       auto cdata = sc->constraint->createData();
@@ -719,7 +730,8 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     p.Gamma1 = spd("controller.Gamma1", l);
     p.Gamma3 = spd("controller.Gamma3", rp);
     p.B = rd.matrix("controller.B", n, n);
-    if (std::abs(p.B.determinant()) < 1e-12) rd.fail("controller.B", "expected a nonsingular matrix");
+    if (std::abs(p.B.determinant()) < 1e-12)
+      rd.fail("controller.B", "expected a nonsingular matrix");
     p.rho_f = rd.nonnegative("controller.rho_f");
     if (rd.has("controller.lambda_p_bound")) {
       const Vector G = rd.vector("controller.lambda_p_bound", r);
@@ -748,7 +760,8 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
                   {"taylor", "model_multiplier", "momentum_observer", "blend", "measured"}));
     if (sc->controller_type == "adaptive_sensor") {
       // the paper's law with the force sensor's reading in place of W_lambda psi_hat
-      if (p.estimator != MultiplierEstimator::Taylor && p.estimator != MultiplierEstimator::Measured)
+      if (p.estimator != MultiplierEstimator::Taylor &&
+          p.estimator != MultiplierEstimator::Measured)
         sc->warnings.push_back(file + ": controller.estimator: " + toString(p.estimator) +
                                " replaced by measured (controller.type adaptive_sensor)");
       p.estimator = MultiplierEstimator::Measured;
@@ -780,10 +793,12 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     }
     // Theorem 1's gain condition (46)
     if (!(minEigenvalue(p.K_v) > 0.5))
-      sc->warnings.push_back(file + ": controller.K_v: smallest eigenvalue <= 1/2 violates "
+      sc->warnings.push_back(file +
+                             ": controller.K_v: smallest eigenvalue <= 1/2 violates "
                              "Theorem 1's condition (46) K_vm > 1/2");
     if (!(minEigenvalue(p.P) > 0.5))
-      sc->warnings.push_back(file + ": controller.P: smallest eigenvalue <= 1/2 violates "
+      sc->warnings.push_back(file +
+                             ": controller.P: smallest eigenvalue <= 1/2 violates "
                              "Theorem 1's condition (46) P_m > 1/2");
   }
 
@@ -794,8 +809,9 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
   } else {
 #ifdef APFC_HAVE_MUJOCO
     if (sc->sim.mode != SimulationOptions::Mode::Sampled)
-      rd.fail("simulation.mode", "plant: mujoco runs in sampled mode only (simulation.mode: "
-                                 "sampled): MuJoCo steps with the torque held over each sample");
+      rd.fail("simulation.mode",
+              "plant: mujoco runs in sampled mode only (simulation.mode: "
+              "sampled): MuJoCo steps with the torque held over each sample");
     auto o = std::make_shared<MujocoPlantOptions>();
     std::string model = rd.string("mujoco.model", "");
     if (model.empty()) rd.fail("mujoco.model", "missing required key (the MJCF file)");
@@ -930,10 +946,9 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     }
     if (k_loop >= 0.0) {
       const SimulationOptions& so = sc->sim;
-      const double dt = so.mode == SimulationOptions::Mode::Sampled ? so.control_period
-                        : so.integrator.kind == IntegratorOptions::Kind::Rk4
-                            ? so.integrator.dt
-                            : so.integrator.dt_max;
+      const double dt = so.mode == SimulationOptions::Mode::Sampled          ? so.control_period
+                        : so.integrator.kind == IntegratorOptions::Kind::Rk4 ? so.integrator.dt
+                                                                             : so.integrator.dt_max;
       const double a = ForceSensor::filterGain(fs.bandwidth, dt);
       if (a * (1.0 + k_loop) >= 2.0) {
         std::ostringstream os;
@@ -959,7 +974,8 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     if (!cw.empty()) {
       std::filesystem::path cp(cw);
       if (cp.is_relative()) cp = std::filesystem::path(file).parent_path() / cp;
-      if (!std::filesystem::exists(cp)) rd.fail("report.compare_with", "no such file " + cp.string());
+      if (!std::filesystem::exists(cp))
+        rd.fail("report.compare_with", "no such file " + cp.string());
       sc->compare_with = cp.string();
     }
   }
@@ -980,13 +996,14 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
     d.omega = rd.any("disturbance.omega");
     d.coulomb_velocity = rd.positive("disturbance.coulomb_velocity");
     using K = DisturbanceParams::Kind;
-    d.kind = type == "none" ? K::None
-             : type == "constant" ? K::Constant
+    d.kind = type == "none"         ? K::None
+             : type == "constant"   ? K::Constant
              : type == "sinusoidal" ? K::Sinusoidal
                                     : K::Friction;
     if (d.kind != K::None && sc->plant == "mujoco")
-      rd.fail("disturbance.type", "the joint disturbance T_d is applied by the analytic plant "
-                                  "only; with plant: mujoco expected none");
+      rd.fail("disturbance.type",
+              "the joint disturbance T_d is applied by the analytic plant "
+              "only; with plant: mujoco expected none");
     sc->disturbance = std::make_unique<Disturbance>(d);
   }
   return sc;

@@ -30,8 +30,7 @@ ConstrainedDynamics::ConstrainedDynamics(const RobotModel& model, const Vector& 
       Sllt_(r_) {}
 
 Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRef& qd,
-                                  const VectorCRef& tau, VectorRef qdd,
-                                  VectorRef lambda) noexcept {
+                                  const VectorCRef& tau, VectorRef qdd, VectorRef lambda) noexcept {
   // unconstrained part: M a_free = tau - C qd - G - T_d
   model_.mass(theta_, q, *rdata_, M_);
   model_.bias(theta_, q, qd, *rdata_, h_);

@@ -13,7 +13,8 @@ RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l, double 
   // column indices, looked up once
   auto cols = [&](const std::string& base, int k) {
     std::vector<int> idx(static_cast<size_t>(k));
-    for (int i = 0; i < k; ++i) idx[static_cast<size_t>(i)] = log.column(base + "_" + std::to_string(i + 1));
+    for (int i = 0; i < k; ++i)
+      idx[static_cast<size_t>(i)] = log.column(base + "_" + std::to_string(i + 1));
     return idx;
   };
   const std::vector<int> cq = cols("q", n), cqd = cols("qd", n), cdq = cols("dq", n),

@@ -1,8 +1,8 @@
 #include "apfc/sim/simulation.hpp"
 
 #include <chrono>
-#include <memory>
 #include <cmath>
+#include <memory>
 #include <string>
 
 #include "apfc/constraint/projection.hpp"
@@ -54,7 +54,9 @@ std::vector<std::string> logColumns(int n, int r, int l, const Controller& c) {
 class RowWriter {
  public:
   RowWriter(TrajectoryLog& log, const Controller& c)
-      : log_(log), c_(c), row_(static_cast<size_t>(log.numColumns())),
+      : log_(log),
+        c_(c),
+        row_(static_cast<size_t>(log.numColumns())),
         theta_(Vector::Zero(c.numParameters())),
         sig_(Vector::Zero(static_cast<int>(c.signalNames().size()))) {}
 
@@ -89,7 +91,9 @@ class RowWriter {
   Vector theta_, sig_;
 };
 
-bool bounded(const VectorCRef& v, double bound) { return v.allFinite() && v.cwiseAbs().maxCoeff() < bound; }
+bool bounded(const VectorCRef& v, double bound) {
+  return v.allFinite() && v.cwiseAbs().maxCoeff() < bound;
+}
 
 void fail(SimulationResult& res, Status s, double t, const std::string& what) {
   res.status = s;
@@ -104,9 +108,8 @@ long numOutputs(const SimulationOptions& o) {
 }  // namespace
 
 SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
-                                    ReferenceGenerator& reference, Reference ref,
-                                    const Vector& q0, const Vector& qd0,
-                                    const SimulationOptions& opt) {
+                                    ReferenceGenerator& reference, Reference ref, const Vector& q0,
+                                    const Vector& qd0, const SimulationOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   const int n = dyn.nq(), r = dyn.dim(), l = ctrl.numParameters(), nz = ctrl.stateSize();
   SimulationResult res;
@@ -235,7 +238,8 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
   res.log = TrajectoryLog(logColumns(n, r, l, ctrl));
   SampledController sampled(ctrl, opt.control_period);
   const long nsamples = static_cast<long>(std::llround(opt.duration / opt.control_period));
-  const long every = std::max(1L, static_cast<long>(std::llround(opt.output_dt / opt.control_period)));
+  const long every =
+      std::max(1L, static_cast<long>(std::llround(opt.output_dt / opt.control_period)));
   res.log.reserve(nsamples / every + 1);
   RowWriter writer(res.log, ctrl);
 
@@ -272,8 +276,10 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
     // one controller sample on what the encoders read
     z_before = sampled.state();
     if (sensed) {
-      if (k == 0) sensor.reset(plant.q(), plant.qd());
-      else sensor.sample(plant.q(), plant.qd(), opt.control_period);
+      if (k == 0)
+        sensor.reset(plant.q(), plant.qd());
+      else
+        sensor.sample(plant.q(), plant.qd(), opt.control_period);
     }
     const Vector& q_read = sensed ? sensor.q() : plant.q();
     const Vector& qd_read = sensed ? sensor.qd() : plant.qd();

@@ -35,10 +35,10 @@ std::unique_ptr<PointKinematics> makePointKinematics(
   return std::make_unique<ConstraintPointKinematics>(constraint, std::move(position));
 }
 
-TaskSpaceReference::TaskSpaceReference(const HolonomicConstraint& constraint,
-                                       PointKinematics& kin, const TaskPath& path,
-                                       const Vector& q_seed, const Vector& posture, double t0,
-                                       double duration, const TaskReferenceOptions& opt)
+TaskSpaceReference::TaskSpaceReference(const HolonomicConstraint& constraint, PointKinematics& kin,
+                                       const TaskPath& path, const Vector& q_seed,
+                                       const Vector& posture, double t0, double duration,
+                                       const TaskReferenceOptions& opt)
     : c_(constraint),
       data_(constraint.createData()),
       projector_(constraint),
@@ -97,7 +97,8 @@ TaskSpaceReference::TaskSpaceReference(const HolonomicConstraint& constraint,
   const long N = nodes_ - 1;
   if (N >= 3) {
     D2_.col(0) = (2 * Q_.col(0) - 5 * Q_.col(1) + 4 * Q_.col(2) - Q_.col(3)) / (h_ * h_);
-    D2_.col(N) = (2 * Q_.col(N) - 5 * Q_.col(N - 1) + 4 * Q_.col(N - 2) - Q_.col(N - 3)) / (h_ * h_);
+    D2_.col(N) =
+        (2 * Q_.col(N) - 5 * Q_.col(N - 1) + 4 * Q_.col(N - 2) - Q_.col(N - 3)) / (h_ * h_);
     // Thomas algorithm, all joints at once
     std::vector<double> cprime(static_cast<size_t>(N));
     Matrix dprime(n_, N);

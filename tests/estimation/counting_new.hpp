@@ -1,5 +1,6 @@
 // The allocation counters of the real-time tests: a counting global operator new (active while
-// g_counting is set) and the recorder of Eigen's EIGEN_RUNTIME_NO_MALLOC failures (eigen_guard.hpp).
+// g_counting is set) and the recorder of Eigen's EIGEN_RUNTIME_NO_MALLOC failures
+// (eigen_guard.hpp).
 // Defines the replacement operators: include it in exactly one file of a test executable.
 #pragma once
 

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <iostream>
 
-#include "apfc/scenario/run.hpp"
 #include "../test_support.hpp"
+#include "apfc/scenario/run.hpp"
 
 using namespace apfc;
 
@@ -60,8 +60,9 @@ RunOutput run(const char* file, std::vector<std::string> overrides) {
 void print(const char* what, const Stats& s) {
   std::cout << what << ": max|lambda - lambda_d| = " << s.force_max << " N (rms " << s.force_rms
             << "), max|lambda - lambda_hat| = " << s.est_max << " N (rms " << s.est_rms
-            << "), max|q - q_d| = " << s.pos_max << " rad (t >= 2 s); min lambda(M_hat) = "
-            << s.mhat_min << "; id_rank " << s.rank << "\n";
+            << "), max|q - q_d| = " << s.pos_max
+            << " rad (t >= 2 s); min lambda(M_hat) = " << s.mhat_min << "; id_rank " << s.rank
+            << "\n";
 }
 
 void expectReached(const RunOutput& out) {
@@ -94,8 +95,8 @@ TEST(IiwaSensorless, SampledCurrentAndHeldReachAboutOneNewton) {
 TEST(IiwaSensorless, InertiaFloorKeepsTheModelMultiplierAlive) {
   // the paper's gains (gradient law, Gamma1 = 10) with the model multiplier: M(theta_hat) loses
   // positive definiteness at t = 1.0015 s and the estimate's Cholesky factorisation fails
-  const RunOutput bare = run(kPaper, {"simulation.duration=1.5",
-                                      "controller.estimator=model_multiplier"});
+  const RunOutput bare =
+      run(kPaper, {"simulation.duration=1.5", "controller.estimator=model_multiplier"});
   EXPECT_FALSE(bare.result.ok());
   EXPECT_NEAR(bare.result.t_end, 1.0, 0.01);
   // with the floor the same run goes on, lambda_min(M_hat) held at the floor

@@ -1,5 +1,6 @@
 // The MuJoCo scenarios end to end: scenarios/paper_2link_mujoco.yaml (the paper's law),
-// paper_2link_sensorless_mujoco.yaml (model multiplier + composite law) and iiwa14_table_mujoco.yaml
+// paper_2link_sensorless_mujoco.yaml (model multiplier + composite law) and
+// iiwa14_table_mujoco.yaml
 // load and run through runScenario like any scenario; the force is MuJoCo's measured contact force.
 // Checked: the sensorless estimate converges onto MuJoCo's force and the force onto lambda_d (the
 // bounds measured here); reruns are identical; a release of the contact (a pulling set-point) is an
@@ -192,22 +193,19 @@ TEST(MujocoScenarios, BadMujocoInputIsRefusedWhenTheScenarioLoads) {
 
 #ifdef APFC_CLI
 TEST(MujocoScenarios, ContactLostForTooLongFailsTheRunWithNoOutput) {
-  const fs::path out =
-      fs::temp_directory_path() / ("apfc-mj-loss-" + std::to_string(getpid()));
+  const fs::path out = fs::temp_directory_path() / ("apfc-mj-loss-" + std::to_string(getpid()));
   fs::remove_all(out);
   const fs::path err = out.string() + ".err";
-  const std::string cmd = std::string(APFC_CLI) + " run " + scenario("paper_2link_mujoco.yaml") +
-                          " --out " + out.string() +
-                          " --quiet --set 'force.schedule=[{t: 1, lambda_d: [-3]}]' 2> " +
-                          err.string();
+  const std::string cmd =
+      std::string(APFC_CLI) + " run " + scenario("paper_2link_mujoco.yaml") + " --out " +
+      out.string() + " --quiet --set 'force.schedule=[{t: 1, lambda_d: [-3]}]' 2> " + err.string();
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 3);
   std::ifstream in(err);
   std::stringstream ss;
   ss << in.rdbuf();
-  EXPECT_NE(ss.str().find("no contact between the tool and the table for 0.25"),
-            std::string::npos)
+  EXPECT_NE(ss.str().find("no contact between the tool and the table for 0.25"), std::string::npos)
       << ss.str();
   EXPECT_FALSE(fs::exists(out / "trajectory.csv"));
   EXPECT_FALSE(fs::exists(out / "summary.json"));

@@ -29,9 +29,8 @@ class Controller {
   virtual void initialState(double t0, VectorRef z) = 0;
 
   // Joint torque tau (n) and the state derivative zdot at (t, q, qd, z). Real-time safe.
-  virtual Status evaluate(double t, const VectorCRef& q, const VectorCRef& qd,
-                          const Reference& ref, const VectorCRef& z, VectorRef tau,
-                          VectorRef zdot) noexcept = 0;
+  virtual Status evaluate(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
+                          const VectorCRef& z, VectorRef tau, VectorRef zdot) noexcept = 0;
 
   // Discrete changes of z at scheduled instants (e.g. a new Taylor interval).
   virtual double nextEventTime() const { return std::numeric_limits<double>::infinity(); }

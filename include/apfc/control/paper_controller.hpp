@@ -137,9 +137,7 @@ class PaperController final : public Controller {
 
   const Vector& lambdaHat() const override { return lambda_hat_; }
   const Vector& lambdaDesired() const override { return desired_.lambdaD(); }
-  void thetaHat(const VectorCRef& z, VectorRef theta_hat) const override {
-    theta_hat = z.head(l_);
-  }
+  void thetaHat(const VectorCRef& z, VectorRef theta_hat) const override { theta_hat = z.head(l_); }
   const Vector& actuatorTorque() const override { return Gamma_; }
   std::vector<std::string> signalNames() const override;
   void signals(VectorRef out) const noexcept override;
@@ -182,8 +180,7 @@ class PaperController final : public Controller {
   Eigen::PartialPivLU<Matrix> B_lu_;
   bool B_identity_;
   // workspace
-  Vector xb1_, xb2_, qr_d_, qr_dd_, lambda_hat_, Gamma_, du_, s_, Jxb2_, Kfxb2_,
-      wts_, tmp_n_, ytx_;
+  Vector xb1_, xb2_, qr_d_, qr_dd_, lambda_hat_, Gamma_, du_, s_, Jxb2_, Kfxb2_, wts_, tmp_n_, ytx_;
   Matrix Y_, J_, Y2_, Y2tY2_;
   DesiredForce desired_;  // lambda_d and f_d (eq. 37)
   Eigen::SelfAdjointEigenSolver<Matrix> eig_;
@@ -196,8 +193,8 @@ class PaperController final : public Controller {
   double w_ = 1.0;  // weight of the observable estimate in eq. 30
   bool have_q0_ = false;
   Vector q0_, qd0_;
-  int nz_;                                            // state size
-  int off_mmf_ = -1, off_held_ = -1, off_obs_ = -1;   // optional blocks of z
+  int nz_;                                           // state size
+  int off_mmf_ = -1, off_held_ = -1, off_obs_ = -1;  // optional blocks of z
   int off_cmp_ = -1, off_gram_ = -1;
   Vector lambda_meas_;  // the last force measurement (measured estimator), r
   Vector lambda_taylor_, lambda_obs_, lambda_raw_, r_obs_, tau_last_, pe_, tf_, tmp_l_;

@@ -15,12 +15,12 @@ using MatrixCRef = Eigen::Ref<const Matrix>;
 // Outcome of a real-time-safe call (no exceptions there): Ok, or the first trouble found.
 enum class Status {
   Ok = 0,
-  NonFinite,          // NaN or Inf in an input or a result
-  SingularConstraint, // J M^-1 J^T (or J J^T) singular: the constraint Jacobian lost rank
-  ProjectionFailed,   // Newton projection onto Phi = 0 did not converge
-  StepTooSmall,       // adaptive integrator reached its minimum step
-  TooManySteps,       // adaptive integrator reached its maximum step count
-  Diverged,           // the state left any sensible bound
+  NonFinite,           // NaN or Inf in an input or a result
+  SingularConstraint,  // J M^-1 J^T (or J J^T) singular: the constraint Jacobian lost rank
+  ProjectionFailed,    // Newton projection onto Phi = 0 did not converge
+  StepTooSmall,        // adaptive integrator reached its minimum step
+  TooManySteps,        // adaptive integrator reached its maximum step count
+  Diverged,            // the state left any sensible bound
 };
 
 // One-line description of a status, for error messages.

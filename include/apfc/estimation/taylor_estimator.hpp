@@ -18,8 +18,8 @@
 namespace apfc {
 
 struct TaylorParams {
-  int p = 2;          // number of Taylor terms per multiplier, >= 1
-  double T = 0.4;     // interval length [s], > 0
+  int p = 2;                // number of Taylor terms per multiplier, >= 1
+  double T = 0.4;           // interval length [s], > 0
   bool continuity = false;  // new interval starts from the previous polynomial (false: from 0)
 };
 

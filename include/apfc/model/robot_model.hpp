@@ -3,8 +3,10 @@
 //   tau = M(q) qdd + C(q, qd) qd + G(q)                                   (eq. 15, T_d and f apart)
 //   M(q) qr_dd + C(q, qd) qr_d + G(q) = Y(q, qd, qr_d, qr_dd) theta        (Slotine-Li regressor)
 //
-// The model holds the structure (kinematics, what is known); the parameters theta are passed to each
-// call, so the same model evaluates the true plant (theta) and the controller's estimate (theta_hat).
+// The model holds the structure (kinematics, what is known); the parameters theta are passed to
+// each
+// call, so the same model evaluates the true plant (theta) and the controller's estimate
+// (theta_hat).
 // Scratch memory lives in a RobotData created once by createData(); no call allocates after that.
 #pragma once
 
@@ -19,8 +21,8 @@ namespace apfc {
 // Workspace of a RobotModel; models derive their own. Sized once by RobotModel::createData().
 struct RobotData {
   virtual ~RobotData() = default;
-  Matrix C;   // Coriolis scratch (n x n) for the default bias()
-  Vector g;   // gravity scratch (n)
+  Matrix C;  // Coriolis scratch (n x n) for the default bias()
+  Vector g;  // gravity scratch (n)
 };
 
 class RobotModel {

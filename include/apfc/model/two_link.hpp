@@ -17,12 +17,12 @@
 namespace apfc {
 
 struct TwoLinkParams {
-  double m1 = 1.0;   // mass of link 1 [kg], > 0
-  double m2 = 1.0;   // mass of link 2 [kg], > 0
-  double l1 = 1.0;   // length of link 1 [m], > 0
-  double l2 = 1.0;   // length of link 2 [m], > 0 (kinematics only)
-  double lc1 = 0.5;  // joint-1-to-centre-of-mass distance of link 1 [m]
-  double lc2 = 0.5;  // joint-2-to-centre-of-mass distance of link 2 [m]
+  double m1 = 1.0;         // mass of link 1 [kg], > 0
+  double m2 = 1.0;         // mass of link 2 [kg], > 0
+  double l1 = 1.0;         // length of link 1 [m], > 0
+  double l2 = 1.0;         // length of link 2 [m], > 0 (kinematics only)
+  double lc1 = 0.5;        // joint-1-to-centre-of-mass distance of link 1 [m]
+  double lc2 = 0.5;        // joint-2-to-centre-of-mass distance of link 2 [m]
   double I1 = 1.0 / 12.0;  // inertia of link 1 about its centre of mass [kg m^2], >= 0
   double I2 = 1.0 / 12.0;  // inertia of link 2 about its centre of mass [kg m^2], >= 0
   double g = 0.0;          // gravity along -y of the arm's plane [m/s^2] (0 in the paper)
@@ -42,8 +42,8 @@ class TwoLinkModel final : public RobotModel {
 
   void mass(const VectorCRef& theta, const VectorCRef& q, RobotData& data,
             MatrixRef M) const override;
-  void coriolis(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
-                RobotData& data, MatrixRef C) const override;
+  void coriolis(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd, RobotData& data,
+                MatrixRef C) const override;
   void gravity(const VectorCRef& theta, const VectorCRef& q, RobotData& data,
                VectorRef G) const override;
   void regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& qr_d,

@@ -9,10 +9,10 @@
 namespace apfc {
 
 struct KeySpec {
-  const char* path;     // dotted key, e.g. "controller.K_v"
-  const char* type;     // number | integer | bool | string | vector | matrix | list
-  const char* fallback; // default as written in YAML; "" when required or context-dependent
-  const char* doc;      // meaning, unit and valid range
+  const char* path;      // dotted key, e.g. "controller.K_v"
+  const char* type;      // number | integer | bool | string | vector | matrix | list
+  const char* fallback;  // default as written in YAML; "" when required or context-dependent
+  const char* doc;       // meaning, unit and valid range
 };
 
 // The whole table, in reference order.

@@ -35,18 +35,18 @@ class ScenarioError : public std::runtime_error {
 };
 
 struct Scenario {
-  std::string file;        // the file it came from
+  std::string file;  // the file it came from
   std::string name;
-  nlohmann::json values;   // every value in effect, defaults included (for summary.json)
+  nlohmann::json values;              // every value in effect, defaults included (for summary.json)
   std::vector<std::string> warnings;  // e.g. gains violating Theorem 1's condition (46)
 
-  std::unique_ptr<RobotModel> model;               // structure + the true parameters
+  std::unique_ptr<RobotModel> model;  // structure + the true parameters
   std::unique_ptr<HolonomicConstraint> constraint;
   std::unique_ptr<Disturbance> disturbance;
   DynamicsOptions dynamics;
   SimulationOptions sim;
-  Reference ref_template;   // sized, with the force set-point filled in
-  Vector q0, qd0;           // initial state on the manifold
+  Reference ref_template;  // sized, with the force set-point filled in
+  Vector q0, qd0;          // initial state on the manifold
 
   // The plant: "analytic" (ConstrainedDynamics, makeDynamics) or "mujoco" (MujocoPlant built
   // from these options, validated when the scenario loaded; sampled mode).
@@ -55,19 +55,19 @@ struct Scenario {
 
   // paper | reduced_state | adaptive_sensor (paper with estimator measured) | impedance
   std::string controller_type = "paper";
-  std::string compare_with;  // report.compare_with, resolved against the scenario's folder
-  double t_transient = -1.0; // report.t_transient [s]; < 0: half the duration
-  PaperControllerParams paper;          // paper, adaptive_sensor
-  ReducedStateParams reduced_state;     // reduced_state (theta: the true parameters)
-  ImpedanceParams impedance;            // impedance (theta_hat0: controller.theta_hat0)
+  std::string compare_with;          // report.compare_with, resolved against the scenario's folder
+  double t_transient = -1.0;         // report.t_transient [s]; < 0: half the duration
+  PaperControllerParams paper;       // paper, adaptive_sensor
+  ReducedStateParams reduced_state;  // reduced_state (theta: the true parameters)
+  ImpedanceParams impedance;         // impedance (theta_hat0: controller.theta_hat0)
 
   // Trajectory description, kept so each run gets a fresh generator.
   std::string trajectory_type = "joint";
-  std::vector<int> independent;   // joint: independent joints (0-based)
-  std::vector<SineLaw> laws;      // joint: their time laws
-  Vector q_guess;                 // joint: branch seed; task: IK seed at t0
-  TaskPathParams task_path;       // task
-  Vector posture;                 // task
+  std::vector<int> independent;  // joint: independent joints (0-based)
+  std::vector<SineLaw> laws;     // joint: their time laws
+  Vector q_guess;                // joint: branch seed; task: IK seed at t0
+  TaskPathParams task_path;      // task
+  Vector posture;                // task
   TaskReferenceOptions task_options;
   std::vector<ForceStep> force_steps;  // force.schedule (empty: lambda_d constant)
   // The tool point of the constraint (task trajectories).

@@ -7,8 +7,8 @@
 // + Jdot qd + stab), qdd = M^-1 (tau - h - T_d - J^T lambda). lambda is the true multiplier: the
 // joint-space force the arm exerts on the environment is f = J^T lambda (eq. 19).
 // Singularity: S counts as singular when its Cholesky factor fails, its smallest squared pivot
-// is below min_rcond times the largest, or a pivot is below min_sigma^2 / trace(M) (which sigma_min(J) >= min_sigma
-// rules out, since lambda_min(S) >= sigma_min(J)^2 / lambda_max(M)).
+// is below min_rcond times the largest, or a pivot is below min_sigma^2 / trace(M) (which
+// sigma_min(J) >= min_sigma rules out, since lambda_min(S) >= sigma_min(J)^2 / lambda_max(M)).
 // Real-time safe after construction.
 #pragma once
 

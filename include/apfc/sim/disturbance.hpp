@@ -7,10 +7,10 @@ namespace apfc {
 
 struct DisturbanceParams {
   enum class Kind { None, Constant, Sinusoidal, Friction } kind = Kind::None;
-  Vector amplitude;     // Constant: T_d; Sinusoidal: amplitude per joint [N m]
-  double omega = 1.0;   // Sinusoidal: angular frequency [rad/s]
-  Vector viscous;       // Friction: viscous coefficient per joint [N m s/rad]
-  Vector coulomb;       // Friction: Coulomb level per joint [N m]
+  Vector amplitude;                // Constant: T_d; Sinusoidal: amplitude per joint [N m]
+  double omega = 1.0;              // Sinusoidal: angular frequency [rad/s]
+  Vector viscous;                  // Friction: viscous coefficient per joint [N m s/rad]
+  Vector coulomb;                  // Friction: Coulomb level per joint [N m]
   double coulomb_velocity = 1e-3;  // Friction: tanh smoothing velocity [rad/s], > 0
 };
 

@@ -11,11 +11,11 @@ namespace apfc {
 
 struct IntegratorOptions {
   enum class Kind { Rk4, Dopri5 } kind = Kind::Rk4;
-  double dt = 1e-4;        // RK4 step; initial step of Dopri5 [s], > 0
-  double abs_tol = 1e-9;   // Dopri5 absolute tolerance, > 0
-  double rel_tol = 1e-9;   // Dopri5 relative tolerance, > 0
-  double dt_min = 1e-12;   // Dopri5: a step below this ends the run with an error [s], > 0
-  double dt_max = 1e-3;    // Dopri5: largest step [s], > 0
+  double dt = 1e-4;           // RK4 step; initial step of Dopri5 [s], > 0
+  double abs_tol = 1e-9;      // Dopri5 absolute tolerance, > 0
+  double rel_tol = 1e-9;      // Dopri5 relative tolerance, > 0
+  double dt_min = 1e-12;      // Dopri5: a step below this ends the run with an error [s], > 0
+  double dt_max = 1e-3;       // Dopri5: largest step [s], > 0
   long max_steps = 20000000;  // Dopri5: attempted steps per run before the run ends with an error
 };
 
@@ -35,9 +35,9 @@ class OdeIntegrator {
   // Integrates x from t0 to exactly t1 (t1 > t0).
   Status integrate(State& x, double t0, double t1, const Rhs& rhs, const PostStep& post);
 
-  long steps() const { return steps_; }             // accepted steps
-  long rejected() const { return rejected_; }       // rejected (Dopri5)
-  double lastStep() const { return dt_; }           // last accepted (or suggested) step
+  long steps() const { return steps_; }        // accepted steps
+  long rejected() const { return rejected_; }  // rejected (Dopri5)
+  double lastStep() const { return dt_; }      // last accepted (or suggested) step
   double minStepTaken() const { return min_taken_; }
   const IntegratorOptions& options() const { return opt_; }
 

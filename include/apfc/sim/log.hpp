@@ -13,11 +13,15 @@ class TrajectoryLog {
 
   const std::vector<std::string>& columns() const { return cols_; }
   int numColumns() const { return static_cast<int>(cols_.size()); }
-  long numRows() const { return cols_.empty() ? 0 : static_cast<long>(data_.size() / cols_.size()); }
+  long numRows() const {
+    return cols_.empty() ? 0 : static_cast<long>(data_.size() / cols_.size());
+  }
   void reserve(long rows) { data_.reserve(static_cast<size_t>(rows) * cols_.size()); }
   // Appends one row of numColumns() values.
   void append(const double* row) { data_.insert(data_.end(), row, row + cols_.size()); }
-  double at(long row, int col) const { return data_[static_cast<size_t>(row) * cols_.size() + col]; }
+  double at(long row, int col) const {
+    return data_[static_cast<size_t>(row) * cols_.size() + col];
+  }
   // Index of a column, -1 if absent.
   int column(const std::string& name) const;
   // All values of one column.

@@ -37,13 +37,13 @@ namespace apfc {
 
 struct SimulationOptions {
   enum class Mode { Continuous, Sampled } mode = Mode::Continuous;
-  double t0 = 0.0;           // start time [s]
-  double duration = 20.0;    // [s], > 0
-  double output_dt = 1e-3;   // logging period [s], > 0
-  double control_period = 1e-3;  // sampled mode's controller period [s], > 0
-  IntegratorOptions integrator;  // plant (and, continuous, controller) integration
-  bool project = true;           // project (q, qd) onto the manifold after each step
-  double divergence_bound = 1e6; // |q|, |qd| or |tau| beyond this ends the run (Diverged)
+  double t0 = 0.0;                 // start time [s]
+  double duration = 20.0;          // [s], > 0
+  double output_dt = 1e-3;         // logging period [s], > 0
+  double control_period = 1e-3;    // sampled mode's controller period [s], > 0
+  IntegratorOptions integrator;    // plant (and, continuous, controller) integration
+  bool project = true;             // project (q, qd) onto the manifold after each step
+  double divergence_bound = 1e6;   // |q|, |qd| or |tau| beyond this ends the run (Diverged)
   ForceSensorParams force_sensor;  // for controllers that use a force measurement
   // Sampled mode: what the controller reads of the joint state at each control instant (ideal by
   // default: the true state). The log keeps the true state.
@@ -54,12 +54,12 @@ struct SimulationOptions {
 
 struct SimulationResult {
   Status status = Status::Ok;
-  double t_end = 0.0;        // time reached (the failure time if status != Ok)
-  std::string message;       // what went wrong, if anything
-  long steps = 0;            // integrator steps
-  long rejected = 0;         // rejected adaptive steps
-  double min_step = 0.0;     // smallest integrator step taken [s]
-  double wall_time = 0.0;    // [s]
+  double t_end = 0.0;      // time reached (the failure time if status != Ok)
+  std::string message;     // what went wrong, if anything
+  long steps = 0;          // integrator steps
+  long rejected = 0;       // rejected adaptive steps
+  double min_step = 0.0;   // smallest integrator step taken [s]
+  double wall_time = 0.0;  // [s]
   long controller_updates = 0;
   // Time spent inside the controller alone, measured in the loop with steady_clock around each
   // SampledController::update (sampled) or Controller::evaluate (continuous) [s], and the number

@@ -6,9 +6,9 @@
 namespace apfc {
 
 struct Reference {
-  Vector q;      // desired joint position q_d (n)
-  Vector qd;     // desired joint velocity (n)
-  Vector qdd;    // desired joint acceleration (n)
+  Vector q;         // desired joint position q_d (n)
+  Vector qd;        // desired joint velocity (n)
+  Vector qdd;       // desired joint acceleration (n)
   Vector lambda_d;  // desired multipliers lambda_d (r); f_d = J^T(q) lambda_d (eq. 37)
   Vector F_sd;      // desired Cartesian sensor force (sensorDim); used when cartesian_force
   bool cartesian_force = false;  // true: f_d = J_s^T(q) F_sd (eq. 37, Remark 1)

@@ -13,11 +13,11 @@ namespace apfc {
 
 struct TaskPathParams {
   enum class Shape { Circle, FigureEight, Line } shape = Shape::Circle;
-  Vector center;      // path centre (circle, figure eight) or start (line) [m] (m = 2 or 3)
-  Vector u, v;        // orthonormal in-plane directions (m)
-  Vector end;         // line: the far end [m] (m)
-  double radius = 0.1;   // circle, figure eight [m], > 0
-  double period = 4.0;   // one lap / one back-and-forth [s], > 0
+  Vector center;        // path centre (circle, figure eight) or start (line) [m] (m = 2 or 3)
+  Vector u, v;          // orthonormal in-plane directions (m)
+  Vector end;           // line: the far end [m] (m)
+  double radius = 0.1;  // circle, figure eight [m], > 0
+  double period = 4.0;  // one lap / one back-and-forth [s], > 0
 };
 
 class TaskPath {

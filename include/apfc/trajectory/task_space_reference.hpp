@@ -36,11 +36,11 @@ std::unique_ptr<PointKinematics> makePointKinematics(
     std::function<void(const VectorCRef& q, ConstraintData& data, VectorRef p)> position);
 
 struct TaskReferenceOptions {
-  double grid_dt = 1e-3;   // IK grid step h [s], > 0
-  double k_null = 0.5;     // null-space pull per iteration, in (0, 1]
-  double mu = 1e-6;        // damping of the least squares [m]
-  double tol = 1e-12;      // position tolerance of each IK solve [m]
-  int max_iter = 200;      // iterations per grid node
+  double grid_dt = 1e-3;  // IK grid step h [s], > 0
+  double k_null = 0.5;    // null-space pull per iteration, in (0, 1]
+  double mu = 1e-6;       // damping of the least squares [m]
+  double tol = 1e-12;     // position tolerance of each IK solve [m]
+  int max_iter = 200;     // iterations per grid node
 };
 
 class TaskSpaceReference final : public ReferenceGenerator {
@@ -48,8 +48,8 @@ class TaskSpaceReference final : public ReferenceGenerator {
   // Solves the IK on [t0, t0 + duration] (allocates, throws std::runtime_error naming the time
   // at which the IK fails). q_seed: initial guess at t0 (n); posture: q_posture (n).
   TaskSpaceReference(const HolonomicConstraint& constraint, PointKinematics& kinematics,
-                     const TaskPath& path, const Vector& q_seed, const Vector& posture,
-                     double t0, double duration, const TaskReferenceOptions& options);
+                     const TaskPath& path, const Vector& q_seed, const Vector& posture, double t0,
+                     double duration, const TaskReferenceOptions& options);
 
   Status evaluate(double t, Reference& ref) noexcept override;
 
