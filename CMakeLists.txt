@@ -9,6 +9,7 @@ option(APFC_BUILD_APPS "Build the apfc command-line tool" ON)
 option(APFC_WITH_URDF "Build the URDF loader (urdfdom)" ON)
 option(APFC_WITH_MUJOCO "Build the MuJoCo plant (libmujoco-dev)" ON)
 option(APFC_WITH_KDL "Build the orocos-KDL cross-checks and benchmarks" ON)
+option(APFC_WITH_REPORT "Build `apfc report` (the HTML page; Node.js and npm at build time)" ON)
 option(APFC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

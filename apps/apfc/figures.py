@@ -5,13 +5,18 @@ usage: figures.py RUN_DIR [--out DIR]
 
 Reads RUN_DIR/trajectory.csv and RUN_DIR/summary.json; writes fig3.png ... fig8.png:
   fig3 joint position error, fig4 joint velocity error, fig5 normal contact force and its desired
-  value, fig6 force estimation error, fig7 parameter estimates (with the true values), fig8 input
-  torques. With more than two joints each joint gets its own panel.
+  value (a start-up spike clipped, its extreme annotated and shown whole in an inset), fig6 force
+  estimation error, fig7 parameter estimates (with the true values; more than six parameters are
+  drawn per link, each over its true value), fig8 input torques. With more than two joints each
+  joint gets its own panel. A task-space run (trajectory.type: task) with RUN_DIR/tool_path.csv
+  also gets fig_tool_path.png: the tool point's path seen along the constraint normal, and its
+  error along the normal.
 """
 import argparse
 import csv
 import json
 import os
+import re
 import sys
 
 import matplotlib
@@ -60,8 +65,120 @@ def finish(fig, axes, title, ylabel, path):
     for a in axes[-2:]:
         a.set_xlabel("time t [s]")
     fig.suptitle(title)
-    fig.tight_layout()
+    # room for the title above the first row, whatever the figure's height
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))
     fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def robust_range(values, t, t_skip):
+    """The range of values after t_skip (the start-up transient), padded; None if empty."""
+    tail = [v for v, tt in zip(values, t) if tt >= t_skip]
+    if not tail:
+        return None
+    lo, hi = min(tail), max(tail)
+    pad = 0.15 * (hi - lo) + 0.5
+    return lo - pad, hi + pad
+
+
+def clip_spike(ax, t, y, label_unit="N"):
+    """Clips the axis to the range after the first 2 % of the run; a start-up spike outside it is
+    annotated with its extreme and drawn whole in an inset."""
+    t_skip = t[0] + 0.02 * (t[-1] - t[0])
+    rng = robust_range(y, t, t_skip)
+    if rng is None:
+        return
+    lo, hi = rng
+    out = [(tt, v) for tt, v in zip(t, y) if v < lo or v > hi]
+    if not out:
+        return
+    ax.set_ylim(lo, hi)
+    tx, vx = max(out, key=lambda p: abs(p[1]))
+    inside = min(max(vx, lo), hi)
+    ax.annotate(f"clipped: {vx:.1f} {label_unit} at t = {tx:.3f} s", xy=(tx, inside),
+                xytext=(0.25, 0.12 if vx < lo else 0.88), textcoords="axes fraction", fontsize=8,
+                arrowprops=dict(arrowstyle="->", lw=0.8), va="center")
+    ins = ax.inset_axes([0.62, 0.08, 0.35, 0.35])
+    t_end = min(t[-1], tx + max(0.1, 0.02 * (t[-1] - t[0])) * 3)
+    idx = [i for i, tt in enumerate(t) if tt <= t_end]
+    ins.plot([t[i] for i in idx], [y[i] for i in idx], lw=0.7)
+    ins.set_title("start, unclipped", fontsize=7)
+    ins.tick_params(labelsize=6)
+    ins.grid(True, alpha=0.3)
+
+
+def link_of(name):
+    """The link index of a parameter name such as Izz3R or m2, else None."""
+    m = re.match(r"^[A-Za-z]+?(\d+)R?$", name)
+    return int(m.group(1)) if m else None
+
+
+def fig7_per_link(t, theta, names, truth, title, path):
+    """Many parameters: one panel per link, each estimate over its true value (1 = exact)."""
+    links = {}
+    for i, nm in enumerate(names):
+        links.setdefault(link_of(nm), []).append(i)
+    keys = sorted(links, key=lambda k: (k is None, k or 0))
+    cols = 2
+    rows = (len(keys) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(12, 2.6 * rows + 0.6), sharex=True,
+                             squeeze=False)
+    flat = [a for row in axes for a in row]
+    for a in flat[len(keys):]:
+        a.set_visible(False)
+    for a, key in zip(flat, keys):
+        for i in links[key]:
+            tr = truth[i] if i < len(truth) else 0.0
+            if abs(tr) > 1e-12:
+                a.plot(t, [v / tr for v in theta[i]], lw=0.9, label=names[i])
+            else:
+                a.plot(t, theta[i], lw=0.9, ls=":", label=f"{names[i]} (true 0: raw)")
+        a.axhline(1.0, color="k", ls="--", lw=0.8)
+        a.set_title(f"link {key}" if key is not None else "other", fontsize=9)
+        a.set_ylabel("estimate / true")
+        a.grid(True, alpha=0.3)
+        a.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=7, frameon=False)
+    for a in flat[max(0, len(keys) - cols):len(keys)]:
+        a.set_xlabel("time t [s]")
+    fig.suptitle(title)
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fig_tool_path(run_dir, out, name):
+    """Task-space runs: the tool point's path seen along the constraint normal (top view of a
+    table) and its error along the normal."""
+    tp = os.path.join(run_dir, "tool_path.csv")
+    if not os.path.exists(tp):
+        return
+    c = read_csv(tp)
+    # the view: drop the axis the path varies least along (the normal, for a plane)
+    spans = [max(c[k]) - min(c[k]) for k in ("x_d", "y_d", "z_d")]
+    drop = spans.index(min(spans))
+    ax_names = [a for i, a in enumerate("xyz") if i != drop]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8), gridspec_kw={"width_ratios": [1, 1.4]})
+    a, b = ax_names
+    axes[0].plot(c[a + "_d"], c[b + "_d"], "k--", lw=1.0, label="desired")
+    axes[0].plot(c[a], c[b], lw=0.8, label="tool point")
+    axes[0].plot([c[a][0]], [c[b][0]], "o", ms=4, color="C1", label="start")
+    axes[0].set_aspect("equal", adjustable="datalim")
+    axes[0].set_xlabel(f"{a} [m]")
+    axes[0].set_ylabel(f"{b} [m]")
+    axes[0].set_title(f"path seen along {'xyz'[drop]} (top view)", fontsize=10)
+    err = [1e3 * ((x - xd) ** 2 + (y - yd) ** 2 + (z - zd) ** 2) ** 0.5
+           for x, y, z, xd, yd, zd in zip(c["x"], c["y"], c["z"], c["x_d"], c["y_d"], c["z_d"])]
+    axes[1].plot(c["t"], err, lw=0.7, label="|p - p_d|")
+    axes[1].plot(c["t"], c["e_n_mm"], lw=0.7, label="along the normal (e_n)")
+    axes[1].set_xlabel("time t [s]")
+    axes[1].set_ylabel("[mm]")
+    axes[1].set_title("tool point error", fontsize=10)
+    for ax in axes:
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize=8)
+    fig.suptitle(f"Tool path ({name})")
+    fig.tight_layout(rect=(0, 0, 1, 0.94))
+    fig.savefig(os.path.join(out, "fig_tool_path.png"), dpi=110)
     plt.close(fig)
 
 
@@ -97,6 +214,7 @@ def main():
     for j in range(r):
         axes[j].plot(t, lam[j], lw=0.6, label=f"lambda{j+1} (true contact force)")
         axes[j].plot(t, lam_d[j], "k--", lw=1.0, label=f"lambda{j+1}_d (desired)")
+        clip_spike(axes[j], t, lam[j])
     finish(fig, axes, f"Fig. 5: normal contact force ({name})", "[N]", os.path.join(out, "fig5.png"))
 
     fig, axes = panels(r, "", True)
@@ -108,20 +226,30 @@ def main():
     names = summary.get("model", {}).get("parameter_names", [f"theta{i+1}" for i in range(len(theta))])
     truth = summary.get("model", {}).get("true_parameters", [])
     k = len(theta)
-    fig, axes = panels(k, "", k > 4)
+    if k > 6:
+        fig7_per_link(t, theta, names, truth,
+                      f"Fig. 7: parameter estimates over their true values ({name})",
+                      os.path.join(out, "fig7.png"))
+        k = 0
+    fig, axes = panels(k, "", k > 4) if k else (None, [])
     colors = plt.rcParams["axes.prop_cycle"].by_key()["color"]
     for i in range(k):
         c = colors[i % len(colors)]
         axes[i].plot(t, theta[i], lw=1.0, color=c, label=f"{names[i]} estimate")
         if i < len(truth):
             axes[i].axhline(truth[i], color=c, ls="--", lw=0.8, label=f"{names[i]} true")
-    unit = "[kg]" if all(s.startswith("m") for s in names) else "[SI]"
-    finish(fig, axes, f"Fig. 7: parameter estimates ({name})", unit, os.path.join(out, "fig7.png"))
+    if k:
+        unit = "[kg]" if all(s.startswith("m") for s in names) else "[SI]"
+        finish(fig, axes, f"Fig. 7: parameter estimates ({name})", unit,
+               os.path.join(out, "fig7.png"))
 
     fig, axes = panels(n, "", True)
     for i in range(n):
         axes[i].plot(t, tau[i], lw=0.5, label=f"tau{i+1}")
     finish(fig, axes, f"Fig. 8: input torques ({name})", "[N m]", os.path.join(out, "fig8.png"))
+
+    if summary.get("scenario", {}).get("trajectory", {}).get("type") == "task":
+        fig_tool_path(args.run_dir, out, name)
 
     # MuJoCo plant: the contact force MuJoCo measures, the controller's estimate and the set-point
     plant = summary.get("plant", {})

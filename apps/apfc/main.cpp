@@ -3,6 +3,7 @@
 //   apfc run SCENARIO.yaml --out DIR     simulate a scenario; write the CSV, summary and figures
 //   apfc compare SCENARIO.yaml --out DIR  every registered controller on one scenario, side by side
 //   apfc study NAME --out DIR             a parameter sweep (kf, taylor, mismatch, ...)
+//   apfc report RUN_DIR [--out FILE]      one self-contained HTML page: plots and the arm animated
 //   apfc keys                             print the scenario file reference (Markdown)
 //   apfc model --urdf FILE --q ...        dynamics of a URDF chain at one state, as JSON
 //
@@ -15,11 +16,13 @@
 #include <filesystem>
 #include <iostream>
 
+#include "apfc/scenario/arm_geometry.hpp"
 #include "apfc/scenario/keys.hpp"
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/scenario.hpp"
 #include "figures.hpp"
 #include "model_command.hpp"
+#include "report_command.hpp"
 #include "study_command.hpp"
 
 namespace fs = std::filesystem;
@@ -30,9 +33,13 @@ constexpr int kExitBadInput = 2;
 constexpr int kExitRunFailed = 3;
 constexpr int kExitOutputFailed = 4;
 
-const char* kResultFiles[] = {
-    "trajectory.csv", "summary.json", "fig3.png", "fig4.png",        "fig5.png",
-    "fig6.png",       "fig7.png",     "fig8.png", "fig_compare.png", "fig_mujoco_force.png"};
+const char* kResultFiles[] = {"trajectory.csv",   "summary.json",
+                              "fig3.png",         "fig4.png",
+                              "fig5.png",         "fig6.png",
+                              "fig7.png",         "fig8.png",
+                              "fig_compare.png",  "fig_mujoco_force.png",
+                              "report.html",      "tool_path.csv",
+                              "fig_tool_path.png"};
 
 // Progress on stderr once a run has taken more than a second.
 class Progress {
@@ -75,7 +82,7 @@ void removeStaleResults(const fs::path& dir) {
 struct RunRequest {
   std::string file, out;
   std::vector<std::string> sets;
-  bool no_figures = false, no_csv = false, keep_failed = false, quiet = false;
+  bool no_figures = false, no_csv = false, keep_failed = false, quiet = false, report = false;
 };
 
 int runCommand(const RunRequest& req) {
@@ -137,6 +144,8 @@ int runCommand(const RunRequest& req) {
   }
   try {
     if (!req.no_csv) apfc::writeCsv(run.result.log, (stage / "trajectory.csv").string());
+    if (!req.no_csv)
+      apfc::writeToolPathCsv(*sc, run.result.log, (stage / "tool_path.csv").string());
     apfc::writeFileAtomically((stage / "summary.json").string(), run.summary.dump(2) + "\n");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "apfc: %s\n", e.what());
@@ -177,6 +186,13 @@ int runCommand(const RunRequest& req) {
     fs::rename(entry.path(), target);
   }
   fs::remove_all(stage, ec);
+  if (req.report) {
+    const std::string err = apfc::cli::writeReport(out, (dir / "report.html").string());
+    if (!err.empty()) {
+      std::fprintf(stderr, "apfc: %s\n", err.c_str());
+      return kExitOutputFailed;
+    }
+  }
 
   if (quiet) return 0;
   const auto& m = run.metrics;
@@ -217,11 +233,17 @@ int main(int argc, char** argv) {
                 "A numerically failed run still writes summary.json (its status and error); the "
                 "exit status stays 3 (how study cases record where a method breaks)");
   run->add_flag("--quiet,-q", rreq.quiet, "No progress or report on the terminal");
+  run->add_flag("--report", rreq.report,
+                "Also write report.html (as `apfc report`: plots and the arm animated)")
+      ->excludes("--no-csv");
 
   apfc::cli::CompareRequest creq;
   apfc::cli::addCompareCommand(app, creq);
   apfc::cli::StudyRequest sreq;
   apfc::cli::addStudyCommand(app, sreq);
+
+  apfc::cli::ReportRequest repreq;
+  apfc::cli::addReportCommand(app, repreq);
 
   auto* keys = app.add_subcommand("keys", "Print the scenario file reference (Markdown)");
 
@@ -252,6 +274,7 @@ int main(int argc, char** argv) {
   if (app.got_subcommand("compare")) return apfc::cli::compareCommand(creq);
   if (app.got_subcommand("study")) return apfc::cli::studyCommand(sreq);
   if (*model) return apfc::cli::modelCommand(mreq);
+  if (app.got_subcommand("report")) return apfc::cli::reportCommand(repreq);
   if (*keys) {
     std::cout << apfc::scenarioReferenceMarkdown();
     return 0;

@@ -17,6 +17,7 @@
 #include "apfc/study/controller_registry.hpp"
 #include "apfc/study/study.hpp"
 #include "figures.hpp"
+#include "report_command.hpp"
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -111,6 +112,8 @@ void addCompareCommand(CLI::App& app, CompareRequest& req) {
   c->add_option("--jobs,-j", req.jobs, "Parallel runs (default: hardware threads)")
       ->check(CLI::NonNegativeNumber);
   c->add_flag("--no-figures", req.no_figures, "No PNGs");
+  c->add_flag("--report", req.report,
+              "Also write report.html: every controller overlaid, the arm of a chosen one");
   c->add_flag("--quiet,-q", req.quiet, "No progress or report on the terminal");
 }
 
@@ -172,6 +175,10 @@ int compareCommand(const CompareRequest& req) {
       fs::rename(entry.path(), target);
     }
     fs::remove_all(stage, ec);
+    if (req.report) {
+      const std::string err = writeReport(dir.string(), (dir / "report.html").string());
+      if (!err.empty()) throw std::runtime_error(err);
+    }
     if (!req.quiet) std::cout << comparisonMarkdown(cmp);
   } catch (const std::exception& e) {
     fs::remove_all(stage, ec);

@@ -15,7 +15,7 @@ struct CompareRequest {
   std::string scenario, out, controllers;
   std::vector<std::string> sets;
   int jobs = 0;  // 0: one per hardware thread
-  bool no_figures = false, quiet = false;
+  bool no_figures = false, quiet = false, report = false;
 };
 
 struct StudyRequest {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "apfc/scenario/arm_geometry.hpp"
 #include "apfc/sim/analytic_plant.hpp"
 #ifdef APFC_HAVE_MUJOCO
 #include "apfc/mujoco/mujoco_plant.hpp"
@@ -141,6 +142,10 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   s["status"] = out.result.ok() ? "ok" : toString(out.result.status);
   if (!out.result.ok()) s["error"] = out.result.message;
   s["metrics"] = metricsJson(out.metrics);
+  s["metrics"]["final_theta_hat_names"] = sc.model->parameterNames();
+  // the tool point in Cartesian space against the desired one, after the transient
+  if (out.result.ok())
+    s["cartesian"] = cartesianMetrics(sc, out.result.log, out.metrics.t_transient);
   // a law without a multiplier estimate has no estimation error
   const bool estimates = controller->estimatesMultipliers();
   s["estimates_multipliers"] = estimates;

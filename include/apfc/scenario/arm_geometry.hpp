@@ -1,0 +1,55 @@
+// Where a scenario's arm is in Cartesian space: the joint-frame positions, the tool point and the
+// contact force at the tool, from a joint state. For the report's animation and the Cartesian
+// metrics of summary.json (not for the control loop: calls allocate).
+//
+// The Cartesian force F at the tool is the one whose joint torques J_p^T F equal the constraint
+// force J^T lambda (eq. 19), solved in the least-squares sense (J_p the tool point's 3 x n
+// Jacobian, by central differences of the tool point). For a constraint on the tool point alone
+// it is exact: F = lambda dPhi/dp, the push of the tool on the surface for lambda > 0.
+#pragma once
+
+#include <Eigen/Dense>
+#include <memory>
+#include <vector>
+
+#include "apfc/scenario/scenario.hpp"
+
+namespace apfc {
+
+class ArmGeometry {
+ public:
+  // The scenario must outlive this object.
+  explicit ArmGeometry(const Scenario& scenario);
+  ~ArmGeometry();
+
+  // The base, each joint frame's origin and the tool point (last), in the base frame [m].
+  std::vector<Eigen::Vector3d> points(const VectorCRef& q);
+  // The tool point (z = 0 for the planar two-link arm) [m].
+  Eigen::Vector3d tool(const VectorCRef& q);
+  // The Cartesian force at the tool for multipliers lambda (r) [N].
+  Eigen::Vector3d force(const VectorCRef& q, const VectorCRef& lambda);
+  // The arm moves in the x-y plane (the two-link arm, or every point at z = 0 for q).
+  bool planarModel() const { return two_link_; }
+
+ private:
+  struct Impl;
+  const Scenario& sc_;
+  bool two_link_ = false;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Cartesian metrics of a run after t_from [s]: the tool point against the desired one (q_d), split
+// into the component along the constraint normal (the force direction) and the rest, in mm, and
+// the normal force. Columns as in the log (q_i, qd_i, lambda_j, lambda_d_j). JSON object.
+nlohmann::json cartesianMetrics(const Scenario& scenario, const std::vector<std::string>& columns,
+                                const std::vector<std::vector<double>>& rows_by_column,
+                                double t_from);
+// The same from a run's log.
+nlohmann::json cartesianMetrics(const Scenario& scenario, const TrajectoryLog& log, double t_from);
+
+// tool_path.csv: per log row t, the tool point x, y, z and its desired x_d, y_d, z_d [m], the
+// error along the constraint normal e_n [mm] and the normal force F_n [N] (r = 1; else 0).
+// Nothing is written when the scenario has no tool point.
+void writeToolPathCsv(const Scenario& scenario, const TrajectoryLog& log, const std::string& path);
+
+}  // namespace apfc

@@ -1,0 +1,140 @@
+// Time-series plots with uPlot: one chart per column group, a shared hover cursor, drag to zoom,
+// wheel to zoom about the pointer, shift-drag (or middle-drag) to pan, double-click to reset; the
+// animation's time is drawn as a vertical line in every chart.
+import uPlot from "uplot";
+
+const PALETTE = ["#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2",
+  "#17becf", "#7f7f7f", "#bcbd22"];
+const DASHES = [[], [6, 3], [2, 2], [8, 3, 2, 3]];
+
+// Wheel zoom and drag pan on the x axis.
+function wheelPan(onRange) {
+  return {
+    hooks: {
+      ready: (u) => {
+        const over = u.over;
+        over.addEventListener("wheel", (e) => {
+          e.preventDefault();
+          const { min, max } = u.scales.x;
+          const x = u.posToVal(e.offsetX, "x");
+          const k = e.deltaY < 0 ? 0.8 : 1.25;
+          onRange(x - (x - min) * k, x + (max - x) * k);
+        }, { passive: false });
+        over.addEventListener("mousedown", (e) => {
+          if (!(e.shiftKey || e.button === 1)) return;
+          e.preventDefault();
+          e.stopPropagation();
+          const x0 = e.clientX, { min, max } = u.scales.x;
+          const perPx = (max - min) / u.bbox.width * devicePixelRatio;
+          const move = (ev) => onRange(min - (ev.clientX - x0) * perPx, max - (ev.clientX - x0) * perPx);
+          const up = () => { window.removeEventListener("mousemove", move); window.removeEventListener("mouseup", up); };
+          window.addEventListener("mousemove", move);
+          window.addEventListener("mouseup", up);
+        }, true);
+      },
+    },
+  };
+}
+
+// The animation's time as a vertical line.
+function timeLine(getTime) {
+  return {
+    hooks: {
+      draw: (u) => {
+        const t = getTime();
+        if (t == null) return;
+        const x = Math.round(u.valToPos(t, "x", true));
+        if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) return;
+        const c = u.ctx;
+        c.save();
+        c.strokeStyle = "#e03131";
+        c.lineWidth = 1.5 * devicePixelRatio;
+        c.beginPath();
+        c.moveTo(x, u.bbox.top);
+        c.lineTo(x, u.bbox.top + u.bbox.height);
+        c.stroke();
+        c.restore();
+      },
+    },
+  };
+}
+
+export class Plots {
+  constructor(container, plot, runNames) {
+    this.charts = [];
+    this.time = null;
+    this.x = plot.x;
+    this.full = [plot.x[0], plot.x[plot.x.length - 1]];
+    const sync = uPlot.sync("apfc");
+    const setRange = (a, b) => this.setRange(a, b);
+    for (const g of plot.groups) {
+      const box = document.createElement("div");
+      box.className = "plot";
+      box.innerHTML = `<h3></h3>`;
+      box.querySelector("h3").textContent = g.title + " ";
+      const unit = document.createElement("span");
+      unit.className = "unit";
+      unit.textContent = g.unit ? `[${g.unit}]` : "";
+      box.querySelector("h3").appendChild(unit);
+      container.appendChild(box);
+      const series = [{ label: "t [s]", value: (u, v) => (v == null ? "-" : v.toFixed(3)) }];
+      const data = [plot.x];
+      g.series.forEach((s, i) => {
+        const comp = runNames.length > 1 ? s.component : i;
+        series.push({
+          label: s.label,
+          stroke: s.color || PALETTE[(runNames.length > 1 ? s.run : comp) % PALETTE.length],
+          dash: runNames.length > 1 ? DASHES[s.component % DASHES.length] : s.dash ? [6, 3] : undefined,
+          width: s.width || 1,
+          points: { show: false },
+          spanGaps: false,
+          value: (u, v) => (v == null ? "-" : Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(3) : v.toFixed(4)),
+        });
+        data.push(s.data);
+      });
+      const width = Math.max(300, box.clientWidth - 16);
+      const u = new uPlot({
+        width, height: 230,
+        series,
+        scales: { x: { time: false } },
+        axes: [{ label: "time t [s]", size: 38 }, { size: 62 }],
+        cursor: { sync: { key: sync.key, setSeries: false }, drag: { x: true, y: false, setScale: true } },
+        legend: { live: true },
+        plugins: [wheelPan(setRange), timeLine(() => this.time)],
+        hooks: {
+          setScale: [(uu, key) => { if (key === "x" && !this.syncing) this.setRange(uu.scales.x.min, uu.scales.x.max, uu); }],
+        },
+      }, data, box);
+      u.over.addEventListener("dblclick", () => this.setRange(this.full[0], this.full[1]));
+      sync.sub(u);
+      this.charts.push(u);
+    }
+    window.addEventListener("resize", () => {
+      for (const u of this.charts) u.setSize({ width: Math.max(300, u.root.parentNode.clientWidth - 16), height: 230 });
+    });
+  }
+
+  // Every chart to the x range [a, b] (clamped to the data).
+  setRange(a, b, from) {
+    const span = Math.max(b - a, 1e-6);
+    a = Math.max(this.full[0], a);
+    b = Math.min(this.full[1], a + span);
+    this.syncing = true;
+    for (const u of this.charts) if (u !== from) u.setScale("x", { min: a, max: b });
+    this.syncing = false;
+  }
+
+  // The animation's time: the red line, and the charts' cursor moved to it.
+  setTime(t) {
+    this.time = t;
+    for (const u of this.charts) {
+      u.redraw(false, false);
+      const left = u.valToPos(t, "x");
+      if (left >= 0 && left <= u.bbox.width / devicePixelRatio) u.setCursor({ left, top: 10 }, false);
+    }
+  }
+
+  cursorTimes() {
+    return this.charts.map((u) => (u.cursor.left >= 0 ? u.posToVal(u.cursor.left, "x") : null));
+  }
+}
