@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs apfc's build, test and figure dependencies from Debian 12 packages.
+# Installs apfc's build, test and figure dependencies from Debian 12 packages (nodejs and npm
+# bundle the report page at build time, from web/package-lock.json; chromium runs its browser
+# tests).
 # Idempotent: packages already present are skipped, and nothing is done when all are there.
 set -euo pipefail
 
@@ -11,6 +13,7 @@ packages=(
   libmujoco-dev
   python3-matplotlib python3-numpy
   parallel
+  chromium
 )
 
 missing=()
@@ -19,6 +22,12 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# Node.js and npm from Debian, unless a node and an npm are already on the PATH (another
+# distribution of Node.js ships its own npm, which Debian's npm package would conflict with)
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  missing+=(nodejs npm)
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   echo "install-deps: all ${#packages[@]} packages present"

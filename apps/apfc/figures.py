@@ -66,7 +66,7 @@ def finish(fig, axes, title, ylabel, path):
         a.set_xlabel("time t [s]")
     fig.suptitle(title)
     # room for the title above the first row, whatever the figure's height
-    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.3 / fig.get_figheight()))
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -81,24 +81,28 @@ def robust_range(values, t, t_skip):
     return lo - pad, hi + pad
 
 
-def clip_spike(ax, t, y, label_unit="N"):
-    """Clips the axis to the range after the first 2 % of the run; a start-up spike outside it is
-    annotated with its extreme and drawn whole in an inset."""
+def clip_spike(ax, t, y, also=(), label_unit="N"):
+    """Clips the axis to the range after the first 2 % of the run (and of the series in also,
+    such as the set-point); a start-up spike outside it is annotated with its extreme and drawn
+    whole in an inset."""
     t_skip = t[0] + 0.02 * (t[-1] - t[0])
     rng = robust_range(y, t, t_skip)
     if rng is None:
         return
     lo, hi = rng
+    for other in also:
+        lo, hi = min(lo, min(other) - 0.5), max(hi, max(other) + 0.5)
     out = [(tt, v) for tt, v in zip(t, y) if v < lo or v > hi]
     if not out:
         return
     ax.set_ylim(lo, hi)
     tx, vx = max(out, key=lambda p: abs(p[1]))
-    inside = min(max(vx, lo), hi)
-    ax.annotate(f"clipped: {vx:.1f} {label_unit} at t = {tx:.3f} s", xy=(tx, inside),
-                xytext=(0.25, 0.12 if vx < lo else 0.88), textcoords="axes fraction", fontsize=8,
-                arrowprops=dict(arrowstyle="->", lw=0.8), va="center")
-    ins = ax.inset_axes([0.62, 0.08, 0.35, 0.35])
+    below = vx < lo
+    ax.plot([tx], [lo if below else hi], "v" if below else "^", color="C3", ms=7, clip_on=False)
+    ax.text(0.03, 0.1 if below else 0.9, f"clipped at t = {tx:.3f} s: {vx:.1f} {label_unit} "
+            "(whole in the inset)", transform=ax.transAxes, fontsize=8, color="C3",
+            va="bottom" if below else "top")
+    ins = ax.inset_axes([0.08, 0.2, 0.26, 0.3] if below else [0.08, 0.5, 0.26, 0.3])
     t_end = min(t[-1], tx + max(0.1, 0.02 * (t[-1] - t[0])) * 3)
     idx = [i for i, tt in enumerate(t) if tt <= t_end]
     ins.plot([t[i] for i in idx], [y[i] for i in idx], lw=0.7)
@@ -127,21 +131,26 @@ def fig7_per_link(t, theta, names, truth, title, path):
     for a in flat[len(keys):]:
         a.set_visible(False)
     for a, key in zip(flat, keys):
+        zero = []
         for i in links[key]:
             tr = truth[i] if i < len(truth) else 0.0
             if abs(tr) > 1e-12:
                 a.plot(t, [v / tr for v in theta[i]], lw=0.9, label=names[i])
             else:
-                a.plot(t, theta[i], lw=0.9, ls=":", label=f"{names[i]} (true 0: raw)")
+                zero.append(f"{names[i]} {max(abs(v) for v in theta[i]):.1e}")
         a.axhline(1.0, color="k", ls="--", lw=0.8)
-        a.set_title(f"link {key}" if key is not None else "other", fontsize=9)
+        head = f"link {key}" if key is not None else "other"
+        # true value 0: no ratio; the largest |estimate| instead
+        note = ("\ntrue 0, max |estimate|: " + ", ".join(zero)) if zero else ""
+        a.set_title(head + note, fontsize=9 if not zero else 7.5)
         a.set_ylabel("estimate / true")
         a.grid(True, alpha=0.3)
         a.legend(loc="center left", bbox_to_anchor=(1.0, 0.5), fontsize=7, frameon=False)
     for a in flat[max(0, len(keys) - cols):len(keys)]:
         a.set_xlabel("time t [s]")
+        a.xaxis.set_tick_params(labelbottom=True)
     fig.suptitle(title)
-    fig.tight_layout(rect=(0, 0, 1, 1 - 0.45 / fig.get_figheight()))
+    fig.tight_layout(rect=(0, 0, 1, 1 - 0.3 / fig.get_figheight()))
     fig.savefig(path, dpi=110)
     plt.close(fig)
 
@@ -214,7 +223,7 @@ def main():
     for j in range(r):
         axes[j].plot(t, lam[j], lw=0.6, label=f"lambda{j+1} (true contact force)")
         axes[j].plot(t, lam_d[j], "k--", lw=1.0, label=f"lambda{j+1}_d (desired)")
-        clip_spike(axes[j], t, lam[j])
+        clip_spike(axes[j], t, lam[j], also=[lam_d[j]])
     finish(fig, axes, f"Fig. 5: normal contact force ({name})", "[N]", os.path.join(out, "fig5.png"))
 
     fig, axes = panels(r, "", True)

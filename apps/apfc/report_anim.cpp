@@ -165,14 +165,14 @@ json SceneBuilder::finish(const Scenario& sc, const json& values) {
   (void)sc;
   const Eigen::Vector3d pad = Eigen::Vector3d::Constant(0.08 * (hi_ - lo_).norm() + 0.02);
   const Eigen::Vector3d lo = lo_ - pad, hi = hi_ + pad;
-  // arrows: the 95th percentile of |F| drawn a quarter of the scene long, at a round scale
+  // arrows: the 95th percentile of |F| drawn a third of the scene long, at a round scale
   std::vector<double> fs = forces_;
   double fref = 1.0;
   if (!fs.empty()) {
     std::nth_element(fs.begin(), fs.begin() + fs.size() * 95 / 100, fs.end());
     fref = std::max(fs[fs.size() * 95 / 100], 1e-3);
   }
-  const double want = 0.25 * (hi - lo).head(dim).norm() / fref;  // m per N
+  const double want = 0.35 * (hi - lo).head(dim).norm() / fref;  // m per N
   const double per01 = 0.1 / want;                               // N per 0.1 m
   const double mag = std::pow(10.0, std::floor(std::log10(per01)));
   double nice = mag;

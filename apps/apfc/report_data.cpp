@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apfc/scenario/keys.hpp"
 #include "report_parts.hpp"
 
 namespace fs = std::filesystem;
@@ -90,6 +91,26 @@ void resolveFile(json& values, const char* section, const char* key, const fs::p
     }
 }
 
+// Only the keys of the scenario reference: summary.json also records derived values (such as
+// initial.q_effective) that a scenario file may not set.
+void keepScenarioKeys(json& node, const std::string& prefix) {
+  for (auto it = node.begin(); it != node.end();) {
+    const std::string path = prefix.empty() ? it.key() : prefix + "." + it.key();
+    if (findKey(path) != nullptr) {
+      ++it;
+      continue;
+    }
+    if (it->is_object()) {
+      keepScenarioKeys(*it, path);
+      if (!it->empty()) {
+        ++it;
+        continue;
+      }
+    }
+    it = node.erase(it);
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Scenario> rebuildScenario(const RunInput& run, std::string& why) {
@@ -98,6 +119,10 @@ std::unique_ptr<Scenario> rebuildScenario(const RunInput& run, std::string& why)
     why = "summary.json has no scenario values";
     return nullptr;
   }
+  keepScenarioKeys(values, "");
+  // both recorded: the scale and the initial estimate it gave; one of them may be set
+  if (values.contains("controller") && values["controller"].contains("theta_hat0"))
+    values["controller"].erase("theta_hat0_scale");
   fs::path base = fs::path(run.summary.value("scenario_file", std::string())).parent_path();
   resolveFile(values, "robot", "urdf", base);
   // only the robot and the constraint are wanted: the plant is taken analytic

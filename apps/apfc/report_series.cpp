@@ -16,7 +16,7 @@ namespace apfc::cli::report {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr long kValueBudget = 420000;  // numbers in the page's plots, all series together
+constexpr long kValueBudget = 300000;  // numbers in the page's plots, all series together
 constexpr int kMaxBuckets = 2000, kMinBuckets = 400;
 
 struct Series {

@@ -27,14 +27,17 @@ function csvExtremes(file, name) {
 
 (async () => {
   const profile = fs.mkdtempSync(path.join(os.tmpdir(), "apfc-chromium-"));
-  const browser = await chromium.launch({
+  // a fresh profile (--user-data-dir) for every run
+  const browser = await chromium.launchPersistentContext(profile, {
     executablePath: "/usr/bin/chromium",
+    headless: true,
+    viewport: { width: 1400, height: 1000 },
     args: ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
       "--disable-background-networking", "--disable-component-update", "--disable-sync",
-      "--enable-unsafe-swiftshader", `--user-data-dir=${profile}`],
+      "--enable-unsafe-swiftshader"],
   });
   try {
-    const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+    const page = browser.pages()[0] || (await browser.newPage());
     const errors = [], requests = [];
     page.on("console", (m) => { if (m.type() === "error") errors.push(m.text()); });
     page.on("pageerror", (e) => errors.push(String(e)));
@@ -63,11 +66,15 @@ function csvExtremes(file, name) {
     await page.evaluate(() => window.apfcReport.seek(0));
     const a = await page.evaluate(() => ({ p: window.apfcReport.drawnTool(), t: window.apfcReport.time() }));
     await page.click("button.play");
-    await page.waitForTimeout(1200);
+    let moved = 0;
+    for (let i = 0; i < 8; ++i) {  // sampled while playing (a periodic path may come back)
+      await page.waitForTimeout(150);
+      const p = await page.evaluate(() => window.apfcReport.drawnTool());
+      moved = Math.max(moved, Math.hypot(p[0] - a.p[0], p[1] - a.p[1]));
+    }
     await page.click("button.play");
     const b = await page.evaluate(() => ({ p: window.apfcReport.drawnTool(), t: window.apfcReport.time() }));
     check(b.t > a.t + 0.2, `the animation advanced from t = ${a.t} to t = ${b.t} s`);
-    const moved = Math.hypot(b.p[0] - a.p[0], b.p[1] - a.p[1]);
     check(moved > 2, `the drawn tool point moved ${moved.toFixed(1)} px`);
 
     // scrubbing moves every chart's cursor to the scrubbed time

@@ -41,10 +41,15 @@ export class Arm2D {
     c.setLineDash([]);
   }
 
-  arrow(from, F, color, label) {
+  // An arrow of F [N] from the point from, shifted sideways by shift px (to show two at once).
+  arrow(from, F, color, label, shift = 0) {
+    // the surface's push on the tool (-F), from the tool point
     const k = this.scene.force_scale;
-    const to = [from[0] + k * F[0], from[1] + k * F[1]];
-    const [x0, y0] = this.px(from), [x1, y1] = this.px(to);
+    const to = [from[0] - k * F[0], from[1] - k * F[1]];
+    let [x0, y0] = this.px(from), [x1, y1] = this.px(to);
+    const l0 = Math.hypot(x1 - x0, y1 - y0) || 1;
+    const sx = (-(y1 - y0) / l0) * shift, sy = ((x1 - x0) / l0) * shift;
+    x0 += sx; x1 += sx; y0 += sy; y1 += sy;
     const len = Math.hypot(x1 - x0, y1 - y0);
     if (len < 1) return;
     const c = this.ctx, ux = (x1 - x0) / len, uy = (y1 - y0) / len;
@@ -56,7 +61,9 @@ export class Arm2D {
     c.lineTo(x1 - 11 * ux - 5 * uy, y1 - 11 * uy + 5 * ux);
     c.closePath(); c.fill();
     c.font = "12px system-ui, sans-serif";
-    c.fillText(label, x1 + 6, y1 + (label.startsWith("est") ? 14 : -4));
+    c.textAlign = shift < 0 ? "right" : "left";
+    c.fillText(label, x1 + (shift < 0 ? -8 : 8), y1 + 4);
+    c.textAlign = "left";
   }
 
   // frame: {joints: [[x,y,z]...], tool, F, Fhat}; anim: the run's whole animation (paths, trail).
@@ -67,18 +74,24 @@ export class Arm2D {
     c.clearRect(0, 0, this.w, this.h);
     const sf = this.scene.surface;
     if (sf && sf.type === "line2d") {
-      const { min, max } = this.scene.bounds;
-      const y = sf.y;
-      const [xa, ya] = this.px([min[0] - 10, y]), [xb] = this.px([max[0] + 10, y]);
-      c.fillStyle = "#e9ecef";
-      c.fillRect(0, ya, this.w, sf.side < 0 ? this.h - ya : -ya);
-      this.line([[min[0] - 10, y], [max[0] + 10, y]], COLORS.surface, 2);
+      // the line n . p = c, the side the tool pushes on shaded
+      const nl = Math.hypot(sf.n[0], sf.n[1]), n = [sf.n[0] / nl, sf.n[1] / nl];
+      const p0 = [n[0] * sf.c, n[1] * sf.c], d = [-n[1], n[0]], L = 100, s = sf.side;
+      const a = [p0[0] - L * d[0], p0[1] - L * d[1]], b = [p0[0] + L * d[0], p0[1] + L * d[1]];
+      c.fillStyle = "#eceef1";
+      c.beginPath();
+      [a, b, [b[0] + s * L * n[0], b[1] + s * L * n[1]], [a[0] + s * L * n[0], a[1] + s * L * n[1]]]
+        .forEach((p, i) => { const [x, y] = this.px(p); if (i) c.lineTo(x, y); else c.moveTo(x, y); });
+      c.fill();
+      this.line([a, b], COLORS.surface, 2);
+      const { max } = this.scene.bounds;
+      const [lx, ly] = this.px([Math.min(max[0], p0[0] + 0.9 * (max[0] - p0[0])), p0[1]]);
       c.fillStyle = COLORS.muted;
       c.font = "12px system-ui, sans-serif";
-      c.fillText(sf.label || "constraint", Math.min(xb, this.w) - 120, ya + 16);
+      c.fillText(sf.label || "constraint", Math.min(lx, this.w - 150), ly + (s > 0 ? -8 : 16));
     }
-    this.line(anim.path_d, COLORS.desired, 1.5, [6, 4]);
-    this.line(anim.trail.slice(0, k + 1), COLORS.trail, 2);
+    this.line(anim.path_d, COLORS.desired, 4, [7, 5]);
+    this.line(anim.trail.slice(0, k + 1), COLORS.trail, 1.5);
     // links and joints
     this.line(frame.joints, COLORS.link, 9);
     c.fillStyle = "#fff";
@@ -92,8 +105,9 @@ export class Arm2D {
     const [tx, ty] = this.px(frame.tool);
     c.fillStyle = COLORS.tool;
     c.beginPath(); c.arc(tx, ty, 5, 0, 2 * Math.PI); c.fill();
-    if (frame.F) this.arrow(frame.tool, frame.F, COLORS.force, `λ ${frame.lam.toFixed(2)} N`);
-    if (frame.Fhat) this.arrow(frame.tool, frame.Fhat, COLORS.estimate, `est. λ̂ ${frame.lamHat.toFixed(2)} N`);
+    const two = frame.F && frame.Fhat;
+    if (frame.F) this.arrow(frame.tool, frame.F, COLORS.force, `λ ${frame.lam.toFixed(2)} N`, two ? -5 : 0);
+    if (frame.Fhat) this.arrow(frame.tool, frame.Fhat, COLORS.estimate, `λ̂ ${frame.lamHat.toFixed(2)} N`, 5);
     this.drawnTool = [tx, ty];
   }
 }

@@ -39,7 +39,7 @@ export class Arm3D {
     const size = v3(max).sub(v3(min)).length();
     this.camera = new PerspectiveCamera(40, 1, size / 100, size * 20);
     this.camera.up.set(0, 0, 1);
-    this.camera.position.copy(c).add(new Vector3(1.1 * size, -1.3 * size, 0.8 * size));
+    this.camera.position.copy(c).add(new Vector3(0.7 * size, -0.85 * size, 0.5 * size));
     this.controls = new OrbitControls(this.camera, this.renderer.domElement);
     this.controls.target.copy(c);
     this.controls.addEventListener("change", () => this.render());
@@ -57,6 +57,11 @@ export class Arm3D {
     this.scene.add(this.tool);
     this.arrowF = new ArrowHelper(UP, new Vector3(), 1, new Color(COLORS.force).getHex());
     this.arrowFhat = new ArrowHelper(UP, new Vector3(), 1, new Color(COLORS.estimate).getHex());
+    // drawn over the arm (the push on a downward tool runs along the last link)
+    for (const a of [this.arrowF, this.arrowFhat]) {
+      a.renderOrder = 10;
+      for (const part of [a.line, a.cone]) part.material.depthTest = false;
+    }
     this.scene.add(this.arrowF, this.arrowFhat);
     this.resize();
     window.addEventListener("resize", () => this.resize());
@@ -126,12 +131,16 @@ export class Arm3D {
     }
   }
 
-  setArrow(arrow, at, F) {
+  // shift: sideways offset [m] so that the true and the estimated arrow both show
+  setArrow(arrow, at, F, shift = 0) {
     const len = F ? Math.hypot(F[0], F[1], F[2]) * this.sceneInfo.force_scale : 0;
     arrow.visible = len > 1e-6;
     if (!arrow.visible) return;
-    arrow.position.copy(at);
-    arrow.setDirection(v3(F).normalize());
+    // the surface's push on the tool (-F), from the tool point
+    const d = v3(F).normalize().negate();
+    const side = new Vector3().crossVectors(d, Math.abs(d.z) < 0.9 ? new Vector3(0, 0, 1) : new Vector3(1, 0, 0)).normalize();
+    arrow.position.copy(at).addScaledVector(side, shift);
+    arrow.setDirection(d);
     arrow.setLength(len, Math.min(0.3 * len, 0.04), Math.min(0.15 * len, 0.02));
   }
 
@@ -141,8 +150,9 @@ export class Arm3D {
     const tool = v3(frame.tool);
     this.tool.position.copy(tool);
     this.trail.geometry.setDrawRange(0, k + 1);
-    this.setArrow(this.arrowF, tool, frame.F);
-    this.setArrow(this.arrowFhat, tool, frame.Fhat);
+    const two = frame.F && frame.Fhat, off = two ? this.radius * 0.8 : 0;
+    this.setArrow(this.arrowF, tool, frame.F, -off);
+    this.setArrow(this.arrowFhat, tool, frame.Fhat, off);
     this.render();
     const p = tool.clone().project(this.camera);
     const box = this.renderer.domElement;

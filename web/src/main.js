@@ -35,8 +35,8 @@ function unpack(a) {
 
 function legend(hasEstimate) {
   const items = [["link", "arm"], ["desired", "desired tool path"], ["trail", "tool path"],
-    ["force", "contact force λ (true)"]];
-  if (hasEstimate) items.push(["estimate", "estimate λ̂"]);
+    ["force", "contact force on the tool (from λ)"]];
+  if (hasEstimate) items.push(["estimate", "its estimate (from λ̂)"]);
   return `<div class="legend">${items.map(([c, t]) => `<span><i style="background:${COLORS[c]}"></i>${t}</span>`).join("")}</div>`;
 }
 

@@ -47,6 +47,7 @@ function timeLine(getTime) {
         if (x < u.bbox.left || x > u.bbox.left + u.bbox.width) return;
         const c = u.ctx;
         c.save();
+        c.setLineDash([]);
         c.strokeStyle = "#e03131";
         c.lineWidth = 1.5 * devicePixelRatio;
         c.beginPath();
@@ -57,6 +58,13 @@ function timeLine(getTime) {
       },
     },
   };
+}
+
+// Tick labels that stay distinct for tiny or huge values (a residual of 1e-14).
+function tickLabels(splits) {
+  const m = Math.max(...splits.map((v) => Math.abs(v)));
+  if (m !== 0 && (m < 1e-3 || m >= 1e5)) return splits.map((v) => (v === 0 ? "0" : v.toExponential(1)));
+  return splits.map((v) => +v.toPrecision(6));
 }
 
 export class Plots {
@@ -80,11 +88,12 @@ export class Plots {
       const series = [{ label: "t [s]", value: (u, v) => (v == null ? "-" : v.toFixed(3)) }];
       const data = [plot.x];
       g.series.forEach((s, i) => {
-        const comp = runNames.length > 1 ? s.component : i;
+        // one run: a colour per component, dashed for set-points; several: a colour per run
+        const many = runNames.length > 1;
         series.push({
           label: s.label,
-          stroke: s.color || PALETTE[(runNames.length > 1 ? s.run : comp) % PALETTE.length],
-          dash: runNames.length > 1 ? DASHES[s.component % DASHES.length] : s.dash ? [6, 3] : undefined,
+          stroke: PALETTE[(many ? s.run : s.component) % PALETTE.length],
+          dash: many ? DASHES[s.component % DASHES.length] : s.dash ? [6, 3] : undefined,
           width: s.width || 1,
           points: { show: false },
           spanGaps: false,
@@ -96,9 +105,13 @@ export class Plots {
       const u = new uPlot({
         width, height: 230,
         series,
-        scales: { x: { time: false } },
-        axes: [{ label: "time t [s]", size: 38 }, { size: 62 }],
-        cursor: { sync: { key: sync.key, setSeries: false }, drag: { x: true, y: false, setScale: true } },
+        scales: {
+          x: { time: false },
+          // a constant series (a zero residual) gets a range around its value
+          y: { range: (uu, lo, hi) => (lo === hi || lo == null ? [(lo || 0) - 1, (hi || 0) + 1] : uPlot.rangeNum(lo, hi, 0.1, true)) },
+        },
+        axes: [{ label: "time t [s]", size: 38 }, { size: 62, values: (uu, splits) => tickLabels(splits) }],
+        cursor: { y: false, sync: { key: sync.key, setSeries: false }, drag: { x: true, y: false, setScale: true } },
         legend: { live: true },
         plugins: [wheelPan(setRange), timeLine(() => this.time)],
         hooks: {
