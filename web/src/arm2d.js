@@ -51,8 +51,14 @@ export class Arm2D {
     const sx = (-(y1 - y0) / l0) * shift, sy = ((x1 - x0) / l0) * shift;
     x0 += sx; x1 += sx; y0 += sy; y1 += sy;
     const len = Math.hypot(x1 - x0, y1 - y0);
-    if (len < 1) return;
-    const c = this.ctx, ux = (x1 - x0) / len, uy = (y1 - y0) / len;
+    const c = this.ctx;
+    if (len < 1) {  // no force: the label alone
+      c.fillStyle = color;
+      c.font = "12px system-ui, sans-serif";
+      c.fillText(label, x0 + 8, y0 + (shift > 0 ? 30 : 16));
+      return;
+    }
+    const ux = (x1 - x0) / len, uy = (y1 - y0) / len;
     c.strokeStyle = c.fillStyle = color;
     c.lineWidth = 2.5;
     c.beginPath(); c.moveTo(x0, y0); c.lineTo(x1 - 9 * ux, y1 - 9 * uy); c.stroke();
