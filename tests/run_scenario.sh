@@ -8,6 +8,10 @@ rm -rf "$out"
 for f in trajectory.csv summary.json fig3.png fig4.png fig5.png fig6.png fig7.png fig8.png; do
   [ -s "$out/$f" ] || { echo "run_scenario: $file: missing $out/$f" >&2; exit 1; }
 done
+[ -s "$out/tool_path.csv" ] || { echo "run_scenario: $file: missing tool_path.csv" >&2; exit 1; }
+if grep -q '^  type: task' "$file"; then
+  [ -s "$out/fig_tool_path.png" ] || { echo "run_scenario: $file: missing fig_tool_path.png" >&2; exit 1; }
+fi
 if grep -q '^plant: mujoco' "$file"; then
   [ -s "$out/fig_mujoco_force.png" ] || { echo "run_scenario: $file: missing fig_mujoco_force.png" >&2; exit 1; }
 fi
@@ -19,6 +23,11 @@ import json, sys
 s = json.load(open(sys.argv[1]))
 if s["status"] != "ok":
     sys.exit(f"run_scenario: status {s['status']}: {s.get('error', '')}")
+m = s["metrics"]
+if len(m.get("final_theta_hat_names", [])) != len(m["final_theta_hat"]):
+    sys.exit("run_scenario: metrics.final_theta_hat_names does not name every final_theta_hat")
+if not isinstance(s.get("cartesian"), dict) or not s["cartesian"]["max_tool_error_mm"] >= 0:
+    sys.exit("run_scenario: no cartesian metrics in summary.json")
 print(f"{s['scenario']['name']}: max|q - q_d| last quarter {s['metrics']['max_abs_q_error_last_quarter']:.3g} rad, "
       f"max|lambda - lambda_d| 2nd half {s['metrics']['max_abs_lambda_minus_lambda_d_second_half']:.3g} N, "
       f"real-time factor {s['run']['real_time_factor']:.3g}")
