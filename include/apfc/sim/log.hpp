@@ -22,6 +22,8 @@ class TrajectoryLog {
   double at(long row, int col) const {
     return data_[static_cast<size_t>(row) * cols_.size() + col];
   }
+  // The values, row after row (numRows() x numColumns(), row-major); stable until the next append.
+  const double* data() const { return data_.data(); }
   // Index of a column, -1 if absent.
   int column(const std::string& name) const;
   // All values of one column.
