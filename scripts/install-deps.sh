@@ -10,6 +10,7 @@ packages=(
   liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
   libmujoco-dev
   python3-matplotlib python3-numpy
+  pybind11-dev python3-dev python3-pytest jupyter-nbconvert python3-ipykernel python3-nbformat
   parallel
 )
 

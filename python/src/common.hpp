@@ -42,6 +42,10 @@ py::array_t<double> toNumpy(const Matrix& M);
 // JSON as Python objects (dicts, lists, numbers, strings, None).
 py::object toPython(const nlohmann::json& j);
 
+// Fast path of vectorArg for the per-sample calls: a C-contiguous float64 1-D numpy array is read
+// in place (no conversion object); anything else goes through arrayArg and is copied into buf.
+Eigen::Map<const Vector> vectorArgFast(const py::handle& o, int n, const char* what, Vector& buf);
+
 // Registers each concept's classes and functions on the module.
 void bindScenario(py::module_& m);
 void bindResult(py::module_& m);

@@ -32,10 +32,10 @@ class PyController {
     configure(q, qd, t0.is_none() ? sc_->sim.t0 : t0.cast<double>());
   }
 
-  py::array_t<double> update(double t, const InArray& q, const InArray& qd) {
+  py::array_t<double> update(double t, const py::handle& q, const py::handle& qd) {
     const int n = c_->nq();
-    const auto qv = vectorArg(q, n, "q");
-    const auto qdv = vectorArg(qd, n, "qd");
+    const auto qv = vectorArgFast(q, n, "q", qbuf_);
+    const auto qdv = vectorArgFast(qd, n, "qd", qdbuf_);
     py::array_t<double> out(n);
     Eigen::Map<Vector> tau(out.mutable_data(), n);
     status_ = refgen_->evaluate(t, ref_);
@@ -96,7 +96,7 @@ class PyController {
   Reference ref_;
   std::unique_ptr<SampledController> s_;
   Status status_ = Status::Ok;
-  Vector tau_, theta_;
+  Vector tau_, theta_, qbuf_, qdbuf_;  // qbuf_, qdbuf_: copies of inputs that are not float64
 };
 
 }  // namespace

@@ -31,6 +31,15 @@ std::string pathArg(const py::object& o) {
   return (*fspath)(o).cast<std::string>();
 }
 
+Eigen::Map<const Vector> vectorArgFast(const py::handle& o, int n, const char* what, Vector& buf) {
+  if (py::isinstance<py::array_t<double, py::array::c_style>>(o)) {
+    const auto a = py::reinterpret_borrow<py::array>(o);
+    if (a.ndim() == 1 && a.shape(0) == n) return {static_cast<const double*>(a.data()), n};
+  }
+  buf = vectorArg(arrayArg(o, what), n, what);
+  return {buf.data(), n};
+}
+
 py::array_t<double> toNumpy(const Vector& v) {
   py::array_t<double> out(v.size());
   std::copy(v.data(), v.data() + v.size(), out.mutable_data());
