@@ -231,6 +231,7 @@ g is gravity along -y of the plane. parameterization: 'masses' (theta = [m1, m2]
   m.def(
       "_scenario_model",
       [](const ScenarioPtr& sc) {
+        if (!sc) throw py::value_error("model: expected a Scenario, got None");
         return PyModel(std::shared_ptr<const RobotModel>(sc, sc->model.get()));
       },
       arg("scenario"));
