@@ -16,7 +16,7 @@ set_tests_properties(python_import_build_tree PROPERTIES ENVIRONMENT "${apfc_py_
   PASS_REGULAR_EXPRESSION "^${PROJECT_VERSION}")
 
 # one ctest entry per test file (they run in parallel under ctest -j)
-foreach(name run model errors loop)
+foreach(name run model errors loop stubs)
   add_test(NAME python_${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
             ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
