@@ -1,0 +1,377 @@
+#include "apfc/control/task_phases.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace apfc {
+namespace {
+
+// (1 - cos(pi x)) / 2 on [0, 1], clamped: a smooth 0 -> 1
+double smooth(double x) noexcept {
+  x = std::min(1.0, std::max(0.0, x));
+  return 0.5 * (1.0 - std::cos(M_PI * x));
+}
+
+}  // namespace
+
+const char* toString(TaskEvent::Kind k) noexcept {
+  switch (k) {
+    case TaskEvent::Kind::PhaseStart:
+      return "phase_start";
+    case TaskEvent::Kind::Calibrated:
+      return "calibrated";
+    case TaskEvent::Kind::ContactDetected:
+      return "contact_detected";
+    case TaskEvent::Kind::ForceReached:
+      return "force_reached";
+    case TaskEvent::Kind::ContactReleased:
+      return "contact_released";
+    case TaskEvent::Kind::ContactLost:
+      return "contact_lost";
+    case TaskEvent::Kind::SwitchToConstrained:
+      return "switch_to_constrained";
+    case TaskEvent::Kind::SwitchToFree:
+      return "switch_to_free";
+    case TaskEvent::Kind::Aborted:
+      return "aborted";
+    case TaskEvent::Kind::Done:
+      return "done";
+  }
+  return "?";
+}
+
+TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free,
+                       Controller& constrained, StateSeeder seeder, const RobotModel& model,
+                       const HolonomicConstraint& constraint, PointKinematics& kinematics,
+                       FourierExcitation* excitation, ReferenceGenerator* path)
+    : p_(params),
+      free_(free),
+      con_(constrained),
+      seed_(std::move(seeder)),
+      constraint_(constraint),
+      cdata_(constraint.createData()),
+      excite_(excitation),
+      path_(path),
+      obs_(model, params.observer_gain),
+      det_(params.detector),
+      approach_(kinematics, params.normal, params.move),
+      retract_(kinematics, -params.normal, params.move),
+      n_(model.nq()),
+      r_(constrained.numMultipliers()) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("TaskPhases: " + what); };
+  if (free.nq() != n_ || constrained.nq() != n_ || constraint.nq() != n_)
+    bad("the laws, the model and the constraint differ in joint count");
+  if (free.numParameters() != constrained.numParameters() ||
+      free.numParameters() != model.numParameters())
+    bad("the two laws must adapt the same theta (the model's)");
+  if (!seed_) bad("a StateSeeder is required");
+  if (!(p_.period > 0.0) || !(p_.blend_time >= p_.period)) bad("expected 0 < period <= blend_time");
+  if (p_.phases.empty()) bad("phases: expected at least one");
+  for (size_t k = 0; k < p_.phases.size(); ++k) {
+    const TaskPhase& ph = p_.phases[k];
+    const std::string at = "phases[" + std::to_string(k) + "] (" + ph.name + "): ";
+    using K = TaskPhase::Kind;
+    if (ph.kind != K::Excite && ph.kind != K::Retract && !(ph.duration > 0.0))
+      bad(at + "duration: expected > 0");
+    if (ph.kind == K::Move && ph.q_target.size() != n_) bad(at + "q_target: expected n entries");
+    if (ph.kind == K::Excite && !excitation) bad(at + "an excitation trajectory is required");
+    if ((ph.kind == K::Approach || ph.kind == K::Retract) && !(ph.speed > 0.0))
+      bad(at + "speed: expected > 0");
+    if (ph.kind == K::Retract && !(ph.distance > 0.0)) bad(at + "distance: expected > 0");
+    if ((ph.kind == K::Ramp || ph.kind == K::Press || ph.kind == K::Release) && !path)
+      bad(at + "a constrained path is required");
+    if (ph.kind == K::Ramp && !(ph.lambda_d > 0.0)) bad(at + "lambda_d: expected > 0");
+  }
+  const int l = model.numParameters();
+  z_free_.setZero(free.stateSize());
+  zd_free_.setZero(free.stateSize());
+  z_con_.setZero(constrained.stateSize());
+  zd_con_.setZero(constrained.stateSize());
+  tau_free_.setZero(n_);
+  tau_con_.setZero(n_);
+  tau_prev_.setZero(n_);
+  theta_.setZero(l);
+  q_from_.setZero(n_);
+  qv_.setZero(n_);
+  qdv_.setZero(n_);
+  J_.setZero(constraint.dim(), n_);
+  free_ref_ = Reference(n_, 0, 0);
+  con_ref_ = Reference(n_, r_, constraint.sensorDim());
+  path_ref_ = con_ref_;
+}
+
+void TaskPhases::log(double t, TaskEvent::Kind kind, double value) noexcept {
+  if (n_events_ < kMaxEvents) events_[static_cast<size_t>(n_events_)] = {t, kind, phase_, value};
+  ++n_events_;
+}
+
+void TaskPhases::reset(double t0, const VectorCRef& q0, const VectorCRef& qd0) noexcept {
+  // real-time safe: every buffer was sized by the constructor
+  n_events_ = 0;
+  aborted_ = con_active_ = blending_ = force_reached_ = retract_stop_ = false;
+  first_ = true;
+  beta_ = 0.0;
+  t_press_ = -1.0;
+  det_ = ContactDetector(p_.detector);
+  free_.initialState(t0, z_free_);
+  free_.thetaHat(z_free_, theta_);
+  free_ref_.q = q0;
+  free_ref_.qd.setZero();
+  free_ref_.qdd.setZero();
+  con_ref_.lambda_d.setZero();
+  obs_.reset(theta_, q0, qd0);
+  tau_prev_.setZero();
+  lambda_det_ = 0.0;
+  enter(0, t0, q0);
+}
+
+void TaskPhases::enter(int phase, double t, const VectorCRef& q) noexcept {
+  phase_ = phase;
+  t_phase_ = t;
+  if (done()) {
+    log(t, TaskEvent::Kind::Done);
+    return;
+  }
+  log(t, TaskEvent::Kind::PhaseStart, phase);
+  const TaskPhase& ph = current();
+  switch (ph.kind) {
+    case TaskPhase::Kind::Move:
+      q_from_ = free_ref_.q;
+      break;
+    case TaskPhase::Kind::Excite:
+      excite_->setStartTime(t);
+      break;
+    case TaskPhase::Kind::Hold:
+      if (ph.calibrate) det_.beginCalibration();
+      break;
+    case TaskPhase::Kind::Approach:
+      approach_.setProfile(ph.speed, 0.0);
+      approach_.start(free_ref_.q);
+      break;
+    case TaskPhase::Kind::Ramp:
+      force_reached_ = false;
+      break;
+    case TaskPhase::Kind::Press:
+      t_press_ = t;
+      break;
+    case TaskPhase::Kind::Release:
+      t_path_end_ = t_press_ >= 0.0 ? t - t_press_ : 0.0;
+      lambda_from_ = con_ref_.lambda_d.size() ? con_ref_.lambda_d[0] : 0.0;
+      break;
+    case TaskPhase::Kind::Retract:
+      retract_.setProfile(ph.speed, ph.distance);
+      retract_.start(q);
+      break;
+  }
+}
+
+void TaskPhases::startSwitch(bool to_constrained, double t, const VectorCRef& q,
+                             const VectorCRef& qd) noexcept {
+  qv_ = q;
+  qdv_ = qd;
+  if (to_constrained) {
+    // theta_hat of the free-space law into the constrained law's fresh state
+    free_.thetaHat(z_free_, theta_);
+    seed_(theta_, qv_, qdv_, t, z_con_);
+    con_active_ = true;
+    log(t, TaskEvent::Kind::SwitchToConstrained);
+  } else {
+    con_.thetaHat(z_con_, theta_);
+    free_.setThetaHat(theta_, z_free_);
+    free_ref_.q = q;
+    free_ref_.qd.setZero();
+    free_ref_.qdd.setZero();
+    con_active_ = false;
+    log(t, TaskEvent::Kind::SwitchToFree);
+  }
+  blending_ = true;
+  t_blend_ = t;
+}
+
+Status TaskPhases::freeReference(double t) noexcept {
+  // the free-space law's reference: that of the last free phase, continued while blending out
+  int k = phase_;
+  while (k > 0 && k < static_cast<int>(p_.phases.size()) &&
+         (p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Ramp ||
+          p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Press ||
+          p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Release))
+    --k;
+  if (done()) k = -1;
+  const TaskPhase* ph = k >= 0 ? &p_.phases[static_cast<size_t>(k)] : nullptr;
+  const double h = p_.period;
+  if (ph && ph->kind == TaskPhase::Kind::Move) {
+    // quintic from q_from to q_target, at rest at both ends
+    const double T = ph->duration, x = std::min(1.0, std::max(0.0, (t - t_phase_) / T));
+    const double s = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
+    const double sd = 30.0 * x * x * (1.0 - 2.0 * x + x * x) / T;
+    const double sdd = 60.0 * x * (1.0 - 3.0 * x + 2.0 * x * x) / (T * T);
+    free_ref_.q = q_from_ + s * (ph->q_target - q_from_);
+    free_ref_.qd = sd * (ph->q_target - q_from_);
+    free_ref_.qdd = sdd * (ph->q_target - q_from_);
+    return Status::Ok;
+  }
+  if (ph && ph->kind == TaskPhase::Kind::Excite) return excite_->evaluate(t, free_ref_);
+  if (ph && ph->kind == TaskPhase::Kind::Approach) return approach_.step(h, free_ref_);
+  if (ph && ph->kind == TaskPhase::Kind::Retract) return retract_.step(h, free_ref_);
+  // Hold, done, aborted: at rest where the reference is
+  free_ref_.qd.setZero();
+  free_ref_.qdd.setZero();
+  return Status::Ok;
+}
+
+Status TaskPhases::constrainedReference(double t) noexcept {
+  // the path at the time since Press started (0 before, its end after), and lambda_d
+  double tp = 0.0, lambda = con_ref_.lambda_d.size() ? con_ref_.lambda_d[0] : 0.0;
+  if (!done()) {
+    const TaskPhase& ph = current();
+    const double x = (t - t_phase_) / ph.duration;
+    switch (ph.kind) {
+      case TaskPhase::Kind::Ramp:
+        lambda = ph.lambda_d * smooth(x);
+        lambda_target_ = ph.lambda_d;
+        break;
+      case TaskPhase::Kind::Press:
+        tp = t - t_press_;
+        lambda = lambda_target_;
+        break;
+      case TaskPhase::Kind::Release:
+        tp = t_path_end_;
+        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smooth(x);
+        break;
+      default:
+        tp = t_path_end_;
+        break;
+    }
+  }
+  const Status s = path_->evaluate(tp, con_ref_);
+  con_ref_.lambda_d.setConstant(lambda);
+  return s;
+}
+
+Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
+                          VectorRef tau) noexcept {
+  // real-time safe: no allocation, no exceptions, no I/O
+  // 1. the detector: momentum residual over the last sample, its normal component, hysteresis
+  if (first_)
+    first_ = false;
+  else
+    obs_.step(theta_, q, qd, tau_prev_, p_.period);
+  constraint_.jacobian(q, *cdata_, J_);
+  lambda_det_ = ContactDetector::normalForce(obs_.residual(), J_);
+  const ContactDetector::Event ev = det_.update(t, lambda_det_);
+  if (ev == ContactDetector::Event::Contact)
+    log(t, TaskEvent::Kind::ContactDetected, det_.deviation());
+  if (ev == ContactDetector::Event::Release)
+    log(t, TaskEvent::Kind::ContactReleased, det_.deviation());
+
+  // 2. transitions on events and elapsed time
+  if (!done()) {
+    const TaskPhase& ph = current();
+    const double el = t - t_phase_ + 1e-9 * p_.period;
+    switch (ph.kind) {
+      case TaskPhase::Kind::Move:
+        if (el >= ph.duration) enter(phase_ + 1, t, q);
+        break;
+      case TaskPhase::Kind::Excite:
+        if (el >= excite_->duration()) enter(phase_ + 1, t, q);
+        break;
+      case TaskPhase::Kind::Hold:
+        if (ph.calibrate && el >= ph.settle) det_.addCalibrationSample(lambda_det_);
+        if (el >= ph.duration) {
+          if (ph.calibrate && det_.calibrate())
+            log(t, TaskEvent::Kind::Calibrated, det_.onThreshold());
+          enter(phase_ + 1, t, q);
+        }
+        break;
+      case TaskPhase::Kind::Approach:
+        if (ev == ContactDetector::Event::Contact) {
+          startSwitch(true, t, q, qd);
+          enter(phase_ + 1, t, q);
+        } else if (el >= ph.duration) {
+          aborted_ = true;
+          log(t, TaskEvent::Kind::Aborted, phase_);
+          enter(static_cast<int>(p_.phases.size()), t, q);
+        }
+        break;
+      case TaskPhase::Kind::Ramp:
+        if (!force_reached_ && lambda_det_ >= p_.force_reached_fraction * ph.lambda_d) {
+          force_reached_ = true;
+          log(t, TaskEvent::Kind::ForceReached, lambda_det_);
+        }
+        if (el >= ph.duration) enter(phase_ + 1, t, q);
+        break;
+      case TaskPhase::Kind::Press:
+        if (ev == ContactDetector::Event::Release) {
+          // loss policy Stop: the free-space law at once, then the next Retract, aborted
+          log(t, TaskEvent::Kind::ContactLost, det_.deviation());
+          startSwitch(false, t, q, qd);
+          blending_ = false;
+          aborted_ = true;
+          log(t, TaskEvent::Kind::Aborted, phase_);
+          int k = phase_ + 1;
+          while (k < static_cast<int>(p_.phases.size()) &&
+                 p_.phases[static_cast<size_t>(k)].kind != TaskPhase::Kind::Retract)
+            ++k;
+          if (k < static_cast<int>(p_.phases.size())) {
+            retract_stop_ = true;
+            enter(k, t, q);
+          } else {
+            enter(static_cast<int>(p_.phases.size()), t, q);
+          }
+        } else if (el >= ph.duration) {
+          enter(phase_ + 1, t, q);
+        }
+        break;
+      case TaskPhase::Kind::Release:
+        if (el >= ph.duration) {
+          startSwitch(false, t, q, qd);
+          enter(phase_ + 1, t, q);
+        }
+        break;
+      case TaskPhase::Kind::Retract:
+        if (retract_.finished())
+          enter(retract_stop_ ? static_cast<int>(p_.phases.size()) : phase_ + 1, t, q);
+        break;
+    }
+  }
+
+  // 3. the laws: the active one, both while blending
+  const bool run_free = !con_active_ || blending_, run_con = con_active_ || blending_;
+  Status st = Status::Ok;
+  if (run_free) {
+    st = freeReference(t);
+    const Status s = free_.evaluate(t, q, qd, free_ref_, z_free_, tau_free_, zd_free_);
+    if (st == Status::Ok) st = s;
+    free_.advance(p_.period, zd_free_, z_free_);
+    free_.normalize(z_free_);
+  }
+  if (run_con) {
+    while (con_.nextEventTime() <= t + 1e-6 * p_.period) con_.applyEvent(z_con_);
+    const Status s1 = constrainedReference(t);
+    const Status s2 = con_.evaluate(t, q, qd, con_ref_, z_con_, tau_con_, zd_con_);
+    if (st == Status::Ok) st = s1 != Status::Ok ? s1 : s2;
+    con_.advance(p_.period, zd_con_, z_con_);
+    con_.normalize(z_con_);
+  }
+  // 4. tau: (1 - beta) tau_from + beta tau_to over blend_time
+  double w_con = con_active_ ? 1.0 : 0.0;
+  if (blending_) {
+    const double b = smooth((t - t_blend_) / p_.blend_time);
+    w_con = con_active_ ? b : 1.0 - b;
+    if (t - t_blend_ + 1e-9 * p_.period >= p_.blend_time) blending_ = false;
+  }
+  beta_ = w_con;
+  tau = (1.0 - w_con) * tau_free_ + w_con * tau_con_;
+  if (!run_free) tau = tau_con_;
+  if (!run_con) tau = tau_free_;
+  tau_prev_ = tau;
+  // the estimate the observer uses next: the active law's
+  if (con_active_)
+    con_.thetaHat(z_con_, theta_);
+  else
+    free_.thetaHat(z_free_, theta_);
+  if (st == Status::Ok && !tau.allFinite()) st = Status::NonFinite;
+  return st;
+}
+
+}  // namespace apfc
