@@ -54,8 +54,8 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
       path_(path),
       obs_(model, params.observer_gain),
       det_(params.detector),
-      approach_(kinematics, params.normal, params.move),
-      retract_(kinematics, -params.normal, params.move),
+      approach_(kinematics, params.normal, params.approach_move),
+      retract_(kinematics, -params.normal, params.retract_move),
       n_(model.nq()),
       r_(constrained.numMultipliers()) {
   auto bad = [](const std::string& what) { throw std::invalid_argument("TaskPhases: " + what); };
@@ -65,6 +65,7 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
       free.numParameters() != model.numParameters())
     bad("the two laws must adapt the same theta (the model's)");
   if (!seed_) bad("a StateSeeder is required");
+  if (!(p_.loss_fraction >= 0.0 && p_.loss_fraction < 1.0)) bad("loss_fraction: expected [0, 1)");
   if (!(p_.period > 0.0) || !(p_.blend_time >= p_.period)) bad("expected 0 < period <= blend_time");
   if (p_.phases.empty()) bad("phases: expected at least one");
   for (size_t k = 0; k < p_.phases.size(); ++k) {
@@ -77,7 +78,10 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
     if (ph.kind == K::Excite && !excitation) bad(at + "an excitation trajectory is required");
     if ((ph.kind == K::Approach || ph.kind == K::Retract) && !(ph.speed > 0.0))
       bad(at + "speed: expected > 0");
-    if (ph.kind == K::Retract && !(ph.distance > 0.0)) bad(at + "distance: expected > 0");
+    const NormalMoveParams& rm = p_.retract_move;
+    if (ph.kind == K::Retract &&
+        !(ph.distance > 0.0 && ph.distance >= 0.5 * ph.speed * (rm.accel_time + rm.stop_time)))
+      bad(at + "distance: expected > 0 and >= speed (accel_time + stop_time) / 2");
     if ((ph.kind == K::Ramp || ph.kind == K::Press || ph.kind == K::Release) && !path)
       bad(at + "a constrained path is required");
     if (ph.kind == K::Ramp && !(ph.lambda_d > 0.0)) bad(at + "lambda_d: expected > 0");
@@ -142,14 +146,16 @@ void TaskPhases::enter(int phase, double t, const VectorCRef& q) noexcept {
       excite_->setStartTime(t);
       break;
     case TaskPhase::Kind::Hold:
-      if (ph.calibrate) det_.beginCalibration();
       break;
     case TaskPhase::Kind::Approach:
       approach_.setProfile(ph.speed, 0.0);
       approach_.start(free_ref_.q);
       break;
     case TaskPhase::Kind::Ramp:
+      // from the force at detection (the detector's lambda_hat - b), so that the law does not
+      // unload the fresh contact
       force_reached_ = false;
+      lambda_from_ = std::min(ph.lambda_d, std::max(0.0, det_.deviation()));
       break;
     case TaskPhase::Kind::Press:
       t_press_ = t;
@@ -227,7 +233,7 @@ Status TaskPhases::constrainedReference(double t) noexcept {
     const double x = (t - t_phase_) / ph.duration;
     switch (ph.kind) {
       case TaskPhase::Kind::Ramp:
-        lambda = ph.lambda_d * smooth(x);
+        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smooth(x);
         lambda_target_ = ph.lambda_d;
         break;
       case TaskPhase::Kind::Press:
@@ -270,18 +276,18 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
     const double el = t - t_phase_ + 1e-9 * p_.period;
     switch (ph.kind) {
       case TaskPhase::Kind::Move:
-        if (el >= ph.duration) enter(phase_ + 1, t, q);
-        break;
-      case TaskPhase::Kind::Excite:
-        if (el >= excite_->duration()) enter(phase_ + 1, t, q);
-        break;
       case TaskPhase::Kind::Hold:
         if (ph.calibrate && el >= ph.settle) det_.addCalibrationSample(lambda_det_);
         if (el >= ph.duration) {
-          if (ph.calibrate && det_.calibrate())
+          const bool next_cal = phase_ + 1 < static_cast<int>(p_.phases.size()) &&
+                                p_.phases[static_cast<size_t>(phase_ + 1)].calibrate;
+          if (ph.calibrate && !next_cal && det_.calibrate())
             log(t, TaskEvent::Kind::Calibrated, det_.onThreshold());
           enter(phase_ + 1, t, q);
         }
+        break;
+      case TaskPhase::Kind::Excite:
+        if (el >= excite_->duration()) enter(phase_ + 1, t, q);
         break;
       case TaskPhase::Kind::Approach:
         if (ev == ContactDetector::Event::Contact) {
@@ -301,7 +307,10 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
         if (el >= ph.duration) enter(phase_ + 1, t, q);
         break;
       case TaskPhase::Kind::Press:
-        if (ev == ContactDetector::Event::Release) {
+        // a loss: the detector's release, or lambda_hat - b below loss_fraction lambda_d
+        if (ev == ContactDetector::Event::Release ||
+            det_.deviation() < p_.loss_fraction * lambda_target_) {
+          det_.setInContact(false);
           // loss policy Stop: the free-space law at once, then the next Retract, aborted
           log(t, TaskEvent::Kind::ContactLost, det_.deviation());
           startSwitch(false, t, q, qd);

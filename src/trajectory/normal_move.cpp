@@ -13,10 +13,11 @@ NormalMove::NormalMove(PointKinematics& kinematics, const Vector& direction,
     throw std::invalid_argument(
         "NormalMove: direction: expected a non-zero vector of the tool "
         "point's dimension");
-  if (!(p_.speed > 0.0) || !(p_.distance >= 0.0) || !(p_.accel_time > 0.0) || !(p_.k_p >= 0.0) ||
-      !(p_.k_null >= 0.0) || !(p_.mu >= 0.0))
+  if (!(p_.speed > 0.0) || !(p_.distance >= 0.0) || !(p_.accel_time > 0.0) ||
+      !(p_.stop_time > 0.0) || !(p_.k_p >= 0.0) || !(p_.k_null >= 0.0) || !(p_.mu >= 0.0))
     throw std::invalid_argument(
-        "NormalMove: expected speed > 0, distance >= 0, accel_time > 0, k_p, k_null, mu >= 0");
+        "NormalMove: expected speed > 0, distance >= 0, accel_time, stop_time > 0, k_p, k_null, mu "
+        ">= 0");
   nu_ = direction.normalized();
   q0_.setZero(n_);
   q_.setZero(n_);
@@ -33,7 +34,7 @@ NormalMove::NormalMove(PointKinematics& kinematics, const Vector& direction,
 }
 
 double NormalMove::duration() const {
-  return p_.distance > 0.0 ? M_PI * p_.distance / (2.0 * p_.speed)
+  return p_.distance > 0.0 ? p_.distance / p_.speed + 0.5 * (p_.accel_time + p_.stop_time)
                            : std::numeric_limits<double>::infinity();
 }
 
@@ -51,16 +52,28 @@ Status NormalMove::step(double h, Reference& ref) noexcept {
   // real-time safe: the path's arc length and speed at the end of this sample
   tau_ += h;
   double sd = 0.0;
+  const double Ta = p_.accel_time, Ts = p_.stop_time, v = p_.speed;
+  // smooth start over T_a: s = v/2 (x - T_a/pi sin(pi x / T_a)), s_dot = v (1 - cos(pi x / T_a))/2
+  auto rise = [v](double x, double& s, double& s_dot, double T) {
+    s = 0.5 * v * (x - T / M_PI * std::sin(M_PI * x / T));
+    s_dot = 0.5 * v * (1.0 - std::cos(M_PI * x / T));
+  };
   if (p_.distance > 0.0) {
+    // retract: rise, cruise at v, the mirrored rise over T_s down to rest at s = d
     const double T = duration();
-    const double x = std::min(tau_, T);
-    s_ = 0.5 * p_.distance * (1.0 - std::cos(M_PI * x / T));
-    sd = tau_ < T ? 0.5 * p_.distance * M_PI / T * std::sin(M_PI * x / T) : 0.0;
-  } else {
-    const double Ta = p_.accel_time;
     if (tau_ < Ta) {
-      s_ = 0.5 * p_.speed * (tau_ - Ta / M_PI * std::sin(M_PI * tau_ / Ta));
-      sd = 0.5 * p_.speed * (1.0 - std::cos(M_PI * tau_ / Ta));
+      rise(tau_, s_, sd, Ta);
+    } else if (tau_ < T - Ts) {
+      s_ = v * (tau_ - 0.5 * Ta);
+      sd = v;
+    } else {
+      double sm = 0.0;
+      rise(std::max(0.0, T - tau_), sm, sd, Ts);
+      s_ = p_.distance - sm;
+    }
+  } else {
+    if (tau_ < Ta) {
+      rise(tau_, s_, sd, Ta);
     } else {
       s_ = p_.speed * (tau_ - 0.5 * Ta);
       sd = p_.speed;

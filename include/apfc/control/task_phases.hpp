@@ -8,13 +8,18 @@
 // FreeMomentumObserver, both at the active law's theta_hat) fires the events.
 //
 // Transitions:
-//   Move, Excite, Hold      -> next   on time elapsed (Hold with calibrate: detector calibrated)
+//   Move, Excite, Hold      -> next   on time elapsed (with calibrate: the detector's window)
 //   Approach                -> next   on contact detected; aborts on its duration (a timeout)
-//   Ramp                    -> next   on time elapsed (force reached is logged)
+//   Ramp                    -> next   on time elapsed (force reached is logged); lambda_d rises
+//                                     smoothly from the detected force to the phase's lambda_d
 //   Press                   -> next   on time elapsed; on contact lost: the loss policy
 //   Release                 -> next   on time elapsed (lambda_d ramped down), then free-space law
 //   Retract                 -> next   on distance covered (contact release is logged)
-// Loss policy (stated): Stop. A release detected while pressing logs ContactLost, switches to the
+// Contact loss while pressing: lambda_hat - b below loss_fraction * lambda_d (or the detector's
+// release). After a step of the true force from lambda_d to 0, the observer's first-order lag
+// declares it after ln(1 / loss_fraction) / K_O (3.6 ms at 0.7 and K_O = 100 1/s), plus the
+// encoder's velocity filter and a sample.
+// Loss policy (stated): Stop. A loss detected while pressing logs ContactLost, switches to the
 // free-space law at once (no blend) and runs the first Retract phase after Press from the current
 // pose; the task then ends, aborted(). Without a later Retract the arm holds its pose.
 //
@@ -48,8 +53,10 @@ struct TaskPhase {
   std::string name;
   double duration = 0.0;   // [s]: Move, Hold, Ramp, Press, Release; Approach: its timeout
   Vector q_target;         // Move: joint target (n), reached by a quintic at rest
-  bool calibrate = false;  // Hold: calibrate the detector on this phase's samples after `settle`
-  double settle = 0.0;     // Hold: [s]
+  bool calibrate = false;  // Move, Hold: calibrate the detector on this phase's samples after
+                           // `settle`; consecutive calibrating phases form one window, whose
+                           // thresholds are set when the last of them ends
+  double settle = 0.0;     // Move, Hold: [s]
   double speed = 0.0;      // Approach, Retract: tool speed [m/s]
   double distance = 0.0;   // Retract: [m]
   double lambda_d = 0.0;   // Ramp: the force reached [N]; Release: the force ramped down to [N]
@@ -63,7 +70,10 @@ struct TaskPhasesParams {
   double observer_gain = 200.0;  // K_O of the detector's observer [1/s]
   ContactDetectorParams detector;
   double force_reached_fraction = 0.95;  // ForceReached when lambda_hat >= this * lambda_d
-  NormalMoveParams move;                 // IK and smoothing of Approach and Retract
+  double loss_fraction = 0.7;  // Press: a contact loss when lambda_hat - b < this * lambda_d, or
+                               // on the detector's release; in [0, 1)
+  NormalMoveParams approach_move;  // IK and smoothing of Approach (speed: the phase's)
+  NormalMoveParams retract_move;   // IK and smoothing of Retract (speed, distance: phase's)
 };
 
 struct TaskEvent {

@@ -4,7 +4,8 @@
 //
 // Tool path, from p0 = p(q_start) along the unit direction nu (m):
 //   approach: s_dot = v (1 - cos(pi tau / T_a)) / 2 for tau < T_a, then v     (smooth start)
-//   retract:  s = d (1 - cos(pi tau / T)) / 2 for tau < T = pi d / (2 v), then d  (peak speed v)
+//   retract:  the same start, v, then the mirrored stop over T_s ending at s = d at
+//             T = d / v + (T_a + T_s) / 2 (needs d >= v (T_a + T_s) / 2), then at rest
 //   p_d(tau) = p0 + s(tau) nu
 // Joint reference by differential inverse kinematics, integrated at the sample period h:
 //   qd_d = J^+ (p_d_dot + k_p (p_d - p(q_d))) + (I - J^+ J) k_null (q_start - q_d)
@@ -22,7 +23,8 @@ namespace apfc {
 struct NormalMoveParams {
   double speed = 0.02;      // v [m/s], > 0
   double distance = 0.0;    // d [m]: > 0 a retract of that length, 0 an open-ended approach
-  double accel_time = 0.1;  // T_a of the approach's smooth start [s], > 0
+  double accel_time = 0.1;  // T_a of the smooth start [s], > 0
+  double stop_time = 0.1;   // T_s of the retract's smooth stop [s], > 0
   double k_p = 50.0;        // task-space position feedback of the IK [1/s], >= 0
   double k_null = 5.0;      // null-space pull to q_start [1/s], >= 0
   double mu = 1e-3;         // damping of the least squares [m]
@@ -49,7 +51,7 @@ class NormalMove {
   double travelled() const { return s_; }
   // True for a retract that has covered its distance.
   bool finished() const { return p_.distance > 0.0 && tau_ >= duration(); }
-  // Retract: pi d / (2 v); approach: infinity.
+  // Retract: d / v + (T_a + T_s) / 2; approach: infinity.
   double duration() const;
 
  private:
