@@ -57,8 +57,8 @@ Status FreeSpaceController::evaluate(double /*t*/, const VectorCRef& q, const Ve
   tau_.noalias() = Y_ * z;
   tau_ -= p_.K_v.cwiseProduct(s_);
   // theta_hat_dot = -Gamma^-1 Y^T s (eq. 31)
-  zdot.noalias() = -(Y_.transpose() * s_);
-  zdot.array() /= p_.Gamma.array();
+  zdot.noalias() = Y_.transpose() * s_;
+  zdot.array() /= -p_.Gamma.array();
   if (p_.theta_min.size() == l_) {
     for (int i = 0; i < l_; ++i)
       if ((z[i] <= p_.theta_min[i] && zdot[i] < 0.0) || (z[i] >= p_.theta_max[i] && zdot[i] > 0.0))

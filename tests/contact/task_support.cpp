@@ -115,8 +115,11 @@ TaskRun runTwoLinkTask(const TaskOptions& o) {
   for (long k = 0; k * h < t_end && !task.done(); ++k) {
     const double t = k * h;
     const bool contact = plant.inContact();
-    if ((run.status = task.update(t, plant.measuredQ(), plant.measuredQd(), tau)) != Status::Ok)
-      break;
+    const bool watch = o.around_update && t >= 1.0;
+    if (watch) o.around_update(true);
+    run.status = task.update(t, plant.measuredQ(), plant.measuredQd(), tau);
+    if (watch) o.around_update(false);
+    if (run.status != Status::Ok) break;
     if (!excited && task.phase() >= 1) {
       excited = true;
       run.theta_after_excitation = task.thetaHat();

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -30,6 +31,9 @@ struct TaskOptions {
   double press_time = 8.0;        // [s]
   double observer_gain = 100.0;   // K_O [1/s]
   double drop_table_at = -1.0;    // > 0: the table moves 5 cm away at this time (contact loss)
+  // called with true just before and false just after each TaskPhases::update (after the first
+  // second), e.g. to count allocations
+  std::function<void(bool)> around_update;
 };
 
 struct Sample {
