@@ -8,6 +8,50 @@
 
 namespace apfc::contact_test {
 
+void simulate(TaskPhases& task, MujocoPlant& plant, const Vector& q0,
+              const std::function<double(const Vector&)>& height, const TaskOptions& o,
+              double t_end, TaskRun& run) {
+  const double h = task.params().period;
+  const int n = plant.nq();
+  if ((run.status = plant.reset(0.0, q0, Vector::Zero(n))) != Status::Ok) return;
+  task.reset(0.0, plant.measuredQ(), plant.measuredQd());
+  run.theta_start = task.thetaHat();
+  Vector tau(n), lam(1);
+  const int table_geom = mj_name2id(plant.model(), mjOBJ_GEOM, plant.options().table_geom.c_str());
+  bool excited = false;
+  for (long k = 0; k * h < t_end && !task.done(); ++k) {
+    const double t = k * h;
+    const bool contact = plant.inContact();
+    const bool watch = o.around_update && t >= 1.0;
+    if (watch) o.around_update(true);
+    run.status = task.update(t, plant.measuredQ(), plant.measuredQd(), tau);
+    if (watch) o.around_update(false);
+    if (run.status != Status::Ok) break;
+    if (!excited && task.phase() >= 1) {
+      excited = true;
+      run.theta_after_excitation = task.thetaHat();
+    }
+    plant.multipliers(tau, lam);
+    run.log.push_back({t, lam[0], task.lambdaDesired(), task.lambdaHat(), task.blend(),
+                       height(plant.q()), contact, task.phase(), tau});
+    if (o.drop_table_at > 0.0 && std::abs(t - o.drop_table_at) < 0.5 * h)
+      for (int i = 0; i < 3; ++i)
+        const_cast<mjModel*>(plant.model())->geom_pos[3 * table_geom + i] += o.drop_shift[i];
+    if ((run.status = plant.advance(h, tau)) != Status::Ok) break;
+  }
+  run.theta_end = task.thetaHat();
+  for (int i = 0; i < std::min(task.eventCount(), TaskPhases::kMaxEvents); ++i)
+    run.events.push_back(task.event(i));
+  run.first_contact = plant.firstContactTime();
+  run.losses = plant.contactLossEvents();
+  run.threshold_on = task.detector().onThreshold();
+  run.threshold_off = task.detector().offThreshold();
+  run.noise_std = task.detector().noiseStd();
+  run.bias = task.detector().bias();
+  run.aborted = task.aborted();
+  run.done = task.done();
+}
+
 TaskRun runTwoLinkTask(const TaskOptions& o) {
   TaskRun run;
   // the controller's side: the paper's arm in base parameters (no payload), the sensorless law of
@@ -103,45 +147,10 @@ TaskRun runTwoLinkTask(const TaskOptions& o) {
   };
   TaskPhases task(tp, free, *constrained, seed, model, table, *kin, &excitation, &path);
 
-  // the loop: readings, task, torque held over the sample
-  if ((run.status = plant.reset(0.0, q_exc, Vector::Zero(2))) != Status::Ok) return run;
-  task.reset(0.0, plant.measuredQ(), plant.measuredQd());
-  run.theta_start = task.thetaHat();
-  Vector tau(2), lam(1);
   const double t_end =
       fp.period * fp.cycles + 2.0 + 1.0 + 6.0 + 0.5 + o.press_time + 0.3 + 2.0 + 0.5;
-  const int table_geom = mj_name2id(plant.model(), mjOBJ_GEOM, "table");
-  bool excited = false;
-  for (long k = 0; k * h < t_end && !task.done(); ++k) {
-    const double t = k * h;
-    const bool contact = plant.inContact();
-    const bool watch = o.around_update && t >= 1.0;
-    if (watch) o.around_update(true);
-    run.status = task.update(t, plant.measuredQ(), plant.measuredQd(), tau);
-    if (watch) o.around_update(false);
-    if (run.status != Status::Ok) break;
-    if (!excited && task.phase() >= 1) {
-      excited = true;
-      run.theta_after_excitation = task.thetaHat();
-    }
-    plant.multipliers(tau, lam);
-    run.log.push_back({t, lam[0], task.lambdaDesired(), task.lambdaHat(), task.blend(),
-                       table.tip(plant.q()).y(), contact, task.phase(), tau});
-    if (o.drop_table_at > 0.0 && std::abs(t - o.drop_table_at) < 0.5 * h)
-      const_cast<mjModel*>(plant.model())->geom_pos[3 * table_geom + 1] += 0.05;
-    if ((run.status = plant.advance(h, tau)) != Status::Ok) break;
-  }
-  run.theta_end = task.thetaHat();
-  for (int i = 0; i < std::min(task.eventCount(), TaskPhases::kMaxEvents); ++i)
-    run.events.push_back(task.event(i));
-  run.first_contact = plant.firstContactTime();
-  run.losses = plant.contactLossEvents();
-  run.threshold_on = task.detector().onThreshold();
-  run.threshold_off = task.detector().offThreshold();
-  run.noise_std = task.detector().noiseStd();
-  run.bias = task.detector().bias();
-  run.aborted = task.aborted();
-  run.done = task.done();
+  simulate(
+      task, plant, q_exc, [&](const Vector& q) { return table.tip(q).y(); }, o, t_end, run);
   return run;
 }
 

@@ -26,11 +26,12 @@ struct TaskOptions {
   double approach_accel_time = 0.2;  // smooth start of the approach [s]
   double gamma = 0.2;                // free-space adaptation metric (Gamma = gamma I)
   int excitation_cycles = 3;
-  double release_fraction = 0.3;  // Release ramps lambda_d down to this * lambda_d
-  double lambda_d = 6.0;          // [N]
-  double press_time = 8.0;        // [s]
-  double observer_gain = 100.0;   // K_O [1/s]
-  double drop_table_at = -1.0;    // > 0: the table moves 5 cm away at this time (contact loss)
+  double release_fraction = 0.3;               // Release ramps lambda_d down to this * lambda_d
+  double lambda_d = 6.0;                       // [N]
+  double press_time = 8.0;                     // [s]
+  double observer_gain = 100.0;                // K_O [1/s]
+  Eigen::Vector3d drop_shift{0.0, 0.05, 0.0};  // how the table moves then [m]
+  double drop_table_at = -1.0;  // > 0: the table moves 5 cm away at this time (contact loss)
   // called with true just before and false just after each TaskPhases::update (after the first
   // second), e.g. to count allocations
   std::function<void(bool)> around_update;
@@ -77,6 +78,12 @@ inline Vector ik2(double x, double y, double elbow) {
 }
 
 TaskRun runTwoLinkTask(const TaskOptions& o);
+
+// The loop: readings, task, torque held over the sample, from q0 at rest to t_end or the task's
+// end; height(q): the tool's signed distance along the approach direction (logged as y_tool).
+void simulate(TaskPhases& task, MujocoPlant& plant, const Vector& q0,
+              const std::function<double(const Vector&)>& height, const TaskOptions& o,
+              double t_end, TaskRun& run);
 
 // What the issue measures, from a run (times in s, forces in N)
 struct TaskMetrics {
