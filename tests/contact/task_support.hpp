@@ -12,10 +12,13 @@
 #include "apfc/constraint/worktable.hpp"
 #include "apfc/control/paper_controller.hpp"
 #include "apfc/control/task_phases.hpp"
+#include "apfc/model/payload.hpp"
+#include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/mujoco/mujoco_plant.hpp"
 #include "apfc/mujoco/payload.hpp"
 #include "apfc/scenario/scenario.hpp"
 #include "apfc/trajectory/constrained_reference.hpp"
+#include "apfc/trajectory/fourier_excitation.hpp"
 
 namespace apfc::contact_test {
 
@@ -26,6 +29,7 @@ struct TaskOptions {
   double approach_accel_time = 0.2;  // smooth start of the approach [s]
   double gamma = 0.2;                // free-space adaptation metric (Gamma = gamma I)
   int excitation_cycles = 3;
+  double excitation_amplitude = 0.3;           // [rad] per joint (iiwa)
   double release_fraction = 0.3;               // Release ramps lambda_d down to this * lambda_d
   double lambda_d = 6.0;                       // [N]
   double press_time = 8.0;                     // [s]
