@@ -107,20 +107,25 @@ TaskRun runTwoLinkTask(const TaskOptions& o) {
 
   // the phases
   std::vector<TaskPhase> ph(9);
-  ph[0] = {TaskPhase::Kind::Excite, "excite"};
-  ph[1] = {TaskPhase::Kind::Move, "move_to_hover", 2.0, q_hover, true, 0.2};
-  ph[2] = {TaskPhase::Kind::Hold, "hold_calibrate", 1.0, {}, true, 0.0};
-  ph[3] = {TaskPhase::Kind::Approach, "approach", 6.0};
+  ph[0] = makePhase(TaskPhase::Kind::Excite, "excite");
+  ph[1] = makePhase(TaskPhase::Kind::Move, "move_to_hover", 2.0);
+  ph[1].calibrate = true;
+  ph[1].settle = 0.2;
+  ph[1].q_target = q_hover;
+  ph[2] = makePhase(TaskPhase::Kind::Hold, "hold_calibrate", 1.0);
+  ph[2].calibrate = true;
+  ph[2].settle = 0.0;
+  ph[3] = makePhase(TaskPhase::Kind::Approach, "approach", 6.0);
   ph[3].speed = o.approach_speed;
-  ph[4] = {TaskPhase::Kind::Ramp, "ramp", 0.5};
+  ph[4] = makePhase(TaskPhase::Kind::Ramp, "ramp", 0.5);
   ph[4].lambda_d = o.lambda_d;
-  ph[5] = {TaskPhase::Kind::Press, "press", o.press_time};
-  ph[6] = {TaskPhase::Kind::Release, "release", 0.3};
+  ph[5] = makePhase(TaskPhase::Kind::Press, "press", o.press_time);
+  ph[6] = makePhase(TaskPhase::Kind::Release, "release", 0.3);
   ph[6].lambda_d = o.release_fraction * o.lambda_d;
-  ph[7] = {TaskPhase::Kind::Retract, "retract"};
+  ph[7] = makePhase(TaskPhase::Kind::Retract, "retract");
   ph[7].speed = 0.1;
   ph[7].distance = 0.05;
-  ph[8] = {TaskPhase::Kind::Hold, "hold", 0.5};
+  ph[8] = makePhase(TaskPhase::Kind::Hold, "hold", 0.5);
   run.phases = ph;
 
   TaskPhasesParams tp;

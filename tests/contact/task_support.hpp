@@ -73,6 +73,15 @@ struct TaskRun {
 };
 
 // 2R inverse kinematics of the tool centre (l1 = l2 = 1), elbow branch of the sign of `elbow`
+// A phase of kind k (the other fields as TaskPhase's defaults).
+inline TaskPhase makePhase(TaskPhase::Kind k, const std::string& name, double duration = 0.0) {
+  TaskPhase p;
+  p.kind = k;
+  p.name = name;
+  p.duration = duration;
+  return p;
+}
+
 inline Vector ik2(double x, double y, double elbow) {
   const double c2 = (x * x + y * y - 2.0) / 2.0;
   const double q2 = std::copysign(std::acos(std::max(-1.0, std::min(1.0, c2))), elbow);

@@ -16,7 +16,8 @@
 // bias left by the remaining parameter error at the approach pose; it is subtracted.
 //
 // Hysteresis. With d = lambda_hat - b: contact when d > on for `on_samples` consecutive samples,
-// release when d < off for `off_samples` consecutive samples. Each change is an event with its time.
+// release when d < off for `off_samples` consecutive samples. Each change is an event with its
+// time.
 // update() is real-time safe (no allocation, no exceptions).
 #pragma once
 

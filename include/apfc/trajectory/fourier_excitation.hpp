@@ -2,11 +2,12 @@
 // (Swevers, Ganseman, Tukel, De Schutter and Van Brussel 1997, "Optimal robot excitation and
 // identification"), in a form that starts and ends at rest at q0:
 //
-//   q_i(t) = q0_i + sum_{k=1..K} a_ik (1 - cos(k w t)) + sum_{k=2..K} b_ik (sin(k w t) - k sin(w t))
+//   q_i(t) = q0_i + sum_{k=1..K} a_ik (1 - cos(k w t))
+//                 + sum_{k=2..K} b_ik (sin(k w t) - k sin(w t))
 //
-// w = 2 pi / period, tau = t - t0 in [0, cycles * period] (outside: q0 at rest). Each basis function
-// and its derivative vanish at tau = 0 and at every whole period, so the excitation joins a hold at
-// q0 without a velocity step.
+// w = 2 pi / period, tau = t - t0 in [0, cycles * period] (outside: q0 at rest). Each basis
+// function and its derivative vanish at tau = 0 and at every whole period, so the excitation
+// joins a hold at q0 without a velocity step.
 //
 // The rule that picks the coefficients (designFourierExcitation): among `candidates` seeded random
 // draws (a_ik, b_ik uniform in [-1, 1]), each joint's series scaled so that max_t |q_i - q0_i| =
