@@ -15,6 +15,7 @@
 #include "apfc/model/rbd/regressor.hpp"
 #include "apfc/model/rbd/rnea.hpp"
 #include "apfc/urdf/urdf_loader.hpp"
+#include "rnea_previous.hpp"
 
 #ifdef APFC_BENCH_WITH_KDL
 #include <kdl/chaindynparam.hpp>
@@ -132,16 +133,43 @@ void runRegressor(benchmark::State& state, Fixture& f) {
   }
 }
 
+// the previous RNEA (generic Motion / Force pass), the baseline of runRnea
+void runRneaPrevious(benchmark::State& state, Fixture& f) {
+  int s = 0;
+  for (auto _ : state) {
+    apfc::rbd::bench::rneaPrevious(f.chain, f.data, f.chain.inertialParameters(), f.q[s], f.qd[s],
+                                   f.qdd[s], f.gravity, f.tau);
+    benchmark::DoNotOptimize(f.tau.data());
+    s = (s + 1) % kStates;
+  }
+}
+// the previous regressor (blockwise products with the full A_i), the baseline of runRegressor
+void runRegressorBlockwise(benchmark::State& state, Fixture& f) {
+  int s = 0;
+  for (auto _ : state) {
+    apfc::rbd::jointTorqueRegressorBlockwise(f.chain, f.data, f.q[s], f.qd[s], f.qr_d[s], f.qdd[s],
+                                             f.gravity, f.Y);
+    benchmark::DoNotOptimize(f.Y.data());
+    s = (s + 1) % kStates;
+  }
+}
+
 void BM_apfc_iiwa_M_crba(benchmark::State& st) { runCrba(st, iiwa()); }
 void BM_apfc_iiwa_Cqd_plus_G(benchmark::State& st) { runBias(st, iiwa()); }
 void BM_apfc_iiwa_rnea(benchmark::State& st) { runRnea(st, iiwa()); }
+void BM_apfc_iiwa_rnea_previous_baseline(benchmark::State& st) { runRneaPrevious(st, iiwa()); }
 void BM_apfc_iiwa_coriolis_matrix(benchmark::State& st) { runCoriolis(st, iiwa()); }
 void BM_apfc_iiwa_regressor(benchmark::State& st) { runRegressor(st, iiwa()); }
+void BM_apfc_iiwa_regressor_blockwise_baseline(benchmark::State& st) {
+  runRegressorBlockwise(st, iiwa());
+}
 BENCHMARK(BM_apfc_iiwa_M_crba);
 BENCHMARK(BM_apfc_iiwa_Cqd_plus_G);
 BENCHMARK(BM_apfc_iiwa_rnea);
+BENCHMARK(BM_apfc_iiwa_rnea_previous_baseline);
 BENCHMARK(BM_apfc_iiwa_coriolis_matrix);
 BENCHMARK(BM_apfc_iiwa_regressor);
+BENCHMARK(BM_apfc_iiwa_regressor_blockwise_baseline);
 
 // the RobotModel interface in the base parameterisation (a controller's view)
 void BM_apfc_iiwa_model_base_regressor(benchmark::State& state) {
@@ -251,7 +279,11 @@ void BM_apfc_planar_regressor(benchmark::State& st) {
 }
 BENCHMARK(BM_apfc_planar_rnea)->DenseRange(2, 12);
 BENCHMARK(BM_apfc_planar_crba)->DenseRange(2, 12);
+void BM_apfc_planar_regressor_blockwise_baseline(benchmark::State& st) {
+  runRegressorBlockwise(st, planar(static_cast<int>(st.range(0))));
+}
 BENCHMARK(BM_apfc_planar_regressor)->DenseRange(2, 12);
+BENCHMARK(BM_apfc_planar_regressor_blockwise_baseline)->DenseRange(2, 12);
 
 }  // namespace
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "apfc/model/rbd/coriolis.hpp"
 #include "apfc/model/rbd/crba.hpp"
 #include "apfc/model/rbd/rnea.hpp"
@@ -47,6 +49,42 @@ TEST_P(Regressor, RegressorTimesParametersIsSlotineLiTorque) {
   }
   std::cout << "[ info ] " << GetParam()
             << ": max |Y pi - (M qr_dd + C qr_d + G)| / |.| = " << worst << "\n";
+}
+
+TEST_P(Regressor, RecursiveRegressorEqualsBlockwiseToRounding) {
+  // the one-pass recursion against the previous blockwise route, entry by entry, relative to |Y|
+  const Chain& chain = *model_.chain;
+  const int n = chain.nq();
+  ChainData data(chain), data_ref(chain);
+  StateSampler sample(chain, 55);
+  Eigen::MatrixXd Y(n, 10 * n), Y_ref(n, 10 * n);
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (int trial = 0; trial < 100; ++trial) {
+    const Eigen::VectorXd q = sample.position();
+    const Eigen::VectorXd qd = sample.vector(2.0);
+    const Eigen::VectorXd qr_d = sample.vector(2.0);
+    const Eigen::VectorXd qr_dd = sample.vector(5.0);
+    Y.setConstant(std::numeric_limits<double>::quiet_NaN());
+    jointTorqueRegressor(chain, data, q, qd, qr_d, qr_dd, model_.gravity, Y);
+    jointTorqueRegressorBlockwise(chain, data_ref, q, qd, qr_d, qr_dd, model_.gravity, Y_ref);
+    ASSERT_TRUE(Y.allFinite()) << "trial " << trial;
+    // a few hundred roundings per entry at most (O(n) products of unit-size factors)
+    EXPECT_LE((Y - Y_ref).cwiseAbs().maxCoeff(), 100.0 * n * eps * Y_ref.cwiseAbs().maxCoeff())
+        << "trial " << trial;
+    // the regressor identity with the measured velocity: Y(q, qd, qd, qdd) pi = RNEA's tau
+    Eigen::VectorXd tau(n);
+    jointTorqueRegressor(chain, data, q, qd, qd, qr_dd, model_.gravity, Y);
+    rnea(chain, data_ref, chain.inertialParameters(), q, qd, qr_dd, model_.gravity, tau);
+    EXPECT_LT(relativeError(Eigen::VectorXd(Y * chain.inertialParameters()), tau), 1e-12);
+    jointTorqueRegressor(chain, data, q, qd, qr_d, qr_dd, model_.gravity, Y);
+    jointTorqueRegressorBlockwise(chain, data_ref, q, qd, qr_d, qr_dd, model_.gravity, Y_ref);
+    // the subspaces it leaves in data are those of updateSubspacesInBodies()
+    for (std::size_t k = 0; k < data.Sx.size(); ++k) {
+      if (k % static_cast<std::size_t>(n) > k / static_cast<std::size_t>(n)) continue;
+      EXPECT_LT((data.Sx[k].w - data_ref.Sx[k].w).norm() + (data.Sx[k].v - data_ref.Sx[k].v).norm(),
+                1e-12);
+    }
+  }
 }
 
 TEST_P(Regressor, CoriolisPartOfRegressorIsCoriolisMatrixTimesReferenceVelocity) {

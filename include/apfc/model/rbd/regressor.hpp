@@ -21,10 +21,21 @@
 namespace apfc::rbd {
 
 // Inertial regressor Y (n x 10 n) at q, qd, qr_d, qr_dd (n), gravity (3) in the base frame.
-// O(n^2), no allocation; fills data.X, data.Sx, data.v, data.w, data.a.
+// One outward pass of the two-velocity recursion (Niemeyer and Slotine 1991; Atkeson, An and
+// Hollerbach 1986): body i's (v_i, w_i, a_i), the axes X_{i<-k} S_k of the joints before it carried
+// one body further, and the entries (X_{i<-k} S_k)^T A_i of its column block, computed from A_i's
+// 39 non-zero entries only. O(n^2), no allocation; fills data.X, data.Sx, data.v, data.w, data.a.
 void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef& q,
                           const VectorCRef& qd, const VectorCRef& qr_d, const VectorCRef& qr_dd,
                           const Eigen::Vector3d& gravity, MatrixRef Y);
+
+// The same Y by the previous blockwise route: the forward pass, then updateSubspacesInBodies() and
+// each block as a dense (1 x 6) (6 x 10) product with the full A_i. Kept as the reference the
+// tests compare jointTorqueRegressor() with and as the baseline of bench_rbd; equal to rounding.
+void jointTorqueRegressorBlockwise(const Chain& model, ChainData& data, const VectorCRef& q,
+                                   const VectorCRef& qd, const VectorCRef& qr_d,
+                                   const VectorCRef& qr_dd, const Eigen::Vector3d& gravity,
+                                   MatrixRef Y);
 
 // Friction regressor Yf (n x 2 n): Yf(k, 2k) = qr_d,k, Yf(k, 2k + 1) = sign(qd_k), zero elsewhere.
 void frictionRegressor(const VectorCRef& qd, const VectorCRef& qr_d, MatrixRef Yf);
