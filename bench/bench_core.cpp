@@ -74,19 +74,26 @@ void BM_ConstrainedReference_TwoLink(benchmark::State& st) {
 }
 BENCHMARK(BM_ConstrainedReference_TwoLink);
 
-// The plant's KKT solve (one right-hand-side evaluation).
+// The plant's KKT solve (one right-hand-side evaluation): r = 1 in closed form (Arg 0) and the
+// general path through S's Cholesky factor (Arg 1, the baseline), on the same state.
 void BM_ConstrainedDynamicsSolve_TwoLink(benchmark::State& st) {
   auto sc = paper();
   auto dyn = sc->makeDynamics();
   Eigen::VectorXd q = sc->q0, qd(2), tau(2), qdd(2), lambda(1);
   qd << 0.3, -0.6;
   tau << 1.0, -2.0;
+  const bool general = st.range(0) == 1;
   for (auto _ : st) {
-    dyn->solve(0.0, q, qd, tau, qdd, lambda);
+    if (general) {
+      dyn->solveGeneral(0.0, q, qd, tau, qdd, lambda);
+    } else {
+      dyn->solve(0.0, q, qd, tau, qdd, lambda);
+    }
     benchmark::DoNotOptimize(qdd.data());
   }
+  st.SetLabel(general ? "general (baseline)" : "r = 1 closed form");
 }
-BENCHMARK(BM_ConstrainedDynamicsSolve_TwoLink);
+BENCHMARK(BM_ConstrainedDynamicsSolve_TwoLink)->Arg(0)->Arg(1)->ArgName("general");
 
 // The whole 20 s paper run, sampled at 1 kHz, the plant by RK4 at `dt` (1 ms: one step a sample).
 void BM_PaperRun_Sampled1kHz(benchmark::State& st) {

@@ -6,6 +6,7 @@
 
 #include <Eigen/LU>
 #include <cmath>
+#include <limits>
 
 #include "apfc/constraint/projection.hpp"
 #include "apfc/constraint/worktable.hpp"
@@ -120,4 +121,41 @@ TEST(ConstrainedDynamics, NonFiniteInputIsReported) {
   q << 0.1, -0.2;
   tau << std::nan(""), 0.0;
   EXPECT_NE(dyn.solve(0.0, q, qd, tau, qdd, lambda), Status::Ok);
+}
+
+TEST(ConstrainedDynamics, ClosedFormForOneConstraintEqualsGeneralPathToRounding) {
+  // r = 1: lambda = b / S against S's Cholesky solve, with Baumgarte terms and a disturbance
+  const TwoLinkParams p = gravityArm();
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({p.l1, p.l2}, 0.2);
+  DisturbanceParams dp;
+  dp.kind = DisturbanceParams::Kind::Constant;
+  dp.amplitude = Eigen::Vector2d(0.3, -0.2);
+  Disturbance dist(dp);
+  DynamicsOptions opt;
+  opt.baumgarte_alpha = 5.0;
+  opt.baumgarte_beta = 3.0;
+  ConstrainedDynamics dyn(model, model.parameters(), table, &dist, opt);
+  test::Rng rng(2);
+  const double eps = std::numeric_limits<double>::epsilon();
+  for (int k = 0; k < 200; ++k) {
+    // off the manifold too: the Baumgarte terms then matter
+    const Eigen::VectorXd q = rng.vec(2, 1.5), qd = rng.vec(2, 2.0), tau = rng.vec(2, 20.0);
+    Eigen::VectorXd qdd(2), lambda(1), qdd_g(2), lambda_g(1);
+    const Status s = dyn.solve(0.0, q, qd, tau, qdd, lambda);
+    ASSERT_EQ(s, dyn.solveGeneral(0.0, q, qd, tau, qdd_g, lambda_g));
+    if (s != Status::Ok) continue;
+    // a handful of roundings in b / S against two divisions by sqrt(S)
+    EXPECT_LE(std::abs(lambda[0] - lambda_g[0]), 16.0 * eps * std::abs(lambda_g[0]));
+    EXPECT_LE((qdd - qdd_g).norm(), 16.0 * eps * (qdd_g.norm() + std::abs(lambda_g[0])));
+  }
+  // the singular configuration is refused by both
+  PlanarWorktable top({1.0, 1.0}, 2.0);
+  TwoLinkModel unit(TwoLinkParams{}, TwoLinkParameterization::Masses);
+  ConstrainedDynamics sing(unit, unit.parameters(), top, nullptr, DynamicsOptions{});
+  Eigen::VectorXd q(2), qd = Eigen::VectorXd::Zero(2), tau = Eigen::VectorXd::Ones(2), qdd(2),
+                        lambda(1);
+  q << M_PI / 2, 0.0;
+  EXPECT_EQ(sing.solve(0.0, q, qd, tau, qdd, lambda), Status::SingularConstraint);
+  EXPECT_EQ(sing.solveGeneral(0.0, q, qd, tau, qdd, lambda), Status::SingularConstraint);
 }

@@ -31,7 +31,56 @@ ConstrainedDynamics::ConstrainedDynamics(const RobotModel& model, const Vector& 
 
 Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRef& qd,
                                   const VectorCRef& tau, VectorRef qdd, VectorRef lambda) noexcept {
-  // unconstrained part: M a_free = tau - C qd - G - T_d
+  if (r_ != 1) return solveGeneral(t, q, qd, tau, qdd, lambda);
+  Status s = unconstrained(t, q, qd, tau);
+  if (s != Status::Ok) return s;
+
+  // r = 1: S = J M^-1 J^T is a scalar, its Cholesky factor sqrt(S) and its only pivot S; the
+  // pivot-ratio test of the general path reduces to S > min_rcond S
+  const double S = J_.row(0).dot(MinvJt_.col(0));
+  if (!(S > 0.0) || !(S > opt_.min_rcond * S)) return Status::SingularConstraint;
+  if (!(S * M_.trace() > opt_.min_sigma * opt_.min_sigma)) return Status::SingularConstraint;
+
+  // lambda = (J a_free + Jdot qd + Baumgarte terms) / S, qdd = a_free - M^-1 J^T lambda
+  const double b = constraintRhs(q, qd);
+  lambda(0) = b / S;
+  qdd = a_free_;
+  qdd.noalias() -= lambda(0) * MinvJt_.col(0);
+  if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
+  return Status::Ok;
+}
+
+Status ConstrainedDynamics::solveGeneral(double t, const VectorCRef& q, const VectorCRef& qd,
+                                         const VectorCRef& tau, VectorRef qdd,
+                                         VectorRef lambda) noexcept {
+  Status s = unconstrained(t, q, qd, tau);
+  if (s != Status::Ok) return s;
+
+  // Schur complement S = J M^-1 J^T
+  S_.noalias() = J_ * MinvJt_;
+  Sllt_.compute(S_);
+  if (Sllt_.info() != Eigen::Success) return Status::SingularConstraint;
+  // conditioning from the factor's pivots (LLT::rcond() allocates for r >= 2)
+  const auto piv = Sllt_.matrixLLT().diagonal().cwiseAbs2();
+  const double pivot = piv.minCoeff();
+  if (!(pivot > opt_.min_rcond * piv.maxCoeff())) return Status::SingularConstraint;
+  if (!(pivot * M_.trace() > opt_.min_sigma * opt_.min_sigma)) return Status::SingularConstraint;
+
+  // lambda = S^-1 (J a_free + Jdot qd + Baumgarte terms)
+  constraintRhs(q, qd);
+  lambda = b_;
+  Sllt_.solveInPlace(lambda);
+
+  // qdd = a_free - M^-1 J^T lambda
+  qdd = a_free_;
+  qdd.noalias() -= MinvJt_ * lambda;
+  if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
+  return Status::Ok;
+}
+
+Status ConstrainedDynamics::unconstrained(double t, const VectorCRef& q, const VectorCRef& qd,
+                                          const VectorCRef& tau) noexcept {
+  // M a_free = tau - C qd - G - T_d
   model_.mass(theta_, q, *rdata_, M_);
   model_.bias(theta_, q, qd, *rdata_, h_);
   rhs_ = tau - h_;
@@ -44,20 +93,15 @@ Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRe
   a_free_ = rhs_;
   Mllt_.solveInPlace(a_free_);
 
-  // Schur complement S = J M^-1 J^T
+  // J and M^-1 J^T
   constraint_.jacobian(q, *cdata_, J_);
   MinvJt_ = J_.transpose();
   Mllt_.solveInPlace(MinvJt_);
-  S_.noalias() = J_ * MinvJt_;
-  Sllt_.compute(S_);
-  if (Sllt_.info() != Eigen::Success) return Status::SingularConstraint;
-  // conditioning from the factor's pivots (LLT::rcond() allocates for r >= 2)
-  const auto piv = Sllt_.matrixLLT().diagonal().cwiseAbs2();
-  const double pivot = piv.minCoeff();
-  if (!(pivot > opt_.min_rcond * piv.maxCoeff())) return Status::SingularConstraint;
-  if (!(pivot * M_.trace() > opt_.min_sigma * opt_.min_sigma)) return Status::SingularConstraint;
+  return Status::Ok;
+}
 
-  // lambda = S^-1 (J a_free + Jdot qd + Baumgarte terms)
+double ConstrainedDynamics::constraintRhs(const VectorCRef& q, const VectorCRef& qd) noexcept {
+  // b = J a_free + Jdot qd + 2 alpha J qd + beta^2 Phi
   constraint_.jdotQd(q, qd, *cdata_, jdqd_);
   b_.noalias() = J_ * a_free_;
   b_ += jdqd_;
@@ -66,14 +110,7 @@ Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRe
     constraint_.phi(q, *cdata_, phi_);
     b_ += (opt_.baumgarte_beta * opt_.baumgarte_beta) * phi_;
   }
-  lambda = b_;
-  Sllt_.solveInPlace(lambda);
-
-  // qdd = a_free - M^-1 J^T lambda
-  qdd = a_free_;
-  qdd.noalias() -= MinvJt_ * lambda;
-  if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
-  return Status::Ok;
+  return b_(0);
 }
 
 }  // namespace apfc

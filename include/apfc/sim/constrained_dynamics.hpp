@@ -37,15 +37,27 @@ class ConstrainedDynamics {
 
   int nq() const { return n_; }
   int dim() const { return r_; }
-  // qdd (n) and lambda (r) at (t, q, qd) under joint torque tau. Real-time safe.
+  // qdd (n) and lambda (r) at (t, q, qd) under joint torque tau. Real-time safe. For r = 1 the
+  // Schur complement is the scalar S = J M^-1 J^T and lambda = b / S in closed form; otherwise
+  // solveGeneral().
   Status solve(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
                VectorRef qdd, VectorRef lambda) noexcept;
+  // The same by S's Cholesky factor for any r (the general path; the r = 1 baseline of
+  // bench_core). Equal to solve() to rounding. Real-time safe.
+  Status solveGeneral(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                      VectorRef qdd, VectorRef lambda) noexcept;
 
   const RobotModel& model() const { return model_; }
   const HolonomicConstraint& constraint() const { return constraint_; }
   const Vector& theta() const { return theta_; }
 
  private:
+  // M, its factor, a_free = M^-1 (tau - h - T_d), J and M^-1 J^T at (t, q, qd)
+  Status unconstrained(double t, const VectorCRef& q, const VectorCRef& qd,
+                       const VectorCRef& tau) noexcept;
+  // b_ = J a_free + Jdot qd + Baumgarte terms (r); returns b_(0)
+  double constraintRhs(const VectorCRef& q, const VectorCRef& qd) noexcept;
+
   const RobotModel& model_;
   Vector theta_;
   const HolonomicConstraint& constraint_;
