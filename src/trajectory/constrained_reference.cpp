@@ -1,5 +1,6 @@
 #include "apfc/trajectory/constrained_reference.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace apfc {
@@ -48,6 +49,12 @@ Status ConstrainedReference::complete(VectorRef q, VectorRef qd) noexcept {
   rhs_.setZero();
   for (int i : indep_) rhs_.noalias() -= J_.col(i) * qd[i];
   for (int k = 0; k < static_cast<int>(dep_.size()); ++k) J2_.col(k) = J_.col(dep_[k]);
+  // r = 1: J_2 is a scalar, its LU factor itself (the same division the LU solve makes)
+  if (dep_.size() == 1) {
+    if (!(std::abs(J2_(0, 0)) > 1e-12)) return Status::SingularConstraint;
+    qd[dep_[0]] = rhs_(0) / J2_(0, 0);
+    return Status::Ok;
+  }
   lu_.compute(J2_);
   if (!(std::abs(lu_.determinant()) > 1e-12)) return Status::SingularConstraint;
   sol_ = lu_.solve(rhs_);
@@ -72,10 +79,14 @@ Status ConstrainedReference::evaluate(double t, Reference& ref) noexcept {
   t_last_ = t;
   qd_last_ = ref.qd;
   have_last_ = true;
-  // dependent accelerations: J_2 qdd^2 = -J_1 qdd^1 - Jdot qd (lu_ holds J_2 at ref.q)
+  // dependent accelerations: J_2 qdd^2 = -J_1 qdd^1 - Jdot qd (J2_ and lu_ hold J_2 at ref.q)
   c_.jdotQd(ref.q, ref.qd, *data_, jdqd_);
   rhs_ = -jdqd_;
   for (int i : indep_) rhs_.noalias() -= J_.col(i) * ref.qdd[i];
+  if (dep_.size() == 1) {
+    ref.qdd[dep_[0]] = rhs_(0) / J2_(0, 0);  // J_2 at ref.q, checked non-singular in complete()
+    return Status::Ok;
+  }
   sol_ = lu_.solve(rhs_);
   for (int k = 0; k < static_cast<int>(dep_.size()); ++k) ref.qdd[dep_[k]] = sol_[k];
   return Status::Ok;
