@@ -1,0 +1,19 @@
+# Tests of the building blocks for arms nobody tuned (issue 11): joint friction and armature as
+# parameters, pseudo-inertias and the natural adaptation law, gains designed from the model, the
+# random-chain generator and the observability floor.
+if(NOT TARGET apfc_urdf)
+  message(STATUS "apfc arm tests: skipped (they load URDF models and need apfc_urdf)")
+  return()
+endif()
+
+find_package(GTest REQUIRED)
+include(GoogleTest)
+get_filename_component(apfc_arm_models_dir "${CMAKE_CURRENT_SOURCE_DIR}/../../models" ABSOLUTE)
+
+add_executable(test_arm
+  pseudo_inertia.cpp
+  natural_adaptation.cpp)
+target_link_libraries(test_arm PRIVATE apfc apfc_urdf apfc_scenario GTest::gtest_main)
+target_compile_definitions(test_arm PRIVATE APFC_MODELS_DIR="${apfc_arm_models_dir}"
+  APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_arm DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
