@@ -89,7 +89,7 @@ RandomArm randomArm(std::uint64_t seed) {
     const Eigen::Vector3d p0 = forwardKinematics(chain, data, q).p;
     if (smin < 0.02 || p0.z() < 0.05) continue;
 
-    RandomArm arm{seed, chain, "", false, {}, 0.05 * reach, {}, 0.0, 0.0, q};
+    RandomArm arm{seed, chain, "", false, {}, 0.05 * reach, {}, 0.0, 0.0, q, {}};
     arm.sphere = u(rng) < 0.5;
     // the circle in the horizontal plane through p0, starting at p0 (t = 0: c + R u, u = x)
     arm.centre = p0 - arm.radius * Eigen::Vector3d::UnitX();
@@ -104,11 +104,13 @@ RandomArm randomArm(std::uint64_t seed) {
     // reachability: 16 points of the circle by continuation from q0
     Vector qk = q;
     bool ok = true;
+    arm.lap.clear();
     for (int s = 1; s <= 16 && ok; ++s) {
       const double a = 2.0 * kPi * s / 16.0;
       const Eigen::Vector3d target =
           arm.centre + arm.radius * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
       ok = solvePoint(chain, data, target, qk);
+      arm.lap.push_back(qk);
       if (ok) {
         tipJacobian(chain, data, qk, J);
         ok = Eigen::JacobiSVD<Matrix>(J.topRows(3)).singularValues()(2) > 0.02;

@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "apfc/model/rbd/chain.hpp"
 
@@ -27,6 +28,7 @@ struct RandomArm {
   double sphere_radius = 0.0;     // sphere: its radius [m]
   double plane_offset = 0.0;      // plane: Phi = -z - plane_offset
   Vector q0;                      // posture at the circle's start (t = 0), reaching it
+  std::vector<Vector> lap;        // postures at 16 equally spaced points of the circle
   double period = 4.0;            // one lap [s]
   double lambda_d = 5.0;          // pressing force [N]
 

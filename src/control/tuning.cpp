@@ -1,0 +1,235 @@
+#include "apfc/control/tuning.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace apfc {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& what) { throw std::invalid_argument("tuning: " + what); }
+
+// M_hat, the regressor at the reference and the tangent projector at every path sample
+struct PathData {
+  std::vector<Matrix> M, Y, N;
+  Matrix M0;
+};
+
+PathData evaluatePath(const TuningProblem& p) {
+  if (p.model == nullptr || p.constraint == nullptr) fail("model and constraint are required");
+  const int n = p.model->nq(), l = p.model->numParameters(), r = p.constraint->dim();
+  if (p.theta_hat0.size() != l) fail("theta_hat0: expected " + std::to_string(l) + " entries");
+  if (p.q0.size() != n) fail("q0: expected " + std::to_string(n) + " entries");
+  if (p.path.empty()) fail("path: at least one sample");
+  if (!(p.Ts > 0.0) || !(p.rho > 0.0) || !(p.param_error >= 0.0)) {
+    fail("Ts > 0, rho > 0 and param_error >= 0 expected");
+  }
+  auto rd = p.model->createData();
+  auto cd = p.constraint->createData();
+  PathData d;
+  d.M0 = Matrix(n, n);
+  p.model->mass(p.theta_hat0, p.q0, *rd, d.M0);
+  Matrix J(r, n);
+  for (std::size_t k = 0; k < p.path.size(); ++k) {
+    const PathSample& s = p.path[k];
+    Matrix M(n, n), Y(n, l);
+    p.model->mass(p.theta_hat0, s.q, *rd, M);
+    if (Eigen::LLT<Matrix>(M).info() != Eigen::Success) {
+      fail("M_hat(theta_hat0) is not positive definite at path sample " + std::to_string(k));
+    }
+    p.model->regressor(s.q, s.qd, s.qd, s.qdd, *rd, Y);
+    p.constraint->jacobian(s.q, *cd, J);
+    // N = I - J^T (J J^T)^-1 J
+    const Matrix N = Matrix::Identity(n, n) - J.transpose() * (J * J.transpose()).ldlt().solve(J);
+    d.M.push_back(M);
+    d.Y.push_back(Y);
+    d.N.push_back(N);
+  }
+  return d;
+}
+
+// largest lambda of A x = lambda M x (A symmetric, M SPD) and its eigenvector
+double largestGeneralised(const Matrix& A, const Matrix& M, Vector* vec = nullptr) {
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> eig(A, M);
+  const Eigen::Index last = A.rows() - 1;
+  if (vec != nullptr) *vec = eig.eigenvectors().col(last);
+  return eig.eigenvalues()(last);
+}
+
+double largestEigenvalue(const Matrix& A) {
+  return Eigen::SelfAdjointEigenSolver<Matrix>(A, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+}
+
+// spectral radius of the zero-order-hold error model of one joint (tuning.hpp)
+double jointRadius(double Ts, double m, double k, double p) {
+  const double c = k / m;
+  Eigen::Matrix2d A;
+  A << 1.0 - 0.5 * Ts * Ts * c * p, Ts - 0.5 * Ts * Ts * (p + c), -Ts * c * p, 1.0 - Ts * (p + c);
+  return Eigen::EigenSolver<Eigen::Matrix2d>(A, false).eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// kind and link of a parameter name, e.g. "mcy3R" -> ("mc", "3"), "Izz1" -> ("I", "1")
+std::string groupOf(const std::string& name) {
+  std::string letters, digits;
+  for (char ch : name) {
+    if (std::isdigit(static_cast<unsigned char>(ch))) {
+      digits += ch;
+    } else if (digits.empty()) {
+      letters += ch;
+    }
+  }
+  std::string kind = letters;
+  if (letters.rfind("mc", 0) == 0) kind = "mc";
+  if (!letters.empty() && letters[0] == 'I') kind = "I";
+  return kind + "/" + digits;
+}
+
+}  // namespace
+
+std::string TuningMargins::violation() const {
+  std::ostringstream os;
+  if (!(bound < 2.0)) {
+    os << "sampled loop: (1 + delta) T_s lambda_max(M_hat^-1 (K_v + rho^2/eps^2 I)) = " << bound
+       << " >= 2 at path sample " << sample << ", joint " << joint + 1;
+  } else if (!(condition46 > 0.0)) {
+    os << "condition (46): lambda_min(K_v - P^-1/4) = " << condition46 << " <= 0";
+  } else if (!(composite_bound < 2.0)) {
+    os << "composite step: T_s k_e lambda_max(Gamma1^-1 Y_t^T Y_t) = " << composite_bound
+       << " >= 2";
+  }
+  return os.str();
+}
+
+namespace {
+
+TuningMargins margins(const TuningProblem& p, const PathData& d, const MatrixCRef& K_v,
+                      const MatrixCRef& P, double eps_min, const MatrixCRef& Gamma1, double k_e) {
+  const int n = p.model->nq();
+  const double kappa = eps_min > 0.0 ? p.rho * p.rho / (eps_min * eps_min) : 0.0;
+  const Matrix Keff = K_v + kappa * Matrix::Identity(n, n);
+  const Matrix Ks = 0.5 * (Keff + Keff.transpose());
+  TuningMargins m;
+  // the coupled bound along the path
+  for (std::size_t k = 0; k < d.M.size(); ++k) {
+    Vector v;
+    const double b = (1.0 + p.param_error) * p.Ts * largestGeneralised(Ks, d.M[k], &v);
+    if (b > m.bound || m.sample < 0) {
+      m.bound = b;
+      m.sample = static_cast<int>(k);
+      v.cwiseAbs().maxCoeff(&m.joint);
+    }
+  }
+  // per joint at q0
+  m.joint_radius.resize(n);
+  for (int i = 0; i < n; ++i)
+    m.joint_radius(i) = jointRadius(p.Ts, d.M0(i, i), Keff(i, i), P(i, i));
+  // (46): K_v - P^-1 / 4 positive definite
+  const Matrix c46 = 0.5 * (K_v + K_v.transpose()) - 0.25 * P.inverse();
+  m.condition46 =
+      Eigen::SelfAdjointEigenSolver<Matrix>(0.5 * (c46 + c46.transpose()), Eigen::EigenvaluesOnly)
+          .eigenvalues()(0);
+  // composite: T_s k_e lambda_max(Gamma1^-1 Y_t^T Y_t), Y_t = N Y (the filtered regressor's
+  // low-frequency value)
+  const Eigen::LLT<Matrix> G(Gamma1);
+  if (G.info() != Eigen::Success) fail("Gamma1 must be symmetric positive definite");
+  for (std::size_t k = 0; k < d.M.size(); ++k) {
+    const Matrix Yt = d.N[k] * d.Y[k];
+    m.composite_bound =
+        std::max(m.composite_bound, p.Ts * k_e * largestGeneralised(Yt.transpose() * Yt, Gamma1));
+  }
+  return m;
+}
+
+}  // namespace
+
+TuningMargins checkGains(const TuningProblem& problem, const MatrixCRef& K_v, const MatrixCRef& P,
+                         double eps_min, const MatrixCRef& Gamma1, double composite_gain) {
+  const PathData d = evaluatePath(problem);
+  const int n = problem.model->nq(), l = problem.model->numParameters();
+  if (K_v.rows() != n || K_v.cols() != n || P.rows() != n || P.cols() != n) {
+    fail("K_v and P must be " + std::to_string(n) + " x " + std::to_string(n));
+  }
+  if (Gamma1.rows() != l || Gamma1.cols() != l) fail("Gamma1 must be l x l");
+  return margins(problem, d, K_v, P, eps_min, Gamma1, composite_gain);
+}
+
+TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
+  const PathData d = evaluatePath(p);
+  const int n = p.model->nq(), l = p.model->numParameters();
+  const double grow = 1.0 + p.param_error;
+  TuningResult t;
+
+  // K_v = omega_v D, D = diag(M_hat(q0)); half the budget to K_v along the path
+  const Matrix D = d.M0.diagonal().asDiagonal();
+  double c_path = 0.0, minv_path = 0.0;
+  for (const Matrix& M : d.M) {
+    c_path = std::max(c_path, largestGeneralised(D, M));
+    minv_path = std::max(minv_path, largestGeneralised(Matrix::Identity(n, n), M));
+  }
+  t.omega_v = std::min(o.bandwidth_max, 0.5 * o.loop_budget / (grow * p.Ts * c_path));
+  t.K_v = t.omega_v * d.M0.diagonal();
+
+  // P = p I, raised if needed to satisfy (46) with a factor 2: p k_min >= 1/2
+  double pgain = o.p_ratio * t.omega_v;
+  pgain = std::max(pgain, 0.5 / t.K_v.minCoeff());
+  t.P = Vector::Constant(n, pgain);
+
+  // eps_min: the rest of the budget to rho^2/eps^2 by Weyl's inequality
+  double kv_path = 0.0;
+  for (const Matrix& M : d.M)
+    kv_path = std::max(kv_path, largestGeneralised(Matrix(t.K_v.asDiagonal()), M));
+  const double kappa = (o.loop_budget / (grow * p.Ts) - kv_path) / minv_path;
+  if (!(kappa > 0.0)) fail("no room for the robust term's damping: lower bandwidth_max");
+  t.eps_min = p.rho / std::sqrt(kappa);
+
+  // parameter scales: |theta_j|, floored within its kind and link and by the torque resolution
+  const std::vector<std::string> names = p.model->parameterNames();
+  std::map<std::string, double> group_max;
+  for (int j = 0; j < l; ++j) {
+    double& g = group_max[groupOf(names[static_cast<std::size_t>(j)])];
+    g = std::max(g, std::abs(p.theta_hat0(j)));
+  }
+  double tau_max = 0.0;
+  Vector ycol = Vector::Zero(l);
+  for (const Matrix& Y : d.Y) {
+    tau_max = std::max(tau_max, (Y * p.theta_hat0).cwiseAbs().maxCoeff());
+    ycol += Y.colwise().squaredNorm().transpose();
+  }
+  ycol = (ycol / static_cast<double>(d.Y.size())).cwiseSqrt();
+  t.scale.resize(l);
+  for (int j = 0; j < l; ++j) {
+    const double floor_kind =
+        o.floor_fraction * group_max[groupOf(names[static_cast<std::size_t>(j)])];
+    const double floor_torque = ycol(j) > 0.0 ? o.torque_floor * tau_max / ycol(j) : 0.0;
+    t.scale(j) = std::max({std::abs(p.theta_hat0(j)), floor_kind, floor_torque, 1e-12});
+  }
+
+  // Gamma1_j = Lambda / (omega_a^2 s_j^2), Lambda = max_path lambda_max(M^-1 Y S^2 Y^T): the
+  // adaptation's coupling with xb2 oscillates at omega_a
+  t.omega_a = o.adaptation_ratio * t.omega_v;
+  double Lambda = 0.0, Lambda_t = 0.0;
+  for (std::size_t k = 0; k < d.M.size(); ++k) {
+    const Matrix YS = d.Y[k] * t.scale.asDiagonal();
+    Lambda = std::max(Lambda, largestGeneralised(YS * YS.transpose(), d.M[k]));
+    const Matrix YtS = d.N[k] * YS;
+    Lambda_t = std::max(Lambda_t, largestEigenvalue(YtS.transpose() * YtS));
+  }
+  if (!(Lambda > 0.0)) fail("the regressor vanishes along the path");
+  t.Gamma1 = (Lambda / (t.omega_a * t.omega_a)) * t.scale.cwiseAbs2().cwiseInverse();
+
+  // composite: k_e lambda_max(Gamma1^-1 Y_t^T Y_t) = omega_a, filter lambda_f = omega_a
+  t.filter_bandwidth = t.omega_a;
+  t.composite_gain = Lambda_t > 0.0 ? Lambda / (t.omega_a * Lambda_t) : 0.0;
+
+  t.margins = margins(p, d, Matrix(t.K_v.asDiagonal()), Matrix(t.P.asDiagonal()), t.eps_min,
+                      Matrix(t.Gamma1.asDiagonal()), t.composite_gain);
+  return t;
+}
+
+}  // namespace apfc
