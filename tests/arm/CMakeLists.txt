@@ -15,7 +15,8 @@ add_executable(test_arm
   natural_adaptation.cpp
   joint_friction_model.cpp
   random_chain.cpp
-  tuning.cpp)
+  tuning.cpp
+  observability_floor.cpp)
 target_link_libraries(test_arm PRIVATE apfc apfc_urdf apfc_scenario GTest::gtest_main)
 target_compile_definitions(test_arm PRIVATE APFC_MODELS_DIR="${apfc_arm_models_dir}"
   APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

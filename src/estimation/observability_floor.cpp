@@ -1,0 +1,82 @@
+#include "apfc/estimation/observability_floor.hpp"
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <Eigen/SVD>
+#include <cmath>
+#include <stdexcept>
+
+namespace apfc {
+
+ObservabilityFloor observabilityFloor(const RobotModel& model,
+                                      const HolonomicConstraint& constraint,
+                                      const VectorCRef& theta, const VectorCRef& theta_hat0,
+                                      const std::vector<PathSample>& path, double dt,
+                                      const ObservabilityFloorOptions& o) {
+  const int n = model.nq(), l = model.numParameters(), r = constraint.dim();
+  if (theta.size() != l || theta_hat0.size() != l) {
+    throw std::invalid_argument("observabilityFloor: theta and theta_hat0 need l entries");
+  }
+  if (path.empty() || !(dt > 0.0) || !(o.Ts > 0.0) || !(o.encoder_noise >= 0.0) ||
+      !(o.filter_bandwidth > 0.0)) {
+    throw std::invalid_argument("observabilityFloor: path, dt > 0, Ts > 0, noise >= 0 expected");
+  }
+  auto rd = model.createData();
+  auto cd = constraint.createData();
+  const Eigen::Index N = static_cast<Eigen::Index>(path.size());
+
+  // parameter scales and the relative initial error
+  ObservabilityFloor out;
+  Vector s = theta.cwiseAbs();
+  s = s.cwiseMax(1e-6 * s.maxCoeff());
+  const Vector tilde = theta_hat0 - theta;
+  out.delta = (tilde.cwiseQuotient(s)).norm() / std::sqrt(static_cast<double>(l));
+
+  // stacked tangent-space regressor W (N n x l) and, per sample, the multiplier sensitivity
+  Matrix W(N * n, l), M(n, n), Y(n, l), J(r, n);
+  std::vector<Matrix> sens;  // S^-1 J M^-1 Y (r x l)
+  double mmax = 0.0;
+  for (Eigen::Index k = 0; k < N; ++k) {
+    const PathSample& p = path[static_cast<std::size_t>(k)];
+    model.mass(theta, p.q, *rd, M);
+    model.regressor(p.q, p.qd, p.qd, p.qdd, *rd, Y);
+    constraint.jacobian(p.q, *cd, J);
+    const Eigen::LLT<Matrix> Mllt(M);
+    if (Mllt.info() != Eigen::Success) throw std::invalid_argument("observabilityFloor: M not SPD");
+    mmax = std::max(
+        mmax,
+        Eigen::SelfAdjointEigenSolver<Matrix>(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+    const Matrix Nk = Matrix::Identity(n, n) - J.transpose() * (J * J.transpose()).ldlt().solve(J);
+    W.middleRows(k * n, n) = std::sqrt(dt) * Nk * Y * s.asDiagonal();
+    const Matrix MinvJt = Mllt.solve(J.transpose());
+    const Matrix S = J * MinvJt;
+    sens.push_back(S.ldlt().solve(MinvJt.transpose() * Y));
+  }
+
+  // cutoff from the encoder noise
+  const double sigma_qd = std::sqrt(2.0) * o.encoder_noise / o.Ts;
+  out.sigma_tau = o.filter_bandwidth * mmax * sigma_qd;
+  out.cutoff = out.delta > 0.0 ? out.sigma_tau * std::sqrt(o.Ts) / out.delta : 0.0;
+
+  // directions below the cutoff (the null space of W included)
+  const Eigen::JacobiSVD<Matrix> svd(W, Eigen::ComputeFullV);
+  out.singular_values = svd.singularValues();
+  const Matrix& V = svd.matrixV();
+  const Vector x = tilde.cwiseQuotient(s);  // relative error
+  Vector xu = Vector::Zero(l);
+  for (int i = 0; i < l; ++i) {
+    const double sigma = i < out.singular_values.size() ? out.singular_values(i) : 0.0;
+    if (sigma < out.cutoff) {
+      xu += V.col(i) * V.col(i).dot(x);
+      ++out.unidentified;
+    }
+  }
+  const Vector theta_u = s.cwiseProduct(xu);
+  for (const Matrix& Sk : sens) {
+    out.floor = std::max(out.floor, (Sk * theta_u).norm());
+    out.error_full = std::max(out.error_full, (Sk * tilde).norm());
+  }
+  return out;
+}
+
+}  // namespace apfc
