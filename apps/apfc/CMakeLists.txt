@@ -1,5 +1,5 @@
 find_package(CLI11 REQUIRED)
-add_executable(apfc_cli main.cpp figures.cpp model_command.cpp study_command.cpp)
+add_executable(apfc_cli main.cpp figures.cpp model_command.cpp study_command.cpp tune_command.cpp)
 set_target_properties(apfc_cli PROPERTIES OUTPUT_NAME apfc)
 target_link_libraries(apfc_cli PRIVATE apfc_scenario apfc_study CLI11::CLI11)
 # the figure script: in the source tree for the build, in share/apfc once installed

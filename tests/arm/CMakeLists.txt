@@ -16,7 +16,9 @@ add_executable(test_arm
   joint_friction_model.cpp
   random_chain.cpp
   tuning.cpp
-  observability_floor.cpp)
+  observability_floor.cpp
+  ${PROJECT_SOURCE_DIR}/apps/apfc/tune_command.cpp)
+target_include_directories(test_arm PRIVATE ${PROJECT_SOURCE_DIR}/apps/apfc)
 target_link_libraries(test_arm PRIVATE apfc apfc_urdf apfc_scenario GTest::gtest_main)
 target_compile_definitions(test_arm PRIVATE APFC_MODELS_DIR="${apfc_arm_models_dir}"
   APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -12,6 +12,8 @@
 #include "apfc/constraint/task_sphere.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/model/rbd/random_chain.hpp"
+#include "apfc/scenario/scenario.hpp"
+#include "tune_command.hpp"
 
 namespace apfc {
 namespace {
@@ -119,6 +121,25 @@ TEST(Tuning, ExplicitGainsThatViolateTheMarginAreDetected) {
                  Matrix::Identity(l, l), 0.0);
   EXPECT_LT(p46.condition46, 0.0);
   EXPECT_NE(p46.violation().find("(46)"), std::string::npos);
+}
+
+TEST(Tuning, IiwaTableScenario) {
+  // the shipped sensorless iiwa task, its hand gains against the designed ones
+  const auto s =
+      loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  const TuningProblem p = cli::tuningProblem(*s);
+  const TuningResult g = designGains(p);
+  std::printf("iiwa14 designed:\n%s", cli::tuningYaml(g).c_str());
+  EXPECT_TRUE(g.margins.stable()) << g.margins.violation();
+  const TuningMargins hand = checkGains(p, s->paper.K_v, s->paper.P, s->paper.eps_min,
+                                        s->paper.Gamma1, s->paper.composite.gain);
+  std::printf(
+      "iiwa14 hand gains: bound %.3f (joint %d), joint radii up to %.4f, (46) %.3g, "
+      "composite %.3g %s\n",
+      hand.bound, hand.joint + 1, hand.joint_radius.maxCoeff(), hand.condition46,
+      hand.composite_bound, hand.violation().c_str());
+  // the hand gains run at 1 kHz: the check must not call them unstable in the sampled loop
+  EXPECT_LT(hand.bound, 2.0);
 }
 
 }  // namespace
