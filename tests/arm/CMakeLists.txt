@@ -23,3 +23,12 @@ target_link_libraries(test_arm PRIVATE apfc apfc_urdf apfc_scenario GTest::gtest
 target_compile_definitions(test_arm PRIVATE APFC_MODELS_DIR="${apfc_arm_models_dir}"
   APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_arm DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# real-time safety: links the EIGEN_RUNTIME_NO_MALLOC copy of the core of tests/estimation
+if(TARGET apfc_estimation_nomalloc)
+  add_executable(test_arm_realtime realtime.cpp)
+  target_include_directories(test_arm_realtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../estimation)
+  target_link_libraries(test_arm_realtime PRIVATE apfc_estimation_nomalloc GTest::gtest
+    GTest::gtest_main)
+  gtest_discover_tests(test_arm_realtime DISCOVERY_TIMEOUT 60)
+endif()

@@ -1,0 +1,80 @@
+// Real-time safety of the per-sample calls of the arm building blocks: the natural adaptation's
+// gradient, rate and step, and the joint friction model's M, bias and regressor make no heap
+// allocation after construction (counting operator new, and Eigen's EIGEN_RUNTIME_NO_MALLOC guard
+// in a copy of the core built for it; tests/estimation/CMakeLists.txt).
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "apfc/control/natural_adaptation.hpp"
+#include "apfc/model/joint_friction_model.hpp"
+#include "apfc/model/rbd/chain_robot_model.hpp"
+#include "apfc/model/rbd/random_chain.hpp"
+#include "counting_new.hpp"
+
+namespace {
+
+using namespace apfc;
+
+class NoAllocScope {
+ public:
+  NoAllocScope() : news0_(g_news.load()), eigen0_(g_eigen_failures.load()) {
+    Eigen::internal::set_is_malloc_allowed(false);
+    g_counting.store(true);
+  }
+  ~NoAllocScope() {
+    g_counting.store(false);
+    Eigen::internal::set_is_malloc_allowed(true);
+  }
+  long news() const { return g_news.load() - news0_; }
+  long eigenFailures() const { return g_eigen_failures.load() - eigen0_; }
+
+ private:
+  long news0_, eigen0_;
+};
+
+TEST(ArmRealtime, NaturalAdaptationAndFrictionModelDoNotAllocate) {
+  const rbd::RandomArm arm = rbd::randomArm(2);
+  auto chain = std::make_shared<const rbd::Chain>(arm.chain);
+  auto inner = std::make_shared<const rbd::ChainRobotModel>(chain, Eigen::Vector3d(0, 0, -9.81));
+  const int n = chain->nq();
+  JointFrictionModel fm(inner, jointFrictionFromChain(*chain, Vector::Constant(n, 0.01)));
+  auto data = fm.createData();
+  const int l = fm.numParameters();
+  NaturalAdaptationParams prm;
+  prm.links = n;
+  prm.extra = 3 * n;
+  prm.gamma = Vector::Ones(4 * n);
+  prm.composite_gain = 1.0;
+  NaturalAdaptation law(prm, n);
+  Vector theta0 = fm.parameters();
+  theta0.tail(3 * n).setConstant(0.05);  // positive friction and armature starts
+  Vector z(l), g(l), zdot(l), th(l), h(n), tau_f(n), xb2(n), q = arm.q0, qd(n);
+  Matrix Y(n, l), Yf(n, l), M(n, n);
+  law.initialState(theta0, z);
+  qd.setConstant(0.3);
+  xb2.setConstant(0.01);
+  tau_f.setConstant(0.5);
+  // warm-up, then guarded
+  for (int pass = 0; pass < 2; ++pass) {
+    std::unique_ptr<NoAllocScope> guard;
+    if (pass == 1) guard = std::make_unique<NoAllocScope>();
+    for (int k = 0; k < 100; ++k) {
+      fm.regressor(q, qd, qd, qd, *data, Y);
+      fm.mass(theta0, q, *data, M);
+      fm.bias(theta0, q, qd, *data, h);
+      Yf = Y;
+      ASSERT_EQ(law.gradient(z, Y, xb2, Yf, tau_f, g), Status::Ok);
+      ASSERT_EQ(law.rate(z, g, zdot), Status::Ok);
+      ASSERT_EQ(law.advance(1e-3, z, g), Status::Ok);
+      law.theta(z, th);
+    }
+    if (guard) {
+      EXPECT_EQ(guard->news(), 0);
+      EXPECT_EQ(guard->eigenFailures(), 0) << g_first_eigen_failure;
+    }
+  }
+  EXPECT_GT(law.minEigenvalue(z), 0.0);
+}
+
+}  // namespace
