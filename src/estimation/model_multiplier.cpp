@@ -43,6 +43,7 @@ ModelMultiplierEstimator::ModelMultiplierEstimator(const RobotModel& model,
       a_(Vector::Zero(n_)),
       b_(Vector::Zero(r_)),
       jdqd_(Vector::Zero(r_)),
+      zero_n_(Vector::Zero(n_)),
       Mllt_(n_),
       Sllt_(r_),
       Alu_(r_) {}
@@ -52,7 +53,7 @@ Status ModelMultiplierEstimator::prepare(const VectorCRef& theta, const VectorCR
   // M_hat = L L^T and the unconstrained acceleration a = M_hat^-1 (tau - C_hat qd - G_hat)
   model_.mass(theta, q, *rdata_, M_);
   Mllt_.compute(M_);
-  if (Mllt_.info() != Eigen::Success) return Status::NonFinite;
+  if (Mllt_.info() != Eigen::Success) return Status::NonFinite;  // STATUS-PENDING IndefiniteInertia
   model_.bias(theta, q, qd, *rdata_, h_);
   a_ = tau - h_;
   Mllt_.solveInPlace(a_);
@@ -99,6 +100,24 @@ Status ModelMultiplierEstimator::estimateFixedPoint(const VectorCRef& theta, con
   if (!(rcondEstimate(Alu_) > kMinRcond)) return Status::SingularConstraint;
   lambda_hat = Alu_.solve(b_);
   if (!lambda_hat.allFinite()) return Status::NonFinite;
+  return Status::Ok;
+}
+
+Status ModelMultiplierEstimator::affine(const VectorCRef& theta, const VectorCRef& q,
+                                        const VectorCRef& qd, VectorRef a, MatrixRef L) noexcept {
+  // real-time safe: preallocated workspace, no exceptions, no I/O
+  // the estimate at zero torque, a = S_hat^-1 (Jdot qd - J M_hat^-1 h_hat), and the torque map
+  zero_n_.setZero();
+  const Status st = prepare(theta, q, qd, zero_n_);
+  if (st != Status::Ok) return st;
+  Sllt_.compute(S_);
+  if (Sllt_.info() != Eigen::Success || !(rcondEstimate(Sllt_) > kMinRcond))
+    return Status::SingularConstraint;
+  a = b_;
+  Sllt_.solveInPlace(a);
+  L = MinvJt_.transpose();
+  Sllt_.solveInPlace(L);
+  if (!a.allFinite() || !L.allFinite()) return Status::NonFinite;
   return Status::Ok;
 }
 

@@ -266,7 +266,7 @@ TEST(CompositeAdaptation, IdentifiabilityRecord) {
       ASSERT_EQ(sampled.update(t, plant.q(), plant.qd(), ref, tau), Status::Ok);
       ASSERT_EQ(plant.advance(1e-3, tau), Status::Ok);
     }
-    const Identifiability id = ctrl.identifiability(sampled.state());
+    const Identifiability id = ctrl.identifiability();
     std::cout << "amplitude " << amplitude << ": rank " << id.rank << ", sigma_min " << id.sigma_min
               << ", sigma_max " << id.sigma_max << "\n";
     if (amplitude > 0.0) {

@@ -17,8 +17,6 @@ TEST(PaperDefault, StateLayoutAndSignalsAreThePapers) {
   Vector z(ctrl.stateSize());
   ctrl.initialState(0.0, z);
   EXPECT_DOUBLE_EQ(ctrl.nextEventTime(), 0.4);  // Taylor intervals of T = 0.4 s
-  EXPECT_EQ(ctrl.observerStateOffset(), -1);
-  EXPECT_EQ(ctrl.compositeStateOffset(), -1);
 }
 
 TEST(PaperDefault, NumbersMatchTheControllerBeforeTheExtensions) {

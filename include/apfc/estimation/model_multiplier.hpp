@@ -50,7 +50,7 @@ class ModelMultiplierEstimator {
   int dim() const { return r_; }
 
   // lambda_hat (r) at (q, qd) under joint torque tau (n), with the model at theta (l).
-  // Ok, NonFinite (M not positive definite) or SingularConstraint.
+  // Ok, IndefiniteInertia (M_hat not positive definite), SingularConstraint or NonFinite.
   Status estimate(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
                   const VectorCRef& tau, VectorRef lambda_hat) noexcept;
 
@@ -58,6 +58,11 @@ class ModelMultiplierEstimator {
   Status estimateFixedPoint(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
                             const VectorCRef& tau0, const MatrixCRef& F,
                             VectorRef lambda_hat) noexcept;
+
+  // The estimate as an affine function of the torque, lambda_hat = a + L tau: a (r), the estimate
+  // at zero torque, and L = S_hat^-1 J M_hat^-1 (r x n). Same statuses as estimate().
+  Status affine(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd, VectorRef a,
+                MatrixRef L) noexcept;
 
   // After a call: the torque-to-multiplier map L = S_hat^-1 J M_hat^-1 (r x n), so that a torque
   // change d tau moves the estimate by L d tau (the one-sample lag of the held-torque variant is
@@ -85,6 +90,7 @@ class ModelMultiplierEstimator {
   Vector a_;       // M_hat^-1 (tau - h_hat) (n)
   Vector b_;       // J a + Jdot qd (r)
   Vector jdqd_;    // Jdot qd (r)
+  Vector zero_n_;  // zero torque (n)
   Eigen::LLT<Matrix> Mllt_, Sllt_;
   Eigen::PartialPivLU<Matrix> Alu_;
 };

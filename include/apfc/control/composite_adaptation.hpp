@@ -1,0 +1,52 @@
+// The composite parameter law (adaptation.hpp, Slotine and Li 1989): the gradient law's tracking
+// term plus the tangent-space prediction error e = Y_f theta_hat - tau_f,
+//   theta_hat_dot = -Gamma1^-1 (Y^T xb2 + k_e Y_f^T e),
+// with Y_f, tau_f from the TangentPredictionFilter. Block x = [theta_hat (l); Psi (n l); tau_f (n)];
+// the filters advance exactly for a held input.
+//
+// Identifiability record (diagnostic, not state): Gram = integral Y_f^T Y_f dt (l x l),
+// accumulated by the rectangle rule on a 10 ms grid of the evaluations (O(n l^2) once per grid
+// step, not per sample), its summary (sigma_min, rank) refreshed every 0.1 s for the log.
+#pragma once
+
+#include "apfc/control/parameter_adaptation.hpp"
+
+namespace apfc {
+
+class CompositeAdaptation final : public ParameterAdaptation {
+ public:
+  // model and constraint must outlive the law.
+  CompositeAdaptation(const RobotModel& model, const HolonomicConstraint& constraint,
+                      const Vector& theta_hat0, const Matrix& Gamma1,
+                      const CompositeAdaptationParams& params);
+
+  int numParameters() const override { return l_; }
+  int stateSize() const override { return l_ + tpf_.stateSize(); }
+  void initialState(double t0, const JointStart& start, VectorRef x) override;
+  Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
+  void advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept override;
+  // pe_norm, id_sigma_min, id_rank.
+  std::vector<std::string> signalNames() const override;
+  void signals(VectorRef out) const noexcept override;
+  Identifiability identifiability() const override { return apfc::identifiability(gram_); }
+
+ private:
+  // gram += dt Y_f^T Y_f on the record grid, and its summary every 0.1 s
+  void record(double t) noexcept;
+
+  int n_, l_;
+  Vector theta_hat0_;
+  Matrix Gamma1_inv_;
+  CompositeAdaptationParams prm_;
+  TangentPredictionFilter tpf_;
+  Matrix Yf_;           // filtered regressor (n x l)
+  Vector tf_, pe_;      // tau_f, prediction error (n)
+  Vector ytx_, tmp_l_;  // (l)
+  Matrix gram_;         // identifiability record (l x l)
+  double t_rec_ = 0.0;  // time of the last record
+  double t_id_ = 0.0;   // time of the last summary
+  double id_sigma_min_ = 0.0, id_rank_ = 0.0;
+  Eigen::SelfAdjointEigenSolver<Matrix> gram_eig_;
+};
+
+}  // namespace apfc

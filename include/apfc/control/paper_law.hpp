@@ -1,0 +1,101 @@
+// The paper's control law, eq. 24-35, for any multiplier estimate (multiplier_source.hpp):
+//
+//   xb1 = q - q_d,   xb2 = qd - qd_d + P xb1                                        (eq. 24)
+//   Y1 theta = M P (xb2 - P xb1) - M qdd_d - C (-P xb1 + qd_d) - G                  (eq. 26)
+//            = -Y(q, qd, qr_d, qr_dd) theta,  qr_d = qd_d - P xb1, qr_dd = qdd_d - P (qd - qd_d)
+//   Y2 = K_f J^T                                                                    (eq. 27)
+//   tau = -Y1 theta_hat - Y2 lambda_hat - K_v xb2 + (I + K_f) f_d + du              (eq. 30)
+//   du = -rho^2 xb2 / (rho |xb2| + eps^2)                                           (eq. 32)
+//   rho = rho_lambda |Y2| + rho_f + eta                                             (eq. 34)
+//   eps_dot = -eps / k_eps  (held at eps_min once reached; eps_min = 0 in the paper)  (eq. 35)
+//   f_d = J^T lambda_d  or  f_d = J_s^T F_sd                                        (eq. 37)
+//   Gamma = B^-1 tau, the actuator torques                                          (eq. 15)
+// In the paper lambda_hat = W_lambda psi_hat, so that Y2 lambda_hat = Y3 psi_hat (eq. 29, 30).
+//
+// The estimate comes in affine form lambda_hat = a + B_tau tau (a: r, B_tau: r x n). With B_tau
+// != 0 (the model multiplier of the current torque) eq. 30 is an algebraic loop, solved here in
+// closed form: with u = tau at lambda_hat = a, (I + B_tau Y2) (lambda_hat - a) = B_tau u.
+//
+// Aim (Theorem 1): q -> q_d, qd -> qd_d, |f - f_d| <= rho_f / |I + K_f| (eq. 41, 42), given
+// K_v, P with smallest eigenvalues above 1/2 (eq. 46).
+//
+// Const after construction; every buffer lives in a PaperLawData built once from the law.
+#pragma once
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <memory>
+
+#include "apfc/constraint/constraint.hpp"
+#include "apfc/control/desired_force.hpp"
+#include "apfc/control/paper_params.hpp"
+#include "apfc/model/robot_model.hpp"
+#include "apfc/trajectory/reference.hpp"
+
+namespace apfc {
+
+class PaperLaw;
+
+// Workspace of a PaperLaw; after update() it holds the law's signals.
+struct PaperLawData {
+  explicit PaperLawData(const PaperLaw& law);
+
+  std::unique_ptr<RobotData> rdata;
+  std::unique_ptr<ConstraintData> cdata;
+  Vector xb1, xb2;     // tracking errors (n, eq. 24)
+  Vector qr_d, qr_dd;  // reference velocity and acceleration of eq. 26 (n)
+  Vector tmp_n, du;    // scratch, robust term (n, eq. 32)
+  Matrix Y;            // regressor Y = -Y1 (n x l, eq. 26)
+  Matrix J;            // constraint Jacobian (r x n)
+  Matrix Y2, Y2tY2;    // K_f J^T (n x r, eq. 27), its Gram (r x r)
+  Vector a;            // the estimate at zero torque (r), filled by the source
+  Matrix B_tau;        // its torque map (r x n), filled by a torque-dependent source
+  Matrix loop;         // I + B_tau Y2 (r x r)
+  Eigen::PartialPivLU<Matrix> loop_lu;
+  Vector dlambda;        // lambda_hat - a (r)
+  Vector lambda_hat;     // the estimate eq. 30 used (r)
+  Vector Jxb2;           // J xb2 (r)
+  Vector Gamma;          // actuator torques B^-1 tau (n, eq. 15)
+  DesiredForce desired;  // lambda_d (r) and f_d (n), eq. 37
+  Eigen::SelfAdjointEigenSolver<Matrix> eig;
+  double rho = 0.0;  // eq. 34
+  double eps = 0.0;  // eq. 35
+};
+
+class PaperLaw {
+ public:
+  // model and constraint must outlive the law; params validated here (throws).
+  PaperLaw(const RobotModel& model, const HolonomicConstraint& constraint,
+           const PaperControllerParams& params);
+
+  int nq() const { return n_; }
+  int numMultipliers() const { return r_; }
+  int numParameters() const { return l_; }
+  const RobotModel& model() const { return model_; }
+  const HolonomicConstraint& constraint() const { return constraint_; }
+  const PaperControllerParams& params() const { return prm_; }
+
+  // tau (n) of eq. 30 at (q, qd) for the reference ref, theta_hat (l), eps, and the estimate
+  // lambda_hat = d.a + d.B_tau tau (d.B_tau read only when torque_dependent); d.lambda_hat is the
+  // estimate used. On failure tau is zero. Real-time safe.
+  Status update(const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
+                const VectorCRef& theta_hat, double eps, bool torque_dependent, PaperLawData& d,
+                VectorRef tau) const noexcept;
+
+  // eps_dot (eq. 35), zero at the floor eps_min; its exact advance over h; the floor.
+  double epsRate(double eps) const { return eps > prm_.eps_min ? -eps / prm_.k_eps : 0.0; }
+  double advanceEps(double h, double eps) const;
+  double clampEps(double eps) const { return eps < prm_.eps_min ? prm_.eps_min : eps; }
+
+ private:
+  friend struct PaperLawData;
+  const RobotModel& model_;
+  const HolonomicConstraint& constraint_;
+  PaperControllerParams prm_;
+  int n_, r_, l_;
+  Matrix IpKf_;  // I + K_f
+  Eigen::PartialPivLU<Matrix> B_lu_;
+  bool B_identity_;
+};
+
+}  // namespace apfc

@@ -1,0 +1,75 @@
+// One interface for the parameter law of the paper's controller: the gradient law (eq. 31) and the
+// composite law (adaptation.hpp); the physically consistent law on the pseudo-inertia cone plugs in
+// here with a parameterisation of its own.
+//
+// A law owns a block x of the controller's state z that starts with theta_hat (l): x = [theta_hat;
+// the law's own states]. It declares the block's size and initial value, its rate (continuous
+// mode) and its exact advance over a sample with the rate held (sampled mode: an explicit Euler
+// step, a filter's exponential, or a manifold's exponential map). The rate of theta_hat may then
+// be modified by the projectors (parameter_projector.hpp) before it is used.
+//
+// Lifecycle: construct (may allocate and throw), then initialState(), rate(), advance() in the
+// loop: real-time safe (no allocation, no exceptions, no I/O).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "apfc/control/adaptation.hpp"
+#include "apfc/estimation/multiplier_source.hpp"
+
+namespace apfc {
+
+// What a parameter law sees of the paper's law after the torque is formed (eq. 24, 26, 30).
+struct AdaptationPoint {
+  double t;
+  const VectorCRef& q;    // joint positions (n)
+  const VectorCRef& qd;   // joint velocities (n)
+  const Matrix& Y;        // regressor Y = -Y1 (n x l, eq. 26)
+  const Vector& xb2;      // velocity error (n, eq. 24)
+  const VectorCRef& tau;  // the applied joint torque (n, eq. 30)
+};
+
+class ParameterAdaptation {
+ public:
+  virtual ~ParameterAdaptation() = default;
+
+  // l, the length of theta_hat.
+  virtual int numParameters() const = 0;
+  // Length of the law's block of z (>= l; theta_hat is its head).
+  virtual int stateSize() const = 0;
+  // The block at t0 (theta_hat = theta_hat0); also clears the law's records.
+  virtual void initialState(double t0, const JointStart& start, VectorRef x) = 0;
+  // The block's rate; xdot.head(l) = theta_hat_dot. Real-time safe.
+  virtual Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept = 0;
+  // Advances x over a sample of length h with xdot held (sampled mode); default explicit Euler.
+  virtual void advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept {
+    x.noalias() += h * xdot;
+  }
+
+  // Extra log columns and their values after rate().
+  virtual std::vector<std::string> signalNames() const { return {}; }
+  virtual void signals(VectorRef /*out*/) const noexcept {}
+  // Identifiability of theta on the motion so far (laws that keep a record; else rank 0).
+  // Allocates; not for the loop.
+  virtual Identifiability identifiability() const { return Identifiability{}; }
+};
+
+// The paper's gradient law: theta_hat_dot = Gamma1^-1 Y1^T xb2 = -Gamma1^-1 Y^T xb2 (eq. 31; the
+// paper prints theta_hat without the dot). Block x = theta_hat (l).
+class GradientAdaptation final : public ParameterAdaptation {
+ public:
+  GradientAdaptation(const Vector& theta_hat0, const Matrix& Gamma1);
+
+  int numParameters() const override { return static_cast<int>(theta_hat0_.size()); }
+  int stateSize() const override { return numParameters(); }
+  void initialState(double t0, const JointStart& start, VectorRef x) override;
+  Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
+
+ private:
+  Vector theta_hat0_;
+  Matrix Gamma1_inv_;
+  Vector ytx_;  // Y^T xb2 (l)
+};
+
+}  // namespace apfc

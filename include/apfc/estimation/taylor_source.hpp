@@ -1,0 +1,37 @@
+// The paper's multiplier estimate (section II, eq. 10, 33): lambda_hat = W_lambda(t) psi_hat on
+// the active Taylor interval, psi_hat adapted by
+//   psi_hat_dot = Gamma3^-1 Y3^T xb2,   Y3^T xb2 = W_lambda^T (J K_f xb2)          (eq. 29, 33)
+// and reset (or continued) at every interval boundary (an event). Block x = psi_hat (r p).
+#pragma once
+
+#include "apfc/estimation/multiplier_source.hpp"
+#include "apfc/estimation/taylor_estimator.hpp"
+
+namespace apfc {
+
+class TaylorSource final : public MultiplierSource {
+ public:
+  // r multipliers; K_f (n x n, diagonal) and Gamma3 (r p x r p, SPD) of eq. 33.
+  TaylorSource(int r, const TaylorParams& params, const Matrix& K_f, const Matrix& Gamma3);
+
+  int stateSize() const override { return taylor_.numCoefficients(); }
+  void initialState(double t0, const JointStart& start, VectorRef x) override;
+  Status estimate(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& theta_hat,
+                  const VectorCRef& x, VectorRef a, MatrixRef B_tau) noexcept override;
+  Status derivative(const LawPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
+  const Vector& value() const override { return lambda_; }
+  double nextEventTime() const override { return taylor_.nextBoundary(); }
+  void applyEvent(VectorRef x) noexcept override { taylor_.startNextInterval(x); }
+
+  const TaylorSeriesEstimator& series() const { return taylor_; }
+
+ private:
+  TaylorSeriesEstimator taylor_;
+  Matrix K_f_, Gamma3_inv_;
+  Vector lambda_;  // W_lambda psi_hat (r)
+  Vector Kfxb2_;   // K_f xb2 (n)
+  Vector s_;       // J K_f xb2 (r)
+  Vector wts_;     // W_lambda^T s (r p)
+};
+
+}  // namespace apfc

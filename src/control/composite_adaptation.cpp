@@ -1,0 +1,100 @@
+#include "apfc/control/composite_adaptation.hpp"
+
+#include <Eigen/LU>
+#include <cmath>
+
+namespace apfc {
+
+namespace {
+
+constexpr double kRecordPeriod = 0.01;  // grid of the identifiability record [s]
+constexpr double kSummaryPeriod = 0.1;  // refresh of its logged summary [s]
+
+}  // namespace
+
+CompositeAdaptation::CompositeAdaptation(const RobotModel& model,
+                                         const HolonomicConstraint& constraint,
+                                         const Vector& theta_hat0, const Matrix& Gamma1,
+                                         const CompositeAdaptationParams& params)
+    : n_(model.nq()),
+      l_(model.numParameters()),
+      theta_hat0_(theta_hat0),
+      Gamma1_inv_(Gamma1.inverse()),
+      prm_(params),
+      tpf_(model, constraint, params.filter_bandwidth),
+      Yf_(Matrix::Zero(n_, l_)),
+      tf_(Vector::Zero(n_)),
+      pe_(Vector::Zero(n_)),
+      ytx_(Vector::Zero(l_)),
+      tmp_l_(Vector::Zero(l_)),
+      gram_(Matrix::Zero(l_, l_)),
+      gram_eig_(l_) {}
+
+void CompositeAdaptation::initialState(double t0, const JointStart& start, VectorRef x) {
+  x.head(l_) = theta_hat0_;
+  // the filters from the initial joint state (rest when none was given)
+  auto xf = x.tail(tpf_.stateSize());
+  if (!start.known || tpf_.initialState(start.q0, start.qd0, xf) != Status::Ok) xf.setZero();
+  // an empty record
+  gram_.setZero();
+  t_rec_ = t_id_ = t0;
+  id_sigma_min_ = id_rank_ = 0.0;
+  pe_.setZero();
+}
+
+Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
+                                 VectorRef xdot) noexcept {
+  // the tracking term Y^T xb2 of eq. 31
+  ytx_.noalias() = p.Y.transpose() * p.xb2;
+  // + k_e Y_f^T e, e = Y_f theta_hat - tau_f in the tangent space of the constraint
+  const int nx = tpf_.stateSize();
+  const Status st = tpf_.evaluate(p.q, p.qd, p.tau, x.tail(nx), Yf_, tf_, xdot.tail(nx));
+  if (st != Status::Ok) return st;
+  pe_.noalias() = Yf_ * x.head(l_);
+  pe_ -= tf_;
+  tmp_l_.noalias() = Yf_.transpose() * pe_;
+  ytx_ += prm_.gain * tmp_l_;
+  xdot.head(l_).noalias() = -Gamma1_inv_ * ytx_;
+  if (p.t >= t_rec_ + kRecordPeriod) record(p.t);
+  return Status::Ok;
+}
+
+void CompositeAdaptation::record(double t) noexcept {
+  gram_.selfadjointView<Eigen::Lower>().rankUpdate(Yf_.transpose(), t - t_rec_);
+  gram_.triangularView<Eigen::StrictlyUpper>() = gram_.transpose();
+  t_rec_ = t;
+  if (t < t_id_ + kSummaryPeriod) return;
+  // summary for the log: an l x l eigenvalue solve on a sized solver, every 0.1 s
+  t_id_ = t;
+  gram_eig_.compute(gram_, Eigen::EigenvaluesOnly);
+  const auto& ev = gram_eig_.eigenvalues();
+  id_sigma_min_ = std::sqrt(std::max(0.0, ev.minCoeff()));
+  const double smax = std::sqrt(std::max(0.0, ev.maxCoeff()));
+  int rank = 0;
+  for (int i = 0; i < l_; ++i) {
+    const double si = std::sqrt(std::max(0.0, ev[i]));
+    if (si > 1e-8 * smax && si > 1e-12) ++rank;
+  }
+  id_rank_ = rank;
+}
+
+void CompositeAdaptation::advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept {
+  // theta_hat by explicit Euler; the first-order filters exactly for a held input
+  x.head(l_).noalias() += h * xdot.head(l_);
+  const double lf = prm_.filter_bandwidth;
+  const int nx = tpf_.stateSize();
+  x.tail(nx).noalias() += (-std::expm1(-lf * h) / lf) * xdot.tail(nx);
+}
+
+std::vector<std::string> CompositeAdaptation::signalNames() const {
+  // |Y_f theta_hat - tau_f| [N m]; smallest singular value of the stacked Y_f so far; its rank
+  return {"pe_norm", "id_sigma_min", "id_rank"};
+}
+
+void CompositeAdaptation::signals(VectorRef out) const noexcept {
+  out[0] = pe_.norm();
+  out[1] = id_sigma_min_;
+  out[2] = id_rank_;
+}
+
+}  // namespace apfc

@@ -1,0 +1,138 @@
+#include "apfc/control/paper_law.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace apfc {
+
+namespace {
+
+// reciprocal condition below which the loop matrix I + B_tau Y2 counts as singular (from the LU
+// diagonal: Eigen's rcond() allocates for r > 1)
+constexpr double kMinLoopRcond = 1e-12;
+
+}  // namespace
+
+PaperLaw::PaperLaw(const RobotModel& model, const HolonomicConstraint& constraint,
+                   const PaperControllerParams& params)
+    : model_(model),
+      constraint_(constraint),
+      prm_(params),
+      n_(model.nq()),
+      r_(constraint.dim()),
+      l_(model.numParameters()) {
+  if (constraint.nq() != n_)
+    throw std::invalid_argument("constraint and model disagree on the number of joints");
+  prm_.validate(n_, r_, l_);
+  IpKf_ = Matrix::Identity(n_, n_) + prm_.K_f;
+  B_identity_ = prm_.B.isIdentity(0.0);
+  B_lu_.compute(prm_.B);
+}
+
+// the factorisations are constructed sized in place: assigning a sized-but-not-computed Eigen
+// solver would copy its uninitialised info field
+PaperLawData::PaperLawData(const PaperLaw& law)
+    : rdata(law.model_.createData()),
+      cdata(law.constraint_.createData()),
+      xb1(Vector::Zero(law.n_)),
+      xb2(Vector::Zero(law.n_)),
+      qr_d(Vector::Zero(law.n_)),
+      qr_dd(Vector::Zero(law.n_)),
+      tmp_n(Vector::Zero(law.n_)),
+      du(Vector::Zero(law.n_)),
+      Y(Matrix::Zero(law.n_, law.l_)),
+      J(Matrix::Zero(law.r_, law.n_)),
+      Y2(Matrix::Zero(law.n_, law.r_)),
+      Y2tY2(Matrix::Zero(law.r_, law.r_)),
+      a(Vector::Zero(law.r_)),
+      B_tau(Matrix::Zero(law.r_, law.n_)),
+      loop(Matrix::Zero(law.r_, law.r_)),
+      loop_lu(law.r_),
+      dlambda(Vector::Zero(law.r_)),
+      lambda_hat(Vector::Zero(law.r_)),
+      Jxb2(Vector::Zero(law.r_)),
+      Gamma(Vector::Zero(law.n_)),
+      desired(law.n_, law.r_, law.constraint_.sensorDim()),
+      eig(law.r_) {}
+
+Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
+                        const VectorCRef& theta_hat, double eps, bool torque_dependent,
+                        PaperLawData& d, VectorRef tau) const noexcept {
+  // real-time safe: preallocated workspace, no exceptions, no I/O
+  d.eps = eps;
+  tau.setZero();
+
+  // tracking errors (eq. 24) and the reference velocity/acceleration of eq. 26
+  d.xb1 = q - ref.q;
+  d.xb2 = qd - ref.qd;
+  d.xb2.noalias() += prm_.P * d.xb1;
+  d.qr_d = ref.qd;
+  d.qr_d.noalias() -= prm_.P * d.xb1;
+  d.tmp_n = qd - ref.qd;
+  d.qr_dd = ref.qdd;
+  d.qr_dd.noalias() -= prm_.P * d.tmp_n;
+
+  // -Y1 theta_hat = Y(q, qd, qr_d, qr_dd) theta_hat (eq. 26)
+  model_.regressor(q, qd, d.qr_d, d.qr_dd, *d.rdata, d.Y);
+  d.tmp_n.noalias() = d.Y * theta_hat;
+
+  // Y2 = K_f J^T (eq. 27); -Y2 lambda_hat at the torque-free part a of the estimate (eq. 30)
+  constraint_.jacobian(q, *d.cdata, d.J);
+  d.Y2.noalias() = prm_.K_f * d.J.transpose();
+  d.tmp_n.noalias() -= d.Y2 * d.a;
+
+  // desired force f_d (eq. 37): + (I + K_f) f_d; - K_v xb2 (eq. 30)
+  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, d.J, ref); s != Status::Ok)
+    return s;
+  d.tmp_n.noalias() += IpKf_ * d.desired.fD();
+  d.tmp_n.noalias() -= prm_.K_v * d.xb2;
+
+  // robust term (eq. 32, 34): rho = rho_lambda |Y2| + rho_f + eta
+  double y2norm;
+  if (r_ == 1) {
+    y2norm = d.Y2.norm();
+  } else {
+    d.Y2tY2.noalias() = d.Y2.transpose() * d.Y2;
+    d.eig.compute(d.Y2tY2, Eigen::EigenvaluesOnly);
+    y2norm = std::sqrt(std::max(0.0, d.eig.eigenvalues().maxCoeff()));
+  }
+  d.rho = prm_.rho_lambda * y2norm + prm_.rho_f + prm_.eta;
+  const double denom = d.rho * d.xb2.norm() + eps * eps;
+  if (denom > 0.0)
+    d.du = (-d.rho * d.rho / denom) * d.xb2;
+  else
+    d.du.setZero();
+  d.tmp_n += d.du;
+
+  // the algebraic loop of a torque-dependent estimate: with u the torque at lambda_hat = a,
+  // (I + B_tau Y2) (lambda_hat - a) = B_tau u, tau = u - Y2 (lambda_hat - a)
+  if (torque_dependent) {
+    d.loop.setIdentity();
+    d.loop.noalias() += d.B_tau * d.Y2;
+    d.loop_lu.compute(d.loop);
+    const auto piv = d.loop_lu.matrixLU().diagonal().cwiseAbs();
+    if (!(piv.minCoeff() > kMinLoopRcond * piv.maxCoeff())) return Status::SingularConstraint;
+    d.dlambda.noalias() = d.B_tau * d.tmp_n;
+    d.lambda_hat = d.loop_lu.solve(d.dlambda);  // lambda_hat - a
+    d.tmp_n.noalias() -= d.Y2 * d.lambda_hat;
+    d.lambda_hat += d.a;
+  } else {
+    d.lambda_hat = d.a;
+  }
+  d.Jxb2.noalias() = d.J * d.xb2;
+
+  // actuator torques Gamma = B^-1 tau (eq. 15)
+  if (B_identity_)
+    d.Gamma = d.tmp_n;
+  else
+    d.Gamma = B_lu_.solve(d.tmp_n);
+  tau = d.tmp_n;
+  return Status::Ok;
+}
+
+double PaperLaw::advanceEps(double h, double eps) const {
+  // eps_dot = -eps / k_eps over h exactly (eq. 35)
+  return eps * std::exp(-h / prm_.k_eps);
+}
+
+}  // namespace apfc
