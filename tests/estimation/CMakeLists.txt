@@ -10,7 +10,8 @@ set(apfc_estimation_tests
   adaptation
   paper_default
   sensorless
-  force_observability)
+  force_observability
+  law_theorem)
 foreach(name ${apfc_estimation_tests})
   add_executable(estimation_${name} ${name}.cpp)
   target_link_libraries(estimation_${name} PRIVATE apfc::apfc GTest::gtest GTest::gtest_main)
@@ -42,3 +43,17 @@ add_executable(estimation_realtime realtime.cpp)
 target_link_libraries(estimation_realtime PRIVATE apfc_estimation_nomalloc GTest::gtest
   GTest::gtest_main)
 gtest_discover_tests(estimation_realtime DISCOVERY_TIMEOUT 60)
+
+# The property suite of the composed controller (law_properties.cpp): every multiplier source x
+# parameter law x model in closed loop under the same guards, so it links the guarded core too;
+# the URDF loader is compiled into it (apfc_urdf links the unguarded core).
+if(TARGET apfc_urdf)
+  find_package(urdfdom REQUIRED CONFIG)
+  add_executable(estimation_law_properties law_properties.cpp
+    ${PROJECT_SOURCE_DIR}/src/urdf/urdf_loader.cpp)
+  target_link_libraries(estimation_law_properties PRIVATE apfc_estimation_nomalloc
+    urdfdom::urdfdom_model GTest::gtest GTest::gtest_main)
+  target_compile_definitions(estimation_law_properties PRIVATE
+    APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(estimation_law_properties DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
