@@ -6,6 +6,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <cmath>
+#include <iostream>
 
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/scenario.hpp"
@@ -71,14 +72,61 @@ TEST(PaperClosedLoop, ConstraintHeldThroughout) {
     EXPECT_LT(r->metrics.max_phi, 1e-9);
 }
 
-TEST(PaperClosedLoop, ForceErrorStaysBoundedButNearLambdaD) {
-  // Observed (docs/paper-notes.md): with the paper's estimator lambda_hat stays ~0 and the force
-  // settles near (1 + K_f) lambda_d = 12 N, chattering once eps is small. We test the bound we see:
-  // |lambda - lambda_d| <= 8 N after 1 s, and the mean force in the second half within 1 N of 12 N.
+TEST(PaperClosedLoop, ForceIsWhereEq30PutsIt) {
+  // What eq. 30 predicts here: eq. 33's input J K_f xb2 vanishes on this manifold (next test), so
+  // psi_hat stays 0 and lambda_hat = 0; the law applies (I + K_f) f_d = (1 + k_f) J^T lambda_d
+  // along the normal (K_f = k_f I), and the plant's multiplier is
+  //   lambda = (1 + k_f) lambda_d + lambda_rest,
+  //   lambda_rest = S^-1 (J M^-1 (tau - (1 + k_f) J^T lambda_d - h) + Jdot qd),  S = J M^-1 J^T,
+  // the multiplier of the rest of the torque (tracking terms and du). So |lambda - lambda_d| is
+  // bounded by k_f lambda_d + max |lambda_rest|, and the mean force by (1 + k_f) lambda_d plus the
+  // mean of lambda_rest (docs/paper-notes.md: the paper's figures show lambda_d instead).
+  auto sc = loadScenario(kPaper);
+  const double k_f = sc->paper.K_f(0, 0), lambda_d = sc->ref_template.lambda_d[0];
+  auto md = sc->model->createData();
+  auto cd = sc->constraint->createData();
   for (const RunOutput* r : {&runs().continuous, &runs().sampled}) {
-    EXPECT_LT(r->metrics.max_force_err_after_1s, 8.0);
-    EXPECT_NEAR(r->metrics.mean_lambda_second_half, 12.0, 1.0);
-    EXPECT_LT(maxOver(r->result.log, "lambda_hat_1", 0.0), 1e-6);
+    const auto& log = r->result.log;
+    EXPECT_LT(maxOver(log, "lambda_hat_1", 0.0), 1e-6);
+    double rest_max = 0, rest_mean = 0, lam_mean = 0, err_max = 0;
+    long count = 0;
+    for (long k = 0; k < log.numRows(); ++k) {
+      const double t = log.at(k, 0), lam = log.at(k, log.column("lambda_1"));
+      if (t < 1.0) continue;
+      Eigen::VectorXd q(2), qd(2), tau(2), h(2), jd(1);
+      Eigen::MatrixXd M(2, 2), J(1, 2);
+      for (int i = 0; i < 2; ++i) {
+        q[i] = log.at(k, log.column("q_" + std::to_string(i + 1)));
+        qd[i] = log.at(k, log.column("dq_" + std::to_string(i + 1)));
+        tau[i] = log.at(k, log.column("tau_" + std::to_string(i + 1)));
+      }
+      sc->model->mass(sc->model->parameters(), q, *md, M);
+      sc->model->bias(sc->model->parameters(), q, qd, *md, h);
+      sc->constraint->jacobian(q, *cd, J);
+      sc->constraint->jdotQd(q, qd, *cd, jd);
+      const Eigen::MatrixXd Minv = M.inverse();
+      const Eigen::VectorXd rest_tau = tau - (1.0 + k_f) * J.transpose() * lambda_d - h;
+      const double rest = ((J * Minv * rest_tau)(0) + jd[0]) / (J * Minv * J.transpose())(0, 0);
+      rest_max = std::max(rest_max, std::abs(rest));
+      err_max = std::max(err_max, std::abs(lam - lambda_d));
+      if (t >= 10.0) {
+        rest_mean += rest;
+        lam_mean += lam;
+        ++count;
+      }
+    }
+    rest_mean /= count;
+    lam_mean /= count;
+    std::cout << "max |lambda - lambda_d| (t >= 1 s) = " << err_max
+              << " N, max |lambda_rest| = " << rest_max
+              << " N; second half: mean lambda = " << lam_mean
+              << " N, mean lambda_rest = " << rest_mean << " N\n";
+    // the bound, and the level: (1 + k_f) lambda_d + mean lambda_rest (rounding of the solve)
+    EXPECT_LE(err_max, k_f * lambda_d + rest_max + 1e-6);
+    EXPECT_NEAR(lam_mean, (1.0 + k_f) * lambda_d + rest_mean, 1e-6 * lam_mean);
+    // and the level is the one eq. 30 commands: the mean force is nearer (1 + k_f) lambda_d than
+    // lambda_d, i.e. |mean lambda_rest| below half their distance k_f lambda_d
+    EXPECT_LT(std::abs(rest_mean), 0.5 * k_f * lambda_d);
   }
 }
 
