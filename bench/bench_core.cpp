@@ -15,9 +15,14 @@ std::unique_ptr<Scenario> paper(const std::vector<std::string>& sets = {}) {
   return loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/paper_2link.yaml", sets);
 }
 
-// One SampledController::update of the paper law on the two-link (state and reference fixed).
+// One SampledController::update on the two-link (state and reference fixed): the paper's law
+// (Arg 0, scenarios/paper_2link.yaml) and the sensorless law (Arg 1, paper_2link_sensorless.yaml:
+// model multiplier + composite adaptation).
 void BM_SampledUpdate_TwoLink(benchmark::State& st) {
-  auto sc = paper();
+  auto sc = st.range(0) == 0
+                ? paper()
+                : loadScenario(
+                      std::string(APFC_SOURCE_DIR) + "/scenarios/paper_2link_sensorless.yaml", {});
   auto c = sc->makeController();
   auto refgen = sc->makeReference();
   SampledController s(*c, 1e-3);
@@ -27,23 +32,25 @@ void BM_SampledUpdate_TwoLink(benchmark::State& st) {
   qd << 0.3, -0.6;
   double t = 0.0;
   for (auto _ : st) {
-    s.update(t, q, qd, ref, tau);
+    if (s.update(t, q, qd, ref, tau) != Status::Ok) {
+      st.SkipWithError("the update failed");
+      break;
+    }
     benchmark::DoNotOptimize(tau.data());
     t += 1e-6;  // stay inside one Taylor interval
   }
 }
-BENCHMARK(BM_SampledUpdate_TwoLink);
+BENCHMARK(BM_SampledUpdate_TwoLink)->Arg(0)->Arg(1)->ArgName("sensorless");
 
 #ifdef APFC_HAVE_URDF
 // One SampledController::update on the iiwa14 (scenarios/iiwa14_table.yaml: 7 joints, 43 base
-// parameters, a plane constraint), the paper's law (Arg 0) and the sensorless law (Arg 1: model
-// multiplier + composite adaptation), at a state of the reference.
+// parameters, a plane constraint), the paper's law (Arg 0) and the sensorless law (Arg 1:
+// scenarios/iiwa14_table_sensorless.yaml, model multiplier + composite adaptation + inertia floor,
+// the gains it runs with), at a state of the reference.
 void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
-  std::vector<std::string> sets;
-  if (st.range(0) == 1) {
-    sets = {"controller.estimator=model_multiplier", "controller.adaptation=composite"};
-  }
-  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table.yaml", sets);
+  const char* file =
+      st.range(0) == 0 ? "/scenarios/iiwa14_table.yaml" : "/scenarios/iiwa14_table_sensorless.yaml";
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + file, {});
   auto c = sc->makeController();
   auto refgen = sc->makeReference();
   SampledController s(*c, 1e-3);
@@ -52,7 +59,10 @@ void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
   Eigen::VectorXd q = ref.q, qd = ref.qd, tau(7);
   double t = 0.0;
   for (auto _ : st) {
-    s.update(t, q, qd, ref, tau);
+    if (s.update(t, q, qd, ref, tau) != Status::Ok) {
+      st.SkipWithError("the update failed");
+      break;
+    }
     benchmark::DoNotOptimize(tau.data());
     t += 1e-6;
   }
