@@ -99,7 +99,7 @@ TEST(IiwaSensorless, InertiaFloorKeepsTheModelMultiplierAlive) {
       run(kPaper, {"simulation.duration=1.5", "controller.estimator=model_multiplier"});
   EXPECT_FALSE(bare.result.ok());
   EXPECT_EQ(bare.result.status, Status::NonFinite)
-      << toString(bare.result.status);  // STATUS-PENDING IndefiniteInertia
+      << toString(bare.result.status);  // the indefinite M_hat
   EXPECT_NEAR(bare.result.t_end, 1.0, 0.01);
   // with the floor the same run goes on, lambda_min(M_hat) held at the floor
   const RunOutput floored =

@@ -64,7 +64,7 @@ class PaperController final : public Controller {
   void advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept override;
   void normalize(VectorRef z) const noexcept override;
   // The measured source: lambda_meas (r) for the next evaluate(); a reading of the wrong size is
-  // dropped and the next evaluate() returns SizeMismatch. Real-time safe.
+  // dropped and the next evaluate() fails (NonFinite; tau zero). Real-time safe.
   bool usesForceMeasurement() const override { return source_->usesForceMeasurement(); }
   void setForceMeasurement(const VectorCRef& lambda_meas) noexcept override;
 
