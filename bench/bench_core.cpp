@@ -30,6 +30,12 @@ void BM_SampledUpdate_TwoLink(benchmark::State& st) {
   refgen->evaluate(0.5, ref);
   Eigen::VectorXd q = sc->q0, qd = sc->qd0, tau(2);
   qd << 0.3, -0.6;
+  if (st.range(0) == 1) {
+    // at a state of the reference: off it, the composite law at a frozen state drives theta_hat
+    // until M_hat is indefinite
+    q = ref.q;
+    qd = ref.qd;
+  }
   double t = 0.0;
   for (auto _ : st) {
     if (s.update(t, q, qd, ref, tau) != Status::Ok) {
