@@ -1,11 +1,14 @@
 #include "apfc/urdf/urdf_loader.hpp"
 
+#include <console_bridge/console.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -54,6 +57,7 @@ class Builder {
 
   rbd::Chain build(const std::string& base_name, const std::string& tip_name,
                    const rbd::Pose& tip_offset) {
+    checkTree();
     ::urdf::LinkConstSharedPtr base = base_name.empty() ? model_->getRoot() : find(base_name);
     if (!base) fail("robot", "no root link");
     ::urdf::LinkConstSharedPtr tip = tip_name.empty() ? singleLeaf(base) : find(tip_name);
@@ -92,6 +96,29 @@ class Builder {
  private:
   [[noreturn]] void fail(const std::string& where, const std::string& what) const {
     throw std::runtime_error(file_ + ": " + where + ": " + what);
+  }
+
+  // Every link the child of at most one joint, and no link its own ancestor: the walks below
+  // assume a tree (a kinematic loop would make them run forever).
+  void checkTree() const {
+    std::map<std::string, std::string> parent_joint_of;
+    for (const auto& [name, joint] : model_->joints_) {
+      const auto [it, fresh] = parent_joint_of.emplace(joint->child_link_name, name);
+      if (!fresh) {
+        fail(quoted("link", joint->child_link_name),
+             "child of two joints ('" + it->second + "' and '" + name +
+                 "'): a kinematic loop; expected a tree (each link with at most one parent)");
+      }
+    }
+    for (const auto& [name, link] : model_->links_) {
+      std::size_t depth = 0;
+      for (auto up = link->getParent(); up; up = up->getParent()) {
+        if (++depth > model_->links_.size() || up->name == name) {
+          fail(quoted("link", name),
+               "is its own ancestor: a kinematic loop; expected a tree of links");
+        }
+      }
+    }
   }
 
   ::urdf::LinkConstSharedPtr find(const std::string& name) const {
@@ -255,18 +282,72 @@ class Builder {
   std::set<std::string> on_path_;
 };
 
+// urdfdom's messages (console_bridge), collected during one parse and folded into one line.
+class CollectMessages : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level < console_bridge::CONSOLE_BRIDGE_LOG_ERROR) return;
+    if (!text_.empty()) text_ += "; ";
+    text_ += text;
+  }
+  std::string folded() const {
+    std::string out;
+    for (char c : text_) {
+      const bool space = c == '\n' || c == '\r' || c == '\t';
+      if (space && (out.empty() || out.back() == ' ')) continue;
+      out += space ? ' ' : c;
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    return out;
+  }
+
+ private:
+  std::string text_;
+};
+
+::urdf::ModelInterfaceSharedPtr parseQuietly(const std::string& name, const std::string& text) {
+  // console_bridge's handler is process-wide: one parse at a time
+  static std::mutex parsing;
+  std::lock_guard<std::mutex> lock(parsing);
+  CollectMessages messages;
+  console_bridge::useOutputHandler(&messages);
+  ::urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = ::urdf::parseURDF(text);
+  } catch (const std::exception& e) {
+    messages.log(e.what(), console_bridge::CONSOLE_BRIDGE_LOG_ERROR, nullptr, 0);
+  }
+  console_bridge::restorePreviousOutputHandler();
+  if (!model) {
+    const std::string why = messages.folded();
+    throw std::runtime_error(name + ": robot: not a parseable URDF document (urdfdom: " +
+                             (why.empty() ? std::string("rejected it") : why) + ")");
+  }
+  return model;
+}
+
 }  // namespace
+
+rbd::Chain loadChainFromUrdfText(const std::string& text, const std::string& name,
+                                 const std::string& base, const std::string& tip,
+                                 const rbd::Pose& tip_offset) {
+  if (text.size() > kMaxUrdfBytes) {
+    throw std::runtime_error(name + ": file: larger than the URDF size limit of " +
+                             std::to_string(kMaxUrdfBytes) + " bytes");
+  }
+  return Builder(name, parseQuietly(name, text)).build(base, tip, tip_offset);
+}
 
 rbd::Chain loadChainFromUrdf(const std::string& file, const std::string& base,
                              const std::string& tip, const rbd::Pose& tip_offset) {
-  if (!std::ifstream(file).good()) {
-    throw std::runtime_error(file + ": file: cannot be opened for reading");
-  }
-  ::urdf::ModelInterfaceSharedPtr model = ::urdf::parseURDFFile(file);
-  if (!model) {
-    throw std::runtime_error(file + ": robot: not a parseable URDF document (urdfdom rejected it)");
-  }
-  return Builder(file, model).build(base, tip, tip_offset);
+  std::ifstream in(file, std::ios::binary);
+  if (!in.good()) throw std::runtime_error(file + ": file: cannot be opened for reading");
+  // read at most one byte past the limit: an endless stream (/dev/zero) stops there
+  std::string text(kMaxUrdfBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<std::size_t>(in.gcount()));
+  if (in.bad()) throw std::runtime_error(file + ": file: read error");
+  return loadChainFromUrdfText(text, file, base, tip, tip_offset);
 }
 
 }  // namespace apfc::urdf
