@@ -2,100 +2,135 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace apfc {
 
-RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l, double transient) {
-  RunMetrics m;
-  const long rows = log.numRows();
-  if (rows < 2) return m;
-  // column indices, looked up once
+MetricsAccumulator::MetricsAccumulator(int n, int r, int l, double t_first, double t_last,
+                                       double transient)
+    : n_(n), r_(r), l_(l), t0_(t_first), t1_(t_last) {
+  const double dur = t1_ - t0_;
+  t_quarter_ = t1_ - 0.25 * dur;
+  t_half_ = t0_ + 0.5 * dur;
+  t_1s_ = t0_ + 1.0;
+  m_.t_transient = transient < 0.0 ? t_half_ : t0_ + transient;
+  tau_prev_.assign(static_cast<size_t>(n), 0.0);
+  theta_last_.assign(static_cast<size_t>(l), 0.0);
+}
+
+void MetricsAccumulator::begin(const std::vector<std::string>& columns) {
+  auto column = [&](const std::string& name) {
+    for (size_t i = 0; i < columns.size(); ++i)
+      if (columns[i] == name) return static_cast<int>(i);
+    throw std::invalid_argument("metrics: no column " + name + " in the log");
+  };
   auto cols = [&](const std::string& base, int k) {
     std::vector<int> idx(static_cast<size_t>(k));
     for (int i = 0; i < k; ++i)
-      idx[static_cast<size_t>(i)] = log.column(base + "_" + std::to_string(i + 1));
+      idx[static_cast<size_t>(i)] = column(base + "_" + std::to_string(i + 1));
     return idx;
   };
-  const std::vector<int> cq = cols("q", n), cqd = cols("qd", n), cdq = cols("dq", n),
-                         cdqd = cols("dqd", n), ctau = cols("tau", n), clam = cols("lambda", r),
-                         clamd = cols("lambda_d", r), clamh = cols("lambda_hat", r),
-                         cth = cols("theta_hat", l);
-  const int cphi = log.column("phi");
-  const double t0 = log.at(0, 0), t1 = log.at(rows - 1, 0), dur = t1 - t0;
-  const double t_quarter = t1 - 0.25 * dur, t_half = t0 + 0.5 * dur, t_1s = t0 + 1.0;
-  m.t_transient = transient < 0.0 ? t_half : t0 + transient;
-  double sum_pt = 0, sum_ft = 0, sum_et = 0;
-  long n_tr = 0;
+  cq_ = cols("q", n_);
+  cqd_ = cols("qd", n_);
+  cdq_ = cols("dq", n_);
+  cdqd_ = cols("dqd", n_);
+  ctau_ = cols("tau", n_);
+  clam_ = cols("lambda", r_);
+  clamd_ = cols("lambda_d", r_);
+  clamh_ = cols("lambda_hat", r_);
+  cth_ = cols("theta_hat", l_);
+  cphi_ = column("phi");
+}
 
-  double sum_xb1 = 0, sum_tau = 0, sum_f = 0, sum_e = 0, sum_lam = 0, tv = 0;
-  long n_half = 0;
-  for (long k = 0; k < rows; ++k) {
-    const double t = log.at(k, 0);
-    double xb1sq = 0, tausq = 0;
-    for (int i = 0; i < n; ++i) {
-      const double e = log.at(k, cq[i]) - log.at(k, cqd[i]);
-      const double ev = log.at(k, cdq[i]) - log.at(k, cdqd[i]);
-      const double tau = log.at(k, ctau[i]);
-      xb1sq += e * e;
-      tausq += tau * tau;
-      m.max_tau = std::max(m.max_tau, std::abs(tau));
-      if (t >= t_quarter) {
-        m.max_pos_err_last_quarter = std::max(m.max_pos_err_last_quarter, std::abs(e));
-        m.max_vel_err_last_quarter = std::max(m.max_vel_err_last_quarter, std::abs(ev));
-      }
-      if (k > 0) tv += std::abs(tau - log.at(k - 1, ctau[i]));
+void MetricsAccumulator::row(const double* v) {
+  RunMetrics& m = m_;
+  const double t = v[0];
+  double xb1sq = 0, tausq = 0;
+  for (int i = 0; i < n_; ++i) {
+    const double e = v[cq_[i]] - v[cqd_[i]];
+    const double ev = v[cdq_[i]] - v[cdqd_[i]];
+    const double tau = v[ctau_[i]];
+    xb1sq += e * e;
+    tausq += tau * tau;
+    m.max_tau = std::max(m.max_tau, std::abs(tau));
+    if (t >= t_quarter_) {
+      m.max_pos_err_last_quarter = std::max(m.max_pos_err_last_quarter, std::abs(e));
+      m.max_vel_err_last_quarter = std::max(m.max_vel_err_last_quarter, std::abs(ev));
     }
-    sum_xb1 += xb1sq;
-    sum_tau += tausq;
-    double fsq = 0, esq = 0;
-    for (int j = 0; j < r; ++j) {
-      const double lam = log.at(k, clam[j]);
-      const double ef = std::abs(lam - log.at(k, clamd[j]));
-      const double ee = std::abs(lam - log.at(k, clamh[j]));
-      fsq += ef * ef;
-      esq += ee * ee;
-      if (t >= t_1s) {
-        m.max_force_err_after_1s = std::max(m.max_force_err_after_1s, ef);
-        m.max_est_err_after_1s = std::max(m.max_est_err_after_1s, ee);
-      }
-      if (t >= t_half) {
-        m.max_force_err_second_half = std::max(m.max_force_err_second_half, ef);
-        m.max_est_err_second_half = std::max(m.max_est_err_second_half, ee);
-      }
-    }
-    if (t >= m.t_transient) {
-      sum_pt += xb1sq;
-      sum_ft += fsq;
-      sum_et += esq;
-      ++n_tr;
-      m.max_pos_err_after_transient = std::max(m.max_pos_err_after_transient, std::sqrt(xb1sq));
-      m.max_force_err_after_transient = std::max(m.max_force_err_after_transient, std::sqrt(fsq));
-      m.max_est_err_after_transient = std::max(m.max_est_err_after_transient, std::sqrt(esq));
-    }
-    if (t >= t_half) {
-      sum_f += fsq;
-      sum_e += esq;
-      sum_lam += r > 0 ? log.at(k, clam[0]) : 0.0;
-      ++n_half;
-    }
-    m.max_phi = std::max(m.max_phi, std::abs(log.at(k, cphi)));
+    if (rows_ > 0) tv_ += std::abs(tau - tau_prev_[static_cast<size_t>(i)]);
+    tau_prev_[static_cast<size_t>(i)] = tau;
   }
-  m.rms_xb1 = std::sqrt(sum_xb1 / rows);
-  m.rms_tau = std::sqrt(sum_tau / rows);
-  if (n_half > 0) {
-    m.rms_force_err_second_half = std::sqrt(sum_f / n_half);
-    m.rms_est_err_second_half = std::sqrt(sum_e / n_half);
-    m.mean_lambda_second_half = sum_lam / n_half;
+  sum_xb1_ += xb1sq;
+  sum_tau_ += tausq;
+  double fsq = 0, esq = 0;
+  for (int j = 0; j < r_; ++j) {
+    const double lam = v[clam_[j]];
+    const double ef = std::abs(lam - v[clamd_[j]]);
+    const double ee = std::abs(lam - v[clamh_[j]]);
+    fsq += ef * ef;
+    esq += ee * ee;
+    if (t >= t_1s_) {
+      m.max_force_err_after_1s = std::max(m.max_force_err_after_1s, ef);
+      m.max_est_err_after_1s = std::max(m.max_est_err_after_1s, ee);
+    }
+    if (t >= t_half_) {
+      m.max_force_err_second_half = std::max(m.max_force_err_second_half, ef);
+      m.max_est_err_second_half = std::max(m.max_est_err_second_half, ee);
+    }
   }
-  if (n_tr > 0) {
-    m.rms_pos_err_after_transient = std::sqrt(sum_pt / n_tr);
-    m.rms_force_err_after_transient = std::sqrt(sum_ft / n_tr);
-    m.rms_est_err_after_transient = std::sqrt(sum_et / n_tr);
+  if (t >= m.t_transient) {
+    sum_pt_ += xb1sq;
+    sum_ft_ += fsq;
+    sum_et_ += esq;
+    ++n_tr_;
+    m.max_pos_err_after_transient = std::max(m.max_pos_err_after_transient, std::sqrt(xb1sq));
+    m.max_force_err_after_transient = std::max(m.max_force_err_after_transient, std::sqrt(fsq));
+    m.max_est_err_after_transient = std::max(m.max_est_err_after_transient, std::sqrt(esq));
   }
-  m.tau_total_variation_per_s = dur > 0 ? tv / dur : 0.0;
-  for (int i = 0; i < l; ++i) m.final_theta_hat.push_back(log.at(rows - 1, cth[i]));
+  if (t >= t_half_) {
+    sum_f_ += fsq;
+    sum_e_ += esq;
+    sum_lam_ += r_ > 0 ? v[clam_[0]] : 0.0;
+    ++n_half_;
+  }
+  m.max_phi = std::max(m.max_phi, std::abs(v[cphi_]));
+  for (int i = 0; i < l_; ++i) theta_last_[static_cast<size_t>(i)] = v[cth_[i]];
+  ++rows_;
+}
+
+RunMetrics MetricsAccumulator::result() const {
+  if (rows_ < 2) return RunMetrics{};
+  RunMetrics m = m_;
+  m.rms_xb1 = std::sqrt(sum_xb1_ / rows_);
+  m.rms_tau = std::sqrt(sum_tau_ / rows_);
+  if (n_half_ > 0) {
+    m.rms_force_err_second_half = std::sqrt(sum_f_ / n_half_);
+    m.rms_est_err_second_half = std::sqrt(sum_e_ / n_half_);
+    m.mean_lambda_second_half = sum_lam_ / n_half_;
+  }
+  if (n_tr_ > 0) {
+    m.rms_pos_err_after_transient = std::sqrt(sum_pt_ / n_tr_);
+    m.rms_force_err_after_transient = std::sqrt(sum_ft_ / n_tr_);
+    m.rms_est_err_after_transient = std::sqrt(sum_et_ / n_tr_);
+  }
+  const double dur = t1_ - t0_;
+  m.tau_total_variation_per_s = dur > 0 ? tv_ / dur : 0.0;
+  m.final_theta_hat = theta_last_;
   return m;
+}
+
+RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l, double transient) {
+  const long rows = log.numKeptRows();
+  if (rows < 2) return RunMetrics{};
+  MetricsAccumulator acc(n, r, l, log.at(0, 0), log.at(rows - 1, 0), transient);
+  acc.begin(log.columns());
+  std::vector<double> row(static_cast<size_t>(log.numColumns()));
+  for (long k = 0; k < rows; ++k) {
+    for (int c = 0; c < log.numColumns(); ++c) row[static_cast<size_t>(c)] = log.at(k, c);
+    acc.row(row.data());
+  }
+  return acc.result();
 }
 
 }  // namespace apfc

@@ -33,6 +33,31 @@ struct RunMetrics {
   std::vector<double> final_theta_hat;       // theta_hat at the end
 };
 
+// The metrics accumulated row by row as a LogSink, for a run whose rows are streamed rather than
+// kept: t_first and t_last are the times of the first and last rows (they place the windows),
+// known before the run (lastOutputTime() in simulation.hpp). Fed the same rows, result() equals
+// computeMetrics() on the kept log.
+class MetricsAccumulator : public LogSink {
+ public:
+  MetricsAccumulator(int n, int r, int l, double t_first, double t_last, double transient = -1.0);
+  void begin(const std::vector<std::string>& columns) override;
+  void row(const double* v) override;
+  // The metrics of the rows so far (zeros with fewer than two rows).
+  RunMetrics result() const;
+  long rows() const { return rows_; }
+
+ private:
+  int n_, r_, l_;
+  std::vector<int> cq_, cqd_, cdq_, cdqd_, ctau_, clam_, clamd_, clamh_, cth_;
+  int cphi_ = -1;
+  double t0_, t1_, t_quarter_, t_half_, t_1s_;
+  RunMetrics m_;
+  std::vector<double> tau_prev_, theta_last_;
+  double sum_pt_ = 0, sum_ft_ = 0, sum_et_ = 0, sum_xb1_ = 0, sum_tau_ = 0, sum_f_ = 0, sum_e_ = 0,
+         sum_lam_ = 0, tv_ = 0;
+  long n_tr_ = 0, n_half_ = 0, rows_ = 0;
+};
+
 // n joints, r multipliers, l parameters. The log must hold at least two rows. transient: length
 // of the transient from the log's first time [s]; < 0: half the run.
 RunMetrics computeMetrics(const TrajectoryLog& log, int n, int r, int l, double transient = -1.0);
