@@ -1,22 +1,114 @@
 #include "apfc/control/controller.hpp"
 
+#include <cmath>
+#include <stdexcept>
+
 namespace apfc {
 
 SampledController::SampledController(Controller& controller, double period)
-    : c_(controller), h_(period), z_(controller.stateSize()), zdot_(controller.stateSize()) {
+    : c_(controller),
+      h_(period),
+      z_(controller.stateSize()),
+      zdot_(controller.stateSize()),
+      theta_keep_(controller.numParameters()),
+      qd_last_(Vector::Zero(controller.nq())) {
   c_.initialState(0.0, z_);
 }
 
-void SampledController::reset(double t0) { c_.initialState(t0, z_); }
+void SampledController::setGuard(const SampleGuardOptions& o) {
+  const int n = c_.nq();
+  if (o.torque_limit.size() != 0 && o.torque_limit.size() != n)
+    throw std::invalid_argument("torque limits: expected " + std::to_string(n) + " values");
+  if (o.torque_limit.size() != 0 && !(o.torque_limit.array() > 0.0).all())
+    throw std::invalid_argument("torque limits must be > 0");
+  if (o.fault_damping.size() != 0 && o.fault_damping.size() != n)
+    throw std::invalid_argument("fault damping: expected " + std::to_string(n) + " values");
+  if (o.fault_damping.size() != 0 &&
+      !(o.fault_damping.allFinite() && (o.fault_damping.array() >= 0.0).all()))
+    throw std::invalid_argument("fault damping must be finite and >= 0");
+  if (!(o.fault_decay > 0.0)) throw std::invalid_argument("fault decay must be > 0");
+  if (!(o.late_tolerance >= 0.0)) throw std::invalid_argument("late tolerance must be >= 0");
+  opt_ = o;
+}
+
+void SampledController::reset(double t0) {
+  c_.initialState(t0, z_);
+  qd_last_.setZero();
+  have_prev_ = false;
+  t_fault_ = 0.0;
+  faults_ = {};
+  counters_ = {};
+}
+
+int SampledController::saturate(VectorRef tau) const noexcept {
+  if (opt_.torque_limit.size() == 0) return 0;
+  int clamped = 0;
+  for (int i = 0; i < tau.size(); ++i) {
+    const double lim = opt_.torque_limit[i];
+    if (std::abs(tau[i]) > lim) {
+      tau[i] = std::copysign(lim, tau[i]);
+      ++clamped;
+    }
+  }
+  return clamped;
+}
+
+void SampledController::safeTorque(VectorRef tau) noexcept {
+  t_fault_ += h_;
+  if (opt_.fault_damping.size() == 0) {
+    tau.setZero();
+  } else {
+    const double decay = std::exp(-t_fault_ / opt_.fault_decay);
+    tau.noalias() = -decay * opt_.fault_damping.cwiseProduct(qd_last_);
+  }
+  saturate(tau);
+}
 
 Status SampledController::update(double t, const VectorCRef& q, const VectorCRef& qd,
                                  const Reference& ref, VectorRef tau) noexcept {
+  faults_ = {};
+  // the watchdog: this sample's time against the last one's
+  if (have_prev_) {
+    const double gap = t - t_prev_;
+    faults_.gap = gap;
+    if (!(gap > 0.0) || gap > (1.0 + opt_.late_tolerance) * h_) {
+      faults_.late = true;
+      ++counters_.late_samples;
+      if (gap > 0.0) {
+        faults_.missed = std::lround(gap / h_) - 1;
+        if (faults_.missed > 0) counters_.missed_samples += faults_.missed;
+      }
+    }
+    if (gap > counters_.max_gap) counters_.max_gap = gap;
+  }
+  t_prev_ = t;
+  have_prev_ = true;
+
+  if (!q.allFinite() || !qd.allFinite()) {
+    faults_.nonfinite_measurement = true;
+    ++counters_.nonfinite_measurements;
+    safeTorque(tau);
+    return Status::NonFinite;
+  }
+  qd_last_ = qd;
   // events due at or before t (tolerance: a millionth of a sample)
   while (c_.nextEventTime() <= t + 1e-6 * h_) c_.applyEvent(z_);
   const Status s = c_.evaluate(t, q, qd, ref, z_, tau, zdot_);
-  if (s != Status::Ok) return s;
+  if (s != Status::Ok || !tau.allFinite() || !zdot_.allFinite()) {
+    faults_.law_failed = true;
+    ++counters_.law_failures;
+    safeTorque(tau);
+    return s != Status::Ok ? s : Status::NonFinite;
+  }
+  t_fault_ = 0.0;
+  faults_.saturated_joints = saturate(tau);
+  const bool freeze = faults_.saturated_joints > 0 && opt_.freeze_adaptation_on_saturation;
+  if (faults_.saturated_joints > 0) ++counters_.saturated_samples;
+  const int l = static_cast<int>(theta_keep_.size());
+  if (freeze) theta_keep_ = z_.head(l);
   c_.advance(h_, zdot_, z_);
   c_.normalize(z_);
+  if (freeze) z_.head(l) = theta_keep_;
   return Status::Ok;
 }
 

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "apfc/control/sample_guard.hpp"
 #include "apfc/core/types.hpp"
 #include "apfc/trajectory/reference.hpp"
 
@@ -64,26 +65,46 @@ class Controller {
 };
 
 // Runs a Controller at a fixed sample period: the adaptive laws are integrated over each sample
-// and the torque is held between samples (how it runs on a real arm).
+// and the torque is held between samples (how it runs on a real arm). Guards the law against
+// run-time faults (sample_guard.hpp): non-finite measurements, a failing law, torque saturation
+// with anti-windup, late or missed samples.
 class SampledController {
  public:
   SampledController(Controller& controller, double period);
 
-  // Resets the state to the controller's initial state at t0.
+  // Torque limits, safe-torque damping and the watchdog's tolerance (allocates: call before the
+  // loop). Throws std::invalid_argument on a wrong size or a non-positive limit.
+  void setGuard(const SampleGuardOptions& options);
+  const SampleGuardOptions& guard() const { return opt_; }
+
+  // Resets the state to the controller's initial state at t0, and the fault counters.
   void reset(double t0);
   // One control sample: events due at t, the torque for [t, t + period), the state advanced to
-  // t + period. Real-time safe: no allocation, no exceptions, no I/O.
+  // t + period. Real-time safe: no allocation, no exceptions, no I/O. On a fault (see
+  // sample_guard.hpp) tau is the bounded safe torque and the status says what failed.
   Status update(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                 VectorRef tau) noexcept;
 
   const Vector& state() const { return z_; }
   double period() const { return h_; }
   Controller& controller() { return c_; }
+  const SampleFaults& faults() const { return faults_; }
+  const FaultCounters& counters() const { return counters_; }
 
  private:
+  void safeTorque(VectorRef tau) noexcept;
+  // Clamps tau to the limits; the number of joints clamped.
+  int saturate(VectorRef tau) const noexcept;
+
   Controller& c_;
   double h_;
   Vector z_, zdot_;
+  SampleGuardOptions opt_;
+  Vector theta_keep_, qd_last_;
+  double t_prev_ = 0.0, t_fault_ = 0.0;
+  bool have_prev_ = false;
+  SampleFaults faults_;
+  FaultCounters counters_;
 };
 
 }  // namespace apfc
