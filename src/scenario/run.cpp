@@ -3,8 +3,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
+#include "apfc/model/rbd/chain_robot_model.hpp"
+#include "apfc/scenario/csv_sink.hpp"
 #include "apfc/sim/analytic_plant.hpp"
 #ifdef APFC_HAVE_MUJOCO
 #include "apfc/mujoco/mujoco_plant.hpp"
@@ -90,8 +93,10 @@ nlohmann::json mujocoForceMetrics(const RunMetrics& m) {
 
 }  // namespace
 
-RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& progress) {
+RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& progress,
+                      LogSink* sink) {
   RunOutput out;
+  const int n = sc.model->nq(), r = sc.constraint->dim(), l = sc.model->numParameters();
   auto reference = sc.makeReference();
   auto controller = sc.makeController();
   // observers and filters start from the actual initial state (no start-up spike)
@@ -99,6 +104,19 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
     paper->setInitialJointState(sc.q0, sc.qd0);
   SimulationOptions opt = sc.sim;
   opt.progress = progress;
+  // the metrics accumulate as the rows are made; the rows are kept only without a sink
+  MetricsAccumulator metrics(n, r, l, opt.t0, lastOutputTime(opt), sc.t_transient);
+  TeeSink tee(sink, &metrics);
+  opt.log_sink = &tee;
+  opt.keep_log = sink == nullptr;
+  // a URDF arm's joint torques are limited to its joints' effort (sampled mode)
+  if (auto* chain_model = dynamic_cast<const rbd::ChainRobotModel*>(sc.model.get());
+      chain_model != nullptr && opt.guard.torque_limit.size() == 0) {
+    Vector effort(n);
+    for (int i = 0; i < n; ++i) effort[i] = chain_model->chain().joints()[i].effort;
+    if ((effort.array() < std::numeric_limits<double>::infinity()).any())
+      opt.guard.torque_limit = effort;
+  }
   nlohmann::json plant_info;
   if (sc.plant == "mujoco") {
 #ifdef APFC_HAVE_MUJOCO
@@ -123,8 +141,7 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
     out.result =
         simulateSampled(plant, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
   }
-  const int n = sc.model->nq(), r = sc.constraint->dim(), l = sc.model->numParameters();
-  if (out.result.ok()) out.metrics = computeMetrics(out.result.log, n, r, l, sc.t_transient);
+  if (out.result.ok()) out.metrics = metrics.result();
 
   nlohmann::json& s = out.summary;
   s["scenario"] = sc.values;
@@ -164,28 +181,27 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
       {"wall_time_s", out.result.wall_time},
       {"real_time_factor", out.result.wall_time > 0 ? sc.sim.duration / out.result.wall_time : 0.0},
       {"output_rows", out.result.log.numRows()},
+      {"faults",
+       {{"torque_limits",
+         opt.guard.torque_limit.size() > 0 && opt.mode == SimulationOptions::Mode::Sampled},
+        {"saturated_samples", out.result.faults.saturated_samples},
+        {"nonfinite_measurements", out.result.faults.nonfinite_measurements},
+        {"law_failures", out.result.faults.law_failures},
+        {"late_samples", out.result.faults.late_samples},
+        {"missed_samples", out.result.faults.missed_samples}}},
       {"t_end", out.result.t_end}};
   return out;
 }
 
 void writeCsv(const TrajectoryLog& log, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  FILE* f = std::fopen(tmp.c_str(), "w");
-  if (f == nullptr) throw std::runtime_error(path + ": cannot write");
-  const auto& cols = log.columns();
-  for (size_t i = 0; i < cols.size(); ++i) std::fprintf(f, "%s%s", i ? "," : "", cols[i].c_str());
-  std::fputc('\n', f);
-  for (long k = 0; k < log.numRows(); ++k) {
-    for (int c = 0; c < log.numColumns(); ++c)
-      std::fprintf(f, c ? ",%.12g" : "%.12g", log.at(k, c));
-    std::fputc('\n', f);
+  CsvSink csv(path);
+  csv.begin(log.columns());
+  std::vector<double> row(static_cast<size_t>(log.numColumns()));
+  for (long k = 0; k < log.numKeptRows(); ++k) {
+    for (int c = 0; c < log.numColumns(); ++c) row[static_cast<size_t>(c)] = log.at(k, c);
+    csv.row(row.data());
   }
-  const bool ok = std::ferror(f) == 0;
-  if (std::fclose(f) != 0 || !ok) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": write failed");
-  }
-  std::filesystem::rename(tmp, path);
+  csv.finish();
 }
 
 void writeFileAtomically(const std::string& path, const std::string& text) {
@@ -194,9 +210,19 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     std::ofstream os(tmp);
     if (!os) throw std::runtime_error(path + ": cannot write");
     os << text;
-    if (!os) throw std::runtime_error(path + ": write failed");
+    os.flush();
+    if (!os) {
+      os.close();
+      std::remove(tmp.c_str());
+      throw std::runtime_error(path + ": write failed");
+    }
   }
-  std::filesystem::rename(tmp, path);
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error(path + ": cannot write: " + ec.message());
+  }
 }
 
 }  // namespace apfc

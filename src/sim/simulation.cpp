@@ -1,5 +1,6 @@
 #include "apfc/sim/simulation.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -105,7 +106,22 @@ long numOutputs(const SimulationOptions& o) {
   return static_cast<long>(std::llround(o.duration / o.output_dt));
 }
 
+long numSamples(const SimulationOptions& o) {
+  return static_cast<long>(std::llround(o.duration / o.control_period));
+}
+
+long samplesPerOutput(const SimulationOptions& o) {
+  return std::max(1L, static_cast<long>(std::llround(o.output_dt / o.control_period)));
+}
+
 }  // namespace
+
+double lastOutputTime(const SimulationOptions& o) {
+  if (o.mode == SimulationOptions::Mode::Continuous)
+    return o.t0 + static_cast<double>(numOutputs(o)) * o.output_dt;
+  const long every = samplesPerOutput(o);
+  return o.t0 + static_cast<double>(numSamples(o) / every * every) * o.control_period;
+}
 
 SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
                                     ReferenceGenerator& reference, Reference ref, const Vector& q0,
@@ -114,6 +130,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   const int n = dyn.nq(), r = dyn.dim(), l = ctrl.numParameters(), nz = ctrl.stateSize();
   SimulationResult res;
   res.log = TrajectoryLog(logColumns(n, r, l, ctrl));
+  res.log.attach(opt.log_sink, opt.keep_log);
   const long nout = numOutputs(opt);
   res.log.reserve(nout + 1);
   RowWriter writer(res.log, ctrl);
@@ -219,7 +236,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
       res.steps = integ.steps();
       return res;
     }
-    if (opt.progress && k % 200 == 0) opt.progress(static_cast<double>(k) / nout);
+    if (opt.progress) opt.progress(static_cast<double>(k) / nout);
   }
   res.t_end = t;
   res.steps = integ.steps();
@@ -236,10 +253,11 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
   const int n = plant.nq(), r = plant.numMultipliers(), l = ctrl.numParameters();
   SimulationResult res;
   res.log = TrajectoryLog(logColumns(n, r, l, ctrl));
+  res.log.attach(opt.log_sink, opt.keep_log);
   SampledController sampled(ctrl, opt.control_period);
-  const long nsamples = static_cast<long>(std::llround(opt.duration / opt.control_period));
-  const long every =
-      std::max(1L, static_cast<long>(std::llround(opt.output_dt / opt.control_period)));
+  sampled.setGuard(opt.guard);
+  const long nsamples = numSamples(opt);
+  const long every = samplesPerOutput(opt);
   res.log.reserve(nsamples / every + 1);
   RowWriter writer(res.log, ctrl);
 
@@ -286,6 +304,7 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
     if (st == Status::Ok) st = timed([&] { return sampled.update(t, q_read, qd_read, ref, tau); });
     ++res.controller_updates;
     if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
+    res.faults = sampled.counters();
     if (st != Status::Ok) {
       fail(res, st, t, "controller");
       res.steps = plant.steps();
@@ -311,7 +330,7 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
       res.steps = plant.steps();
       return res;
     }
-    if (opt.progress && k % 500 == 0) opt.progress(static_cast<double>(k) / nsamples);
+    if (opt.progress && k % 50 == 0) opt.progress(static_cast<double>(k) / nsamples);
   }
   res.t_end = opt.t0 + opt.duration;
   res.steps = plant.steps();

@@ -16,13 +16,18 @@ struct RunOutput {
   nlohmann::json summary;  // scenario values, metrics, run statistics
 };
 
-// Runs the scenario in its mode (continuous or sampled) on its plant.
-RunOutput runScenario(const Scenario& scenario, const std::function<void(double)>& progress = {});
+// Runs the scenario in its mode (continuous or sampled) on its plant. Without a sink the log is
+// kept in result.log (library callers, the Python bindings); with one, each row goes to the sink
+// as it is made and result.log keeps none (numRows() still counts them): `apfc run` streams its
+// CSV (CsvSink). The metrics are the same either way. progress: the fraction of the simulated
+// time done.
+RunOutput runScenario(const Scenario& scenario, const std::function<void(double)>& progress = {},
+                      LogSink* sink = nullptr);
 
 // The metrics as JSON (keys as in RunMetrics).
 nlohmann::json metricsJson(const RunMetrics& m);
 
-// Writes the log as CSV (header line, then one row per output instant).
+// Writes the kept log as CSV (header line, then one row per output instant).
 void writeCsv(const TrajectoryLog& log, const std::string& path);
 // Writes text to path through a temporary file and a rename (no half-written file).
 void writeFileAtomically(const std::string& path, const std::string& text);

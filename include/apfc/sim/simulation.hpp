@@ -48,9 +48,19 @@ struct SimulationOptions {
   // Sampled mode: what the controller reads of the joint state at each control instant (ideal by
   // default: the true state). The log keeps the true state.
   JointSensorParams sensor;
-  // Called now and then with the fraction done (from the loop, not in real-time code).
+  // Sampled mode: the controller's torque limits, safe torque and watchdog (sample_guard.hpp).
+  SampleGuardOptions guard;
+  // Called now and then with the fraction of the simulated time done (from the loop, not in
+  // real-time code): after every output row (continuous) or every 50 samples (sampled).
   std::function<void(double)> progress;
+  // The log's rows also go to this sink as they are made (null: none), and are kept in
+  // SimulationResult::log only if keep_log (a long run streams them instead).
+  LogSink* log_sink = nullptr;
+  bool keep_log = true;
 };
+
+// Time of the last row the run logs when it completes (the end of the metrics' windows).
+double lastOutputTime(const SimulationOptions& options);
 
 struct SimulationResult {
   Status status = Status::Ok;
@@ -66,6 +76,8 @@ struct SimulationResult {
   // of those calls.
   double controller_time_s = 0.0;
   long controller_calls = 0;
+  // Sampled mode: the run-time faults the SampledController met (saturated samples, ...).
+  FaultCounters faults;
   TrajectoryLog log;
   bool ok() const { return status == Status::Ok; }
 };
