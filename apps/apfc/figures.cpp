@@ -1,34 +1,65 @@
 #include "figures.hpp"
 
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
+
+#include "data_dir.hpp"
 
 namespace apfc::cli {
 
 namespace {
 
-std::string quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'')
-      out += "'\\''";
-    else
-      out += c;
+// Runs argv[0] (PATH searched) with the arguments, output to this process's stdout/stderr
+// (quiet: to /dev/null), and waits. The child dies with this process (PR_SET_PDEATHSIG): a
+// killed run leaves no figure process behind. Returns the exit status (-1: could not start,
+// 128 + signal if killed).
+int runProcess(const std::vector<std::string>& args, bool quiet) {
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  const pid_t parent = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) return -1;
+  if (pid == 0) {
+    prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (getppid() != parent) _exit(127);  // the parent is already gone
+    if (quiet) {
+      if (FILE* null = std::fopen("/dev/null", "w")) {
+        dup2(fileno(null), STDOUT_FILENO);
+        dup2(fileno(null), STDERR_FILENO);
+      }
+    }
+    execvp(argv[0], argv.data());
+    _exit(127);
   }
-  return out + "'";
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0)
+    if (errno != EINTR) return -1;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
 }
 
 bool hasMatplotlib(const std::string& python) {
-  const std::string cmd = quote(python) + " -c 'import matplotlib' >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
+  return runProcess({python, "-c", "import matplotlib"}, true) == 0;
 }
 
-std::string figureScript() {
-  for (const char* p : {APFC_FIGURES_SOURCE, APFC_FIGURES_INSTALLED})
-    if (std::filesystem::exists(p)) return p;
-  return "";
+std::string commandText(const std::vector<std::string>& args) {
+  std::string out;
+  for (const auto& a : args) out += (out.empty() ? "" : " ") + a;
+  return out;
 }
+
+const char* kNoPython =
+    "no Python interpreter with matplotlib found (tried $APFC_PYTHON, /usr/bin/python3, "
+    "python3); install Debian's python3-matplotlib or pass --no-figures";
 
 }  // namespace
 
@@ -43,37 +74,19 @@ std::string findPythonWithMatplotlib() {
 }
 
 std::string drawFigures(const std::string& run_dir, const std::string& out_dir) {
-  const std::string python = findPythonWithMatplotlib();
-  if (python.empty())
-    return "no Python interpreter with matplotlib found (tried $APFC_PYTHON, /usr/bin/python3, "
-           "python3); install Debian's python3-matplotlib or pass --no-figures";
-  const std::string script = figureScript();
-  if (script.empty())
-    return "figures.py not found (looked in " APFC_FIGURES_SOURCE " and " APFC_FIGURES_INSTALLED
-           ")";
-  const std::string cmd =
-      quote(python) + " " + quote(script) + " " + quote(run_dir) + " --out " + quote(out_dir);
-  if (std::system(cmd.c_str()) != 0) return "figure script failed: " + cmd;
-  return "";
+  return runFigureScript("figures.py", {run_dir, "--out", out_dir});
 }
 
 std::string runFigureScript(const std::string& name, const std::vector<std::string>& args) {
   const std::string python = findPythonWithMatplotlib();
-  if (python.empty())
-    return "no Python interpreter with matplotlib found (tried $APFC_PYTHON, /usr/bin/python3, "
-           "python3); install Debian's python3-matplotlib or pass --no-figures";
-  std::string script;
-  for (const std::string dir : {APFC_SCRIPTS_SOURCE_DIR, APFC_SCRIPTS_INSTALLED_DIR})
-    if (std::filesystem::exists(dir + "/" + name)) {
-      script = dir + "/" + name;
-      break;
-    }
-  if (script.empty())
-    return name + " not found (looked in " APFC_SCRIPTS_SOURCE_DIR
-                  " and " APFC_SCRIPTS_INSTALLED_DIR ")";
-  std::string cmd = quote(python) + " " + quote(script);
-  for (const auto& a : args) cmd += " " + quote(a);
-  if (std::system(cmd.c_str()) != 0) return "figure script failed: " + cmd;
+  if (python.empty()) return kNoPython;
+  const std::string script = findDataFile(name);
+  if (script.empty()) return name + " not found (looked in " + dataDirsText() + ")";
+  std::vector<std::string> cmd{python, script};
+  cmd.insert(cmd.end(), args.begin(), args.end());
+  const int status = runProcess(cmd, false);
+  if (status != 0)
+    return "figure script failed (exit status " + std::to_string(status) + "): " + commandText(cmd);
   return "";
 }
 

@@ -31,6 +31,11 @@ def read_csv(path):
     return cols
 
 
+def tex_safe(text):
+    """A user's text for a title: matplotlib reads $...$ as mathtext (a name like "$x^$" fails)."""
+    return str(text).replace("$", r"\$")
+
+
 def indexed(cols, base):
     out, i = [], 1
     while f"{base}_{i}" in cols:
@@ -74,7 +79,7 @@ def main():
     cols = read_csv(os.path.join(args.run_dir, "trajectory.csv"))
     with open(os.path.join(args.run_dir, "summary.json")) as f:
         summary = json.load(f)
-    name = summary.get("scenario", {}).get("name", "")
+    name = tex_safe(summary.get("scenario", {}).get("name", ""))
     t = cols["t"]
     q, qd = indexed(cols, "q"), indexed(cols, "qd")
     dq, dqd = indexed(cols, "dq"), indexed(cols, "dqd")
@@ -157,7 +162,7 @@ def main():
     if os.path.exists(os.path.join(cdir, "trajectory.csv")):
         other = read_csv(os.path.join(cdir, "trajectory.csv"))
         with open(os.path.join(cdir, "summary.json")) as f:
-            oname = json.load(f).get("scenario", {}).get("name", "comparison")
+            oname = tex_safe(json.load(f).get("scenario", {}).get("name", "comparison"))
         fig, axes = plt.subplots(1, 2, figsize=(12, 4), sharey=True)
         for ax, cols_, label in ((axes[0], other, oname), (axes[1], cols, name)):
             ax.plot(cols_["t"], cols_["lambda_1"], lw=0.6, label="lambda (true contact force)")

@@ -1,8 +1,10 @@
 #include "model_command.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #ifdef APFC_HAVE_URDF
 #include "apfc/model/rbd/chain_robot_model.hpp"
@@ -27,9 +29,45 @@ nlohmann::json matrixJson(const Eigen::MatrixXd& A) {
 
 std::vector<double> vec(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
 
+// "" when every value is finite, else the message naming the option and the entry.
+std::string nonFinite(const std::vector<double>& v, const char* name) {
+  for (std::size_t i = 0; i < v.size(); ++i)
+    if (!std::isfinite(v[i]))
+      return std::string("apfc: model: ") + name + ": entry " + std::to_string(i + 1) +
+             " is not a finite number";
+  return "";
+}
+
 }  // namespace
 
+CLI::App* addModelCommand(CLI::App& app, ModelRequest& req) {
+  auto* model = app.add_subcommand(
+      "model",
+      "Print a URDF chain's M, C, C qd, G, RNEA torque, tip Jacobian and regressor at "
+      "one state as JSON (to check a URDF against another tool)");
+  model->add_option("--urdf", req.urdf, "URDF file")->required();
+  model->add_option("--base", req.base, "Base link (default: the URDF's root link)");
+  model->add_option("--tip", req.tip, "Tip link (default: the single leaf)");
+  model->add_option("--gravity", req.gravity, "Gravity gx,gy,gz in the base frame [m/s^2]")
+      ->delimiter(',')
+      ->expected(3);
+  model->add_option("--q", req.q, "Joint positions q1,...,qn [rad or m]")
+      ->delimiter(',')
+      ->required();
+  model->add_option("--qd", req.qd, "Joint velocities (default 0)")->delimiter(',');
+  model->add_option("--qdd", req.qdd, "Joint accelerations: adds tau_rnea")->delimiter(',');
+  return model;
+}
+
 int modelCommand(const ModelRequest& req) {
+  for (const auto& [v, name] : {std::pair{&req.gravity, "--gravity"}, std::pair{&req.q, "--q"},
+                                std::pair{&req.qd, "--qd"}, std::pair{&req.qdd, "--qdd"}}) {
+    const std::string err = nonFinite(*v, name);
+    if (!err.empty()) {
+      std::fprintf(stderr, "%s\n", err.c_str());
+      return 2;
+    }
+  }
 #ifdef APFC_HAVE_URDF
   std::shared_ptr<const rbd::Chain> chain;
   try {

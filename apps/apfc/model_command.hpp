@@ -2,6 +2,7 @@
 // another tool.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
 
@@ -13,7 +14,11 @@ struct ModelRequest {
   std::vector<double> q, qd, qdd;
 };
 
-// Prints the JSON to stdout; returns the exit status (2 on bad input).
+// The `model` subcommand and its options, filling req when parsed.
+CLI::App* addModelCommand(CLI::App& app, ModelRequest& req);
+
+// Prints the JSON to stdout; returns the exit status (2 on bad input: a URDF that does not load,
+// a vector of the wrong length or with a NaN or infinite entry).
 int modelCommand(const ModelRequest& req);
 
 }  // namespace apfc::cli

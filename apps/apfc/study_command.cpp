@@ -16,6 +16,7 @@
 #include "apfc/study/collect.hpp"
 #include "apfc/study/controller_registry.hpp"
 #include "apfc/study/study.hpp"
+#include "data_dir.hpp"
 #include "figures.hpp"
 
 namespace fs = std::filesystem;
@@ -88,11 +89,12 @@ void writeText(const fs::path& p, const std::string& text) {
 }
 
 // The default base scenario: ./scenarios/paper_2link.yaml from the repository root, else the
-// source tree's.
+// installed one (share/apfc beside the binary), else the source tree's.
 std::string defaultScenario() {
   const fs::path here = fs::path("scenarios") / "paper_2link.yaml";
   if (fs::exists(here)) return absolute(here.string());
-  return APFC_DEFAULT_SCENARIO_SOURCE;
+  const std::string found = findDataFile("scenarios/paper_2link.yaml");
+  return found.empty() ? here.string() : found;
 }
 
 }  // namespace
