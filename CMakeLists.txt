@@ -10,6 +10,7 @@ option(APFC_WITH_URDF "Build the URDF loader (urdfdom)" ON)
 option(APFC_WITH_MUJOCO "Build the MuJoCo plant (libmujoco-dev)" ON)
 option(APFC_WITH_KDL "Build the orocos-KDL cross-checks and benchmarks" ON)
 option(APFC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+option(APFC_FUZZ "Build the libFuzzer targets in fuzz/ (clang; everything with ASan)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -23,6 +24,10 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(APFC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
+endif()
+if(APFC_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address)
 endif()
 
 include(GNUInstallDirs)
@@ -67,22 +72,36 @@ endif()
 if(APFC_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(APFC_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
-# ---- install and package config: find_package(apfc) gives apfc::apfc (and the adapters)
+# ---- install and package config: find_package(apfc [COMPONENTS scenario urdf mujoco study
+# python]) gives apfc::apfc (Eigen and the Boost headers only) and the components asked for, each
+# an export set of its own with its own dependencies (cmake/apfcConfig.cmake.in)
 install(DIRECTORY include/apfc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS ${apfc_export_targets} EXPORT apfcTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(EXPORT apfcTargets NAMESPACE apfc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfc)
+set(apfc_components)
+foreach(target IN LISTS apfc_export_targets)
+  if(target STREQUAL "apfc")
+    set(component core)
+    set(set_name apfcTargets)
+  else()
+    string(REPLACE "apfc_" "" component ${target})
+    list(APPEND apfc_components ${component})
+    set(set_name apfc-${component}Targets)
+  endif()
+  install(TARGETS ${target} EXPORT ${set_name}
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT ${set_name} NAMESPACE apfc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfc)
+endforeach()
+# the Python bindings (a target apfc_python, if built) are the component python
+if(TARGET apfc_python)
+  list(APPEND apfc_components python)
+endif()
+string(REPLACE ";" " " APFC_COMPONENTS "${apfc_components}")
 include(CMakePackageConfigHelpers)
-set(APFC_EXTRA_DEPENDENCIES "find_dependency(Threads)\n")
-if(TARGET apfc_urdf)
-  string(APPEND APFC_EXTRA_DEPENDENCIES "find_dependency(urdfdom)\n")
-endif()
-if(TARGET apfc_mujoco)
-  string(APPEND APFC_EXTRA_DEPENDENCIES "find_dependency(mujoco)\n")
-endif()
 configure_package_config_file(cmake/apfcConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/apfcConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfc)
@@ -91,3 +110,11 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/apfcConfigVersion.c
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/apfcConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/apfcConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/apfc)
+
+# scenarios and models, side by side as in the source tree (a scenario names its models by
+# relative path, ../models/...): share/apfc/scenarios, share/apfc/models
+install(DIRECTORY scenarios models DESTINATION ${CMAKE_INSTALL_DATADIR}/apfc)
+install(FILES LICENSE README.md DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/apfc)
+
+# ---- Debian package: cpack -G DEB in the build directory
+include(cmake/apfcPackaging.cmake)

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs apfc's build, test and figure dependencies from Debian 12 packages.
+# Installs apfc's build, test and figure dependencies from Debian 12 packages (clang-14 and
+# libfuzzer-14-dev: the fuzz targets of .ci/run; build-essential brings dpkg-dev for cpack -G DEB).
 # Idempotent: packages already present are skipped, and nothing is done when all are there.
 set -euo pipefail
 
@@ -11,6 +12,7 @@ packages=(
   libmujoco-dev
   python3-matplotlib python3-numpy
   parallel
+  clang-14 libfuzzer-14-dev
 )
 
 missing=()
