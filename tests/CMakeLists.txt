@@ -18,7 +18,7 @@ foreach(src ${apfc_test_sources})
   apfc_add_test(${name})
 endforeach()
 
-foreach(sub rbd estimation baselines mujoco)
+foreach(sub rbd estimation baselines mujoco reliability)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
     add_subdirectory(${sub})
   endif()
