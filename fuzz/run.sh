@@ -5,7 +5,8 @@
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
 secs=${1:-60} build=${2:-$src/build-fuzz}
-cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++-14 \
+cmake -S "$src" -B "$build" -DCMAKE_BUILD_TYPE=Fuzz -DCMAKE_CXX_FLAGS_FUZZ="-O1 -gline-tables-only" \
+  -DCMAKE_CXX_COMPILER=clang++-14 \
   -DAPFC_FUZZ=ON -DAPFC_BUILD_TESTS=OFF -DAPFC_BUILD_BENCHMARKS=OFF -DAPFC_BUILD_APPS=OFF \
   -DAPFC_WITH_KDL=OFF -DCMAKE_CXX_COMPILER_LAUNCHER=ccache >/dev/null
 cmake --build "$build" -j2 --target fuzz_urdf fuzz_scenario fuzz_model_args

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <limits>
 #include <new>
 
 #include "apfc/scenario/scenario.hpp"
@@ -85,4 +86,40 @@ TEST(RealtimeSafety, SampledPaperControllerUpdateDoesNotAllocate) {
     EXPECT_EQ(worst, Status::Ok);
     EXPECT_EQ(allocs, 0) << file;
   }
+}
+
+TEST(RealtimeSafety, GuardedSampledUpdateWithFaultsDoesNotAllocate) {
+  // torque limits, safe-torque damping and the watchdog in use; faults injected in the loop:
+  // NaN and Inf readings, a saturating limit, a clock that jumps and one that stalls
+  auto sc = loadScenario(test::sourcePath("scenarios/paper_2link.yaml"));
+  auto controller = sc->makeController();
+  auto reference = sc->makeReference();
+  SampledController sampled(*controller, 1e-3);
+  SampleGuardOptions guard;
+  guard.torque_limit = Eigen::VectorXd::Constant(2, 5.0);
+  guard.fault_damping = Eigen::VectorXd::Constant(2, 2.0);
+  sampled.setGuard(guard);
+  sampled.reset(0.0);
+  Reference ref = sc->ref_template;
+  Eigen::VectorXd q = sc->q0, qd = sc->qd0, q_bad = q, tau(2);
+  ASSERT_EQ(reference->evaluate(0.0, ref), Status::Ok);
+  ASSERT_EQ(sampled.update(0.0, q, qd, ref, tau), Status::Ok);
+  long faults = 0, nonfinite_tau = 0;
+  double t = 0.0;
+  const long allocs = allocationsOf([&] {
+    for (int k = 1; k <= 1000; ++k) {
+      t += (k % 97 == 0) ? 7e-3 : (k % 89 == 0 ? 0.0 : 1e-3);
+      (void)reference->evaluate(t, ref);
+      q_bad = q;
+      if (k % 13 == 0) q_bad[0] = std::numeric_limits<double>::quiet_NaN();
+      if (k % 17 == 0) q_bad[1] = std::numeric_limits<double>::infinity();
+      if (sampled.update(t, q_bad, qd, ref, tau) != Status::Ok) ++faults;
+      if (!tau.allFinite()) ++nonfinite_tau;
+    }
+  });
+  EXPECT_EQ(allocs, 0);
+  EXPECT_GT(faults, 100);
+  EXPECT_EQ(nonfinite_tau, 0);
+  EXPECT_GT(sampled.counters().late_samples, 10);
+  EXPECT_GT(sampled.counters().saturated_samples + sampled.counters().nonfinite_measurements, 0);
 }

@@ -1,5 +1,6 @@
 #include "apfc/control/controller.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -75,7 +76,9 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
       faults_.late = true;
       ++counters_.late_samples;
       if (gap > 0.0) {
-        faults_.missed = std::lround(gap / h_) - 1;
+        // whole periods lost, saturated for an absurd jump (a clock read as 1e300)
+        const double periods = std::min(std::floor(gap / h_ + 0.5), 1e15);
+        faults_.missed = static_cast<long>(periods) - 1;
         if (faults_.missed > 0) counters_.missed_samples += faults_.missed;
       }
     }

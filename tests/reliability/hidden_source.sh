@@ -6,7 +6,7 @@ hidden() {
   if unshare --mount --map-root-user true 2>/dev/null || unshare --mount true 2>/dev/null; then
     local flags=(--mount)
     [ "$(id -u)" -eq 0 ] || flags+=(--map-root-user)
-    unshare "${flags[@]}" bash -c 'mount -t tmpfs none "$0" && [ -z "$(ls -A "$0")" ] && shift && exec "$@"' \
+    unshare "${flags[@]}" bash -c 'mount -t tmpfs none "$0" && [ -z "$(ls -A "$0")" ] && exec "$@"' \
       "$src" "$@"
   else
     echo "note: cannot unshare a mount namespace here; the source tree stays visible" >&2

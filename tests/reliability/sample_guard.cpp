@@ -3,10 +3,13 @@
 // anti-windup, a late or missing sample.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "apfc/control/controller.hpp"
+#include "apfc/scenario/run.hpp"
 #include "apfc/scenario/scenario.hpp"
 #include "test_support.hpp"
 
@@ -129,4 +132,42 @@ TEST(SampleGuard, RejectsBadOptions) {
   g.torque_limit.resize(0);
   g.fault_damping = Vector::Constant(2, -1.0);
   EXPECT_THROW(l.sampled.setGuard(g), std::invalid_argument);
+}
+
+// Anti-windup measured on a run that saturates: the iiwa table scenario at 1 kHz with torque
+// limits a fraction of the URDF's effort. With the adaptation frozen over saturated samples the
+// parameter estimate winds up less than with it running on.
+TEST(SampleGuard, AntiWindupOnASaturatingRun) {
+  const std::vector<std::string> sets{"simulation.mode=sampled", "simulation.control_rate=1000",
+                                      "simulation.duration=2"};
+  auto sc = loadScenario(test::sourcePath("scenarios/iiwa14_table.yaml"), sets);
+  const int n = sc->model->nq(), l = sc->model->numParameters();
+  const Vector effort = (Vector(n) << 320, 320, 176, 176, 110, 40, 40).finished();
+  struct Outcome {
+    long saturated;
+    double drift;  // max over the run of |theta_hat - theta_hat(0)|
+    double max_tau;
+  };
+  auto run = [&](bool freeze) {
+    sc->sim.guard.torque_limit = 0.1 * effort;
+    sc->sim.guard.freeze_adaptation_on_saturation = freeze;
+    RunOutput o = runScenario(*sc);
+    EXPECT_TRUE(o.result.ok()) << o.result.message;
+    const auto& log = o.result.log;
+    const int c0 = log.column("theta_hat_1");
+    double drift = 0.0;
+    for (long k = 0; k < log.numRows(); ++k)
+      for (int i = 0; i < l; ++i)
+        drift = std::max(drift, std::abs(log.at(k, c0 + i) - log.at(0, c0 + i)));
+    return Outcome{o.result.faults.saturated_samples, drift, o.metrics.max_tau};
+  };
+  const Outcome frozen = run(true), free = run(false);
+  std::printf(
+      "saturated samples %ld of 2001 (frozen) / %ld (free); theta_hat drift %.4g "
+      "(frozen) vs %.4g (free); max |tau| %.4g / %.4g N m\n",
+      frozen.saturated, free.saturated, frozen.drift, free.drift, frozen.max_tau, free.max_tau);
+  EXPECT_GT(frozen.saturated, 0);
+  EXPECT_GT(free.saturated, 0);
+  EXPECT_LE(frozen.max_tau, 0.1 * 320 + 1e-9);
+  EXPECT_LT(frozen.drift, free.drift);
 }
