@@ -335,7 +335,19 @@ rbd::Chain loadChainFromUrdfText(const std::string& text, const std::string& nam
     throw std::runtime_error(name + ": file: larger than the URDF size limit of " +
                              std::to_string(kMaxUrdfBytes) + " bytes");
   }
-  return Builder(name, parseQuietly(name, text)).build(base, tip, tip_offset);
+  // urdfdom links hold their children by shared_ptr: a link made its own child (a loop in the
+  // file) would leak the model; the links' child lists are cleared once the chain is built or
+  // refused (found by fuzz_urdf)
+  struct BreakCycles {
+    ::urdf::ModelInterfaceSharedPtr model;
+    ~BreakCycles() {
+      for (auto& entry : model->links_) {
+        entry.second->child_links.clear();
+        entry.second->child_joints.clear();
+      }
+    }
+  } guard{parseQuietly(name, text)};
+  return Builder(name, guard.model).build(base, tip, tip_offset);
 }
 
 rbd::Chain loadChainFromUrdf(const std::string& file, const std::string& base,

@@ -44,6 +44,16 @@ TEST(UrdfInput, LinkWithTwoParentsIsALoop) {
   EXPECT_NE(m.find("kinematic loop"), std::string::npos) << m;
 }
 
+// fuzz_urdf's first finding: a link its own parent (joint2: link2 -> link2) leaked the parsed
+// model through urdfdom's shared_ptr cycle (LeakSanitizer, in the ASan stage of .ci/run)
+TEST(UrdfInput, LinkItsOwnParentIsALoopAndLeaksNothing) {
+  const std::string text = "<robot name=\"self\">" + link("base") + link("a") + link("b") +
+                           joint("j1", "base", "a") + joint("j2", "b", "b") + "</robot>";
+  const std::string m = message(text);
+  ASSERT_FALSE(m.empty()) << "a self-loop loaded";
+  EXPECT_NE(m.find("kinematic loop"), std::string::npos) << m;
+}
+
 TEST(UrdfInput, TwoJointsIntoOneChildFromTwoParentsIsALoop) {
   const std::string text = "<robot name=\"diamond\">" + link("base") + link("a") + link("b") +
                            link("c") + joint("j1", "base", "a") + joint("j2", "base", "b") +
