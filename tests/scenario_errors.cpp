@@ -186,11 +186,12 @@ TEST(ScenarioErrors, CliExitsWithTwoAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
 
-TEST(ScenarioErrors, NumericalFailureExitsWithThreeAndLeavesNoResults) {
+TEST(ScenarioErrors, NumericalFailureExitsWithThreeAndWritesNothing) {
   // the adaptive stepper cannot meet an impossible tolerance with a large minimum step
   const fs::path out = tmpDir() / "out";
   fs::create_directories(out);
-  std::ofstream(out / "trajectory.csv") << "stale\n";  // a previous run's file must not survive
+  // a previous run's file stays as it was (issue 15: a failed run leaves --out untouched)
+  std::ofstream(out / "trajectory.csv") << "previous\n";
   std::string err;
   const std::string args = "run " + test::sourcePath("scenarios/paper_2link.yaml") + " --out " +
                            out.string() +
@@ -198,9 +199,12 @@ TEST(ScenarioErrors, NumericalFailureExitsWithThreeAndLeavesNoResults) {
                            " --set simulation.rel_tol=1e-300 --set simulation.dt_min=1e-4";
   EXPECT_EQ(runCli(args, &err), 3);
   EXPECT_NE(err.find("minimum step"), std::string::npos) << err;
-  EXPECT_FALSE(fs::exists(out / "trajectory.csv"));
+  std::ifstream previous(out / "trajectory.csv");
+  std::string line;
+  EXPECT_TRUE(std::getline(previous, line) && line == "previous");
   EXPECT_FALSE(fs::exists(out / "summary.json"));
-  for (const auto& e : fs::directory_iterator(out)) ADD_FAILURE() << "left behind: " << e.path();
+  for (const auto& e : fs::directory_iterator(out))
+    if (e.path().filename() != "trajectory.csv") ADD_FAILURE() << "left behind: " << e.path();
 }
 
 TEST(ScenarioErrors, SingularConstraintDuringRunIsReported) {
