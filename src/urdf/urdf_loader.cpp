@@ -305,6 +305,26 @@ class CollectMessages : public console_bridge::OutputHandler {
   std::string text_;
 };
 
+// The byte offset of the first NUL or malformed UTF-8 sequence, or npos. TinyXML 2.6 trusts a
+// UTF-8 lead byte and reads past the end of a text cut inside a sequence (found by fuzz_urdf), so
+// such text never reaches it.
+std::size_t badText(const std::string& t) {
+  std::size_t i = 0;
+  while (i < t.size()) {
+    const auto c = static_cast<unsigned char>(t[i]);
+    std::size_t len = c < 0x80           ? 1
+                      : (c >> 5) == 0x6  ? 2
+                      : (c >> 4) == 0xE  ? 3
+                      : (c >> 3) == 0x1E ? 4
+                                         : 0;
+    if (c == 0 || len == 0 || i + len > t.size()) return i;
+    for (std::size_t k = 1; k < len; ++k)
+      if ((static_cast<unsigned char>(t[i + k]) >> 6) != 0x2) return i;
+    i += len;
+  }
+  return std::string::npos;
+}
+
 ::urdf::ModelInterfaceSharedPtr parseQuietly(const std::string& name, const std::string& text) {
   // console_bridge's handler is process-wide: one parse at a time
   static std::mutex parsing;
@@ -334,6 +354,10 @@ rbd::Chain loadChainFromUrdfText(const std::string& text, const std::string& nam
   if (text.size() > kMaxUrdfBytes) {
     throw std::runtime_error(name + ": file: larger than the URDF size limit of " +
                              std::to_string(kMaxUrdfBytes) + " bytes");
+  }
+  if (const std::size_t at = badText(text); at != std::string::npos) {
+    throw std::runtime_error(name + ": file: not UTF-8 text (a NUL or malformed sequence at byte " +
+                             std::to_string(at) + ")");
   }
   // urdfdom links hold their children by shared_ptr: a link made its own child (a loop in the
   // file) would leak the model; the links' child lists are cleared once the chain is built or

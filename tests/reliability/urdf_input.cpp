@@ -87,8 +87,18 @@ TEST(UrdfInput, UrdfdomMessagesAreFoldedIntoOneLine) {
   EXPECT_NE(m.find("nowhere"), std::string::npos) << m;
 }
 
+// fuzz_urdf's second finding: a text ending inside a UTF-8 sequence made TinyXML read past its
+// end (AddressSanitizer heap-buffer-overflow in TiXmlBase::ReadName)
+TEST(UrdfInput, TextCutInsideAUtf8SequenceIsRefused) {
+  const std::string m = message("<robot name=\"r\"><link name=\"a\xF0\x9F");
+  EXPECT_NE(m.find("robot.urdf: file: not UTF-8 text"), std::string::npos) << m;
+  EXPECT_EQ(message("<robot name=\"caf\xC3\xA9\"/>").find("not UTF-8"), std::string::npos);
+}
+
 TEST(UrdfInput, NotXmlAtAll) {
-  const std::string m = message(std::string("\0\0\0garbage", 10));
+  std::string m = message(std::string("\0\0\0garbage", 10));
+  EXPECT_NE(m.find("not UTF-8 text (a NUL"), std::string::npos) << m;
+  m = message("garbage");
   EXPECT_NE(m.find("not a parseable URDF document"), std::string::npos) << m;
   EXPECT_EQ(m.find('\n'), std::string::npos) << m;
 }
