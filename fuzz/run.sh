@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets with clang-14 (ASan) and runs each for SECONDS (default 60) on its
-# seed corpus: fuzz/run.sh [SECONDS] [BUILD_DIR]. Crashes land in BUILD_DIR/findings/; the exit
+# seed corpus (fuzz_urdf also replays fuzz/regressions, its earlier findings): fuzz/run.sh
+# [SECONDS] [BUILD_DIR]. Crashes land in BUILD_DIR/findings/; the exit
 # status is non-zero if any target found one.
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -18,7 +19,8 @@ for t in urdf scenario model_args; do
   echo "fuzz: $t for ${secs}s"
   if ! LSAN_OPTIONS=suppressions=$src/fuzz/lsan.supp "$build/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=120 -rss_limit_mb=2048 -max_len=65536 \
     -artifact_prefix="$build/findings/$t-" -print_final_stats=1 \
-    "$build/corpus/$t" "$build/seeds/$t" >"$build/fuzz_$t.log" 2>&1; then
+    "$build/corpus/$t" "$build/seeds/$t" $([ "$t" = urdf ] && echo "$src/fuzz/regressions") \
+    >"$build/fuzz_$t.log" 2>&1; then
     echo "fuzz: $t: FOUND a crash (see $build/fuzz_$t.log, $build/findings/)" >&2
     status=1
   fi
