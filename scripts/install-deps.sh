@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs apfc's build, test and figure dependencies from Debian 12 packages (nodejs and npm
 # bundle the report page at build time, from web/package-lock.json; chromium runs its browser
-# tests).
+# tests; clang-14 and libfuzzer-14-dev: the fuzz targets of .ci/run; build-essential brings
+# dpkg-dev for cpack -G DEB).
 # Idempotent: packages already present are skipped, and nothing is done when all are there.
 set -euo pipefail
 
@@ -15,6 +16,7 @@ packages=(
   pybind11-dev python3-dev python3-pytest jupyter-nbconvert python3-ipykernel python3-nbformat
   parallel
   chromium
+  clang-14 libfuzzer-14-dev
 )
 
 missing=()

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include "apfc/model/two_link.hpp"
 #include "apfc/scenario/run.hpp"
@@ -82,100 +83,129 @@ Eigen::Vector3d ArmGeometry::force(const VectorCRef& q, const VectorCRef& lambda
   return Jp.transpose().completeOrthogonalDecomposition().solve(f);
 }
 
-nlohmann::json cartesianMetrics(const Scenario& sc, const std::vector<std::string>& columns,
-                                const std::vector<std::vector<double>>& cols, double t_from) {
-  auto col = [&](const std::string& name) -> const std::vector<double>* {
-    const auto it = std::find(columns.begin(), columns.end(), name);
-    return it == columns.end() ? nullptr : &cols[it - columns.begin()];
-  };
-  const int n = sc.model->nq(), r = sc.constraint->dim();
-  const auto* t = col("t");
-  if (t == nullptr || t->empty() || !sc.tool_point) return nullptr;
-  std::vector<const std::vector<double>*> q(n), qd(n), lam(r), lamd(r);
-  for (int i = 0; i < n; ++i) {
-    q[i] = col("q_" + std::to_string(i + 1));
-    qd[i] = col("qd_" + std::to_string(i + 1));
-    if (!q[i] || !qd[i]) return nullptr;
-  }
-  for (int j = 0; j < r; ++j) {
-    lam[j] = col("lambda_" + std::to_string(j + 1));
-    lamd[j] = col("lambda_d_" + std::to_string(j + 1));
-    if (!lam[j] || !lamd[j]) return nullptr;
-  }
-  ArmGeometry geo(sc);
-  Vector qa(n), qb(n), la(r), ld(r);
+struct CartesianSink::State {
+  const Scenario& sc;
+  double t_from;
+  ArmGeometry geo;
+  bool active;
+  int n, r;
+  std::vector<int> cq, cqd, cl, cld;
+  Vector q, qd, lam, lamd;
+  std::FILE* file = nullptr;
+  std::string path;
   double sum_e = 0, max_e = 0, max_en = 0, sum_en = 0, max_et = 0, sum_fn = 0, max_fe = 0;
   double sum_fe = 0;
   long count = 0;
-  for (size_t k = 0; k < t->size(); ++k) {
-    if ((*t)[k] < t_from) continue;
-    for (int i = 0; i < n; ++i) qa[i] = (*q[i])[k], qb[i] = (*qd[i])[k];
-    for (int j = 0; j < r; ++j) la[j] = (*lam[j])[k], ld[j] = (*lamd[j])[k];
-    const Eigen::Vector3d e = geo.tool(qa) - geo.tool(qb);
-    const Eigen::Vector3d F = geo.force(qa, la), Fd = geo.force(qa, ld);
-    // the normal: the direction of the desired force (of lambda = 1 when it is zero)
-    Eigen::Vector3d nrm =
-        Fd.norm() > 1e-12 ? Fd.normalized() : geo.force(qa, Vector::Ones(r)).normalized();
-    const double en = e.dot(nrm), et = (e - en * nrm).norm(), fn = F.dot(nrm);
-    const double fe = fn - Fd.dot(nrm);
-    sum_e += e.squaredNorm();
-    max_e = std::max(max_e, e.norm());
-    sum_en += en * en;
-    max_en = std::max(max_en, std::abs(en));
-    max_et = std::max(max_et, et);
-    sum_fn += fn;
-    sum_fe += fe * fe;
-    max_fe = std::max(max_fe, std::abs(fe));
-    ++count;
-  }
-  if (count == 0) return nullptr;
-  const double c = static_cast<double>(count);
-  return {{"from_t", t_from},
-          {"rms_tool_error_mm", 1e3 * std::sqrt(sum_e / c)},
-          {"max_tool_error_mm", 1e3 * max_e},
-          {"rms_normal_tool_error_mm", 1e3 * std::sqrt(sum_en / c)},
-          {"max_normal_tool_error_mm", 1e3 * max_en},
-          {"max_tangential_tool_error_mm", 1e3 * max_et},
-          {"mean_normal_force_N", sum_fn / c},
-          {"rms_normal_force_error_N", std::sqrt(sum_fe / c)},
-          {"max_normal_force_error_N", max_fe}};
+  State(const Scenario& s, double t)
+      : sc(s),
+        t_from(t),
+        geo(s),
+        active(bool(s.tool_point)),
+        n(s.model->nq()),
+        r(s.constraint->dim()),
+        q(n),
+        qd(n),
+        lam(r),
+        lamd(r) {}
+};
+
+CartesianSink::CartesianSink(const Scenario& scenario, double t_from, const std::string& path)
+    : st_(std::make_unique<State>(scenario, t_from)) {
+  if (!st_->active || path.empty()) return;
+  st_->path = path;
+  st_->file = std::fopen(path.c_str(), "w");
+  if (st_->file == nullptr) throw std::runtime_error(path + ": cannot open for writing");
+  std::fputs("t,x,y,z,x_d,y_d,z_d,e_n_mm,F_n\n", st_->file);
 }
 
-nlohmann::json cartesianMetrics(const Scenario& sc, const TrajectoryLog& log, double t_from) {
-  std::vector<std::vector<double>> cols(log.numColumns(), std::vector<double>(log.numRows()));
-  for (long k = 0; k < log.numRows(); ++k)
-    for (int c = 0; c < log.numColumns(); ++c) cols[c][k] = log.at(k, c);
-  return cartesianMetrics(sc, log.columns(), cols, t_from);
+CartesianSink::~CartesianSink() {
+  if (st_->file != nullptr) std::fclose(st_->file);
 }
 
-void writeToolPathCsv(const Scenario& sc, const TrajectoryLog& log, const std::string& path) {
-  if (!sc.tool_point) return;
-  const int n = sc.model->nq(), r = sc.constraint->dim();
-  std::vector<int> cq(n), cqd(n), cl(r);
-  for (int i = 0; i < n; ++i) {
-    cq[i] = log.column("q_" + std::to_string(i + 1));
-    cqd[i] = log.column("qd_" + std::to_string(i + 1));
+void CartesianSink::begin(const std::vector<std::string>& columns) {
+  State& s = *st_;
+  auto col = [&](const std::string& name) {
+    const auto it = std::find(columns.begin(), columns.end(), name);
+    return it == columns.end() ? -1 : static_cast<int>(it - columns.begin());
+  };
+  auto cols = [&](const std::string& base, int k, std::vector<int>& out) {
+    out.resize(k);
+    for (int i = 0; i < k; ++i)
+      if ((out[i] = col(base + std::to_string(i + 1))) < 0) s.active = false;
+  };
+  if (col("t") != 0) s.active = false;
+  cols("q_", s.n, s.cq);
+  cols("qd_", s.n, s.cqd);
+  cols("lambda_", s.r, s.cl);
+  cols("lambda_d_", s.r, s.cld);
+}
+
+void CartesianSink::row(const double* v) {
+  State& s = *st_;
+  if (!s.active) return;
+  for (int i = 0; i < s.n; ++i) s.q[i] = v[s.cq[i]], s.qd[i] = v[s.cqd[i]];
+  for (int j = 0; j < s.r; ++j) s.lam[j] = v[s.cl[j]], s.lamd[j] = v[s.cld[j]];
+  const Eigen::Vector3d p = s.geo.tool(s.q), pd = s.geo.tool(s.qd), e = p - pd;
+  const Eigen::Vector3d F = s.geo.force(s.q, s.lam);
+  // the normal: the direction of the force of lambda = 1 (the desired force's, when it is set)
+  const Eigen::Vector3d Fd = s.geo.force(s.q, s.lamd);
+  const Eigen::Vector3d nrm =
+      Fd.norm() > 1e-12 ? Fd.normalized() : s.geo.force(s.q, Vector::Ones(s.r)).normalized();
+  const double en = e.dot(nrm), fn = F.dot(nrm);
+  if (s.file != nullptr) {
+    const Eigen::Vector3d n1 = s.geo.force(s.q, Vector::Ones(s.r)).normalized();
+    const double en1 = s.r == 1 ? 1e3 * e.dot(n1) : 0.0, fn1 = s.r == 1 ? F.dot(n1) : 0.0;
+    std::fprintf(s.file, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g\n", v[0], p.x(),
+                 p.y(), p.z(), pd.x(), pd.y(), pd.z(), en1, fn1);
   }
-  for (int j = 0; j < r; ++j) cl[j] = log.column("lambda_" + std::to_string(j + 1));
-  ArmGeometry geo(sc);
-  Vector q(n), qd(n), lam(r);
-  std::string text = "t,x,y,z,x_d,y_d,z_d,e_n_mm,F_n\n";
-  char buf[256];
-  for (long k = 0; k < log.numRows(); ++k) {
-    for (int i = 0; i < n; ++i) q[i] = log.at(k, cq[i]), qd[i] = log.at(k, cqd[i]);
-    for (int j = 0; j < r; ++j) lam[j] = log.at(k, cl[j]);
-    const Eigen::Vector3d p = geo.tool(q), pd = geo.tool(qd);
-    double en = 0.0, fn = 0.0;
-    if (r == 1) {
-      const Eigen::Vector3d nrm = geo.force(q, Vector::Ones(1)).normalized();
-      en = 1e3 * (p - pd).dot(nrm);
-      fn = geo.force(q, lam).dot(nrm);
-    }
-    std::snprintf(buf, sizeof buf, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g\n",
-                  log.at(k, 0), p.x(), p.y(), p.z(), pd.x(), pd.y(), pd.z(), en, fn);
-    text += buf;
+  if (v[0] < s.t_from) return;
+  const double et = (e - en * nrm).norm(), fe = fn - Fd.dot(nrm);
+  s.sum_e += e.squaredNorm();
+  s.max_e = std::max(s.max_e, e.norm());
+  s.sum_en += en * en;
+  s.max_en = std::max(s.max_en, std::abs(en));
+  s.max_et = std::max(s.max_et, et);
+  s.sum_fn += fn;
+  s.sum_fe += fe * fe;
+  s.max_fe = std::max(s.max_fe, std::abs(fe));
+  ++s.count;
+}
+
+nlohmann::json CartesianSink::metrics() const {
+  const State& s = *st_;
+  if (!s.active || s.count == 0) return nullptr;
+  const double c = static_cast<double>(s.count);
+  return {{"from_t", s.t_from},
+          {"rms_tool_error_mm", 1e3 * std::sqrt(s.sum_e / c)},
+          {"max_tool_error_mm", 1e3 * s.max_e},
+          {"rms_normal_tool_error_mm", 1e3 * std::sqrt(s.sum_en / c)},
+          {"max_normal_tool_error_mm", 1e3 * s.max_en},
+          {"max_tangential_tool_error_mm", 1e3 * s.max_et},
+          {"mean_normal_force_N", s.sum_fn / c},
+          {"rms_normal_force_error_N", std::sqrt(s.sum_fe / c)},
+          {"max_normal_force_error_N", s.max_fe}};
+}
+
+void CartesianSink::finish() {
+  State& s = *st_;
+  if (s.file == nullptr) return;
+  const bool bad = std::ferror(s.file) != 0;
+  const bool closed = std::fclose(s.file) == 0;
+  s.file = nullptr;
+  if (bad || !closed) throw std::runtime_error(s.path + ": write error");
+}
+
+nlohmann::json cartesianMetrics(const Scenario& sc, const std::vector<std::string>& columns,
+                                const std::vector<std::vector<double>>& cols, double t_from) {
+  if (cols.empty()) return nullptr;
+  CartesianSink sink(sc, t_from);
+  sink.begin(columns);
+  std::vector<double> row(columns.size());
+  for (size_t k = 0; k < cols[0].size(); ++k) {
+    for (size_t c = 0; c < columns.size(); ++c) row[c] = cols[c][k];
+    sink.row(row.data());
   }
-  writeFileAtomically(path, text);
+  return sink.metrics();
 }
 
 }  // namespace apfc

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "apfc/scenario/scenario.hpp"
+#include "apfc/sim/log_sink.hpp"
 
 namespace apfc {
 
@@ -38,18 +39,33 @@ class ArmGeometry {
   std::unique_ptr<Impl> impl_;
 };
 
-// Cartesian metrics of a run after t_from [s]: the tool point against the desired one (q_d), split
-// into the component along the constraint normal (the force direction) and the rest, in mm, and
-// the normal force. Columns as in the log (q_i, qd_i, lambda_j, lambda_d_j). JSON object.
+// Cartesian metrics of a run after t_from [s], accumulated as the rows stream in (a LogSink, so a
+// streamed run needs no rows in memory): the tool point against the desired one (q_d), split into
+// the component along the constraint normal (the force direction) and the rest, in mm, and the
+// normal force. With a path it also streams tool_path.csv: per row t, the tool point x, y, z and
+// its desired x_d, y_d, z_d [m], the error along the constraint normal e_n [mm] and the normal
+// force F_n [N] (r = 1; else 0). A scenario without a tool point gives no metrics and no file.
+class CartesianSink : public LogSink {
+ public:
+  // The scenario must outlive the sink. Throws std::runtime_error when the file cannot be opened.
+  CartesianSink(const Scenario& scenario, double t_from, const std::string& tool_path_csv = "");
+  ~CartesianSink() override;
+  void begin(const std::vector<std::string>& columns) override;
+  void row(const double* values) override;
+  // The metrics of the rows so far (JSON null without a tool point or rows after t_from).
+  nlohmann::json metrics() const;
+  // Flushes and closes tool_path.csv; throws std::runtime_error on a write error.
+  void finish();
+
+ private:
+  struct State;
+  std::unique_ptr<State> st_;
+};
+
+// The metrics from columns given whole (columns as in the log: t, q_i, qd_i, lambda_j,
+// lambda_d_j). JSON object, or null.
 nlohmann::json cartesianMetrics(const Scenario& scenario, const std::vector<std::string>& columns,
                                 const std::vector<std::vector<double>>& rows_by_column,
                                 double t_from);
-// The same from a run's log.
-nlohmann::json cartesianMetrics(const Scenario& scenario, const TrajectoryLog& log, double t_from);
-
-// tool_path.csv: per log row t, the tool point x, y, z and its desired x_d, y_d, z_d [m], the
-// error along the constraint normal e_n [mm] and the normal force F_n [N] (r = 1; else 0).
-// Nothing is written when the scenario has no tool point.
-void writeToolPathCsv(const Scenario& scenario, const TrajectoryLog& log, const std::string& path);
 
 }  // namespace apfc
