@@ -1,37 +1,31 @@
-// Gain-matrix checks shared by the controllers' validate() (private to src/control): each throws
-// std::invalid_argument naming the parameter.
+// Gain-matrix checks of the controllers' validate() (private to src/control): throwing wrappers
+// around the one set of checks in apfc/core/matrix_checks.hpp, naming the parameter.
 #pragma once
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Eigenvalues>  // (the controllers including this rely on Eigen/LU through it)
 #include <stdexcept>
 #include <string>
 
-#include "apfc/core/types.hpp"
+#include "apfc/core/matrix_checks.hpp"
 
 namespace apfc::detail {
 
-// A finite, symmetric rows x cols matrix.
-inline void requireSymmetric(const Matrix& A, int rows, int cols, const std::string& name) {
-  if (A.rows() != rows || A.cols() != cols)
-    throw std::invalid_argument(name + ": expected a " + std::to_string(rows) + "x" +
-                                std::to_string(cols) + " matrix, got " + std::to_string(A.rows()) +
-                                "x" + std::to_string(A.cols()));
-  if (!A.allFinite()) throw std::invalid_argument(name + ": non-finite entry");
-  if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
-    throw std::invalid_argument(name + ": expected a symmetric matrix");
+inline void require(const std::string& what, const std::string& name) {
+  if (!what.empty()) throw std::invalid_argument(name + ": " + what);
 }
 
-// The smallest eigenvalue of a symmetric matrix.
-inline double minEigenvalue(const Matrix& A) {
-  Eigen::SelfAdjointEigenSolver<Matrix> es(A, Eigen::EigenvaluesOnly);
-  return es.eigenvalues().minCoeff();
+// A finite, symmetric rows x cols matrix.
+inline void requireSymmetric(const Matrix& A, int rows, int cols, const std::string& name) {
+  require(checkSize(A, rows, cols), name);
+  require(checkSymmetric(A), name);
 }
+
+using apfc::minEigenvalue;
 
 // A symmetric positive definite n x n matrix.
 inline void requireSpd(const Matrix& A, int n, const std::string& name) {
-  requireSymmetric(A, n, n, name);
-  if (!(minEigenvalue(A) > 0.0))
-    throw std::invalid_argument(name + ": expected a positive definite matrix");
+  require(checkSize(A, n, n), name);
+  require(checkSpd(A), name);
 }
 
 }  // namespace apfc::detail

@@ -1,111 +1,173 @@
 #include "apfc/control/paper_params.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "apfc/core/matrix_checks.hpp"
+
 namespace apfc {
+
+const std::vector<ParamSpec>& paperControllerParamSpecs() {
+  static const std::vector<ParamSpec> specs = {
+      {"K_v", "matrix", "30", "", "SPD",
+       "Velocity-error gain K_v (n x n); eq. 46 wants its smallest eigenvalue > 1/2. Scalar, "
+       "diagonal list or full rows."},
+      {"P", "matrix", "3", "", "SPD",
+       "Position-error gain P in xb2 (n x n); eq. 46 wants its smallest eigenvalue > 1/2."},
+      {"K_f", "matrix", "1", "", "SPD, diagonal", "Force gain K_f (n x n), selective (eq. 20)."},
+      {"Gamma1", "matrix", "10", "", "SPD",
+       "Parameter adaptation gain Gamma1 (l x l); the law uses Gamma1^-1 (eq. 31)."},
+      {"Gamma3", "matrix", "10", "", "SPD",
+       "Taylor-coefficient adaptation gain Gamma3 (r p x r p); the law uses Gamma3^-1 (eq. 33)."},
+      {"B", "matrix", "1", "", "cond <= 1e12",
+       "Input matrix B of tau = B Gamma (n x n), nonsingular (identity in the paper)."},
+      {"rho_f", "number", "1", "N m", ">= 0", "rho_f of eq. 34 and 42-44."},
+      {"rho_lambda", "number", "0", "N", ">= 0",
+       "Bound of the Taylor remainder (eq. 13-14). Ignored when lambda_p_bound is given."},
+      {"lambda_p_bound", "vector", "", "N/s^p", ">= 0",
+       "Bounds G_k on |lambda_k^(p)| (r); if given, rho_lambda comes from eq. 14 with m = 1."},
+      {"eta", "number", "0", "N m", ">= 0", "Disturbance bound eta of eq. 16."},
+      {"k_eps", "number", "1", "s", "> 0", "k_eps of eq. 35."},
+      {"eps0", "number", "100", "", "> 0", "eps(0) of eq. 35."},
+      {"eps_min", "number", "0", "", ">= 0", "Floor of eps (0: the paper)."},
+      {"theta_hat0", "vector", "", "", "",
+       "Initial parameter estimate (l). Give this or theta_hat0_scale."},
+      {"theta_hat0_scale", "number", "", "", "> 0",
+       "Initial estimate as a multiple of the true parameters (e.g. 0.8: every one 20% low)."},
+      {"estimator", "string", "(from controller.type)", "", "",
+       "Multiplier estimate in eq. 30: taylor (the paper, eq. 33), model_multiplier, "
+       "momentum_observer, blend (docs/sensorless.md), or measured (a force sensor's reading, "
+       "see force_sensor). Overrides what a registry name in controller.type sets."},
+      {"model_multiplier.torque", "string", "current", "", "",
+       "model_multiplier: the torque it uses, current (this evaluation, algebraic loop solved in "
+       "closed form) or held (the previous sample's, sampled mode)."},
+      {"model_multiplier.time_constant", "number", "0", "s", ">= 0",
+       "model_multiplier: first-order filter time constant (0: no filter)."},
+      {"momentum_observer.gain", "number", "50", "1/s", "> 0",
+       "momentum_observer: observer gain K_O (first-order lag 1 / K_O)."},
+      {"blend.weight", "number", "0.5", "", "[0, 1]",
+       "blend: w in lambda_hat = (1 - w) taylor + w observable."},
+      {"blend.source", "string", "model_multiplier", "", "",
+       "blend: the observable estimate, model_multiplier or momentum_observer."},
+      {"adaptation", "string", "(from controller.type)", "", "",
+       "Parameter law: gradient (eq. 31, the paper) or composite (tracking + tangent-space "
+       "prediction error, docs/sensorless.md). Overrides what a registry name sets."},
+      {"composite.gain", "number", "1000", "(rad/s)/(N m)", ">= 0",
+       "composite: prediction-error weight k_e."},
+      {"composite.filter_bandwidth", "number", "10", "1/s", "> 0",
+       "composite: bandwidth of the torque/regressor filter."},
+      {"theta_min", "vector", "", "", "", "Lower bounds of theta_hat (l), with theta_max."},
+      {"theta_max", "vector", "", "", "", "Upper bounds of theta_hat (l), with theta_min."},
+      {"inertia_floor", "number", "0", "kg m^2", ">= 0",
+       "Floor delta of lambda_min(M(theta_hat, q)) (0: off): the adaptation is projected so "
+       "that the estimated inertia stays positive definite (docs/sensorless.md)."},
+      {"taylor.p", "integer", "2", "", "1..16",
+       "Taylor terms per multiplier (section II); Gamma3 is r p x r p."},
+      {"taylor.T", "number", "0.4", "s", "(0, 1e6]",
+       "Taylor interval length T; at least the integration step (or the control period)."},
+      {"taylor.continuity", "bool", "false", "", "",
+       "false: each interval's coefficients start at 0 (the paper); true: from the previous "
+       "interval's polynomial re-expanded at t_j."},
+  };
+  return specs;
+}
 
 namespace {
 
-void requireSize(const Matrix& A, int rows, int cols, const char* name) {
-  if (A.rows() != rows || A.cols() != cols)
-    throw std::invalid_argument(std::string(name) + ": expected a " + std::to_string(rows) + "x" +
-                                std::to_string(cols) + " matrix, got " + std::to_string(A.rows()) +
-                                "x" + std::to_string(A.cols()));
+// Adds "name: what" when what is not empty.
+void note(std::vector<std::string>& out, const char* name, const std::string& what) {
+  if (!what.empty()) out.push_back(std::string(name) + ": " + what);
 }
 
-void requireSpd(const Matrix& A, const char* name) {
-  if (!A.allFinite()) throw std::invalid_argument(std::string(name) + ": non-finite entry");
-  if ((A - A.transpose()).norm() > 1e-12 * (1.0 + A.norm()))
-    throw std::invalid_argument(std::string(name) + ": expected a symmetric matrix");
-  Eigen::SelfAdjointEigenSolver<Matrix> es(A, Eigen::EigenvaluesOnly);
-  if (!(es.eigenvalues().minCoeff() > 0.0))
-    throw std::invalid_argument(std::string(name) + ": expected a positive definite matrix");
+void noteRange(std::vector<std::string>& out, const char* name, double v) {
+  const ParamSpec* s = findSpec(paperControllerParamSpecs(), name);
+  note(out, name, checkRange(*s, v));
+}
+
+void noteSpd(std::vector<std::string>& out, const char* name, const Matrix& A, int dim) {
+  std::string what = checkSize(A, dim, dim);
+  if (what.empty()) what = checkSpd(A);
+  note(out, name, what);
 }
 
 }  // namespace
 
-void PaperControllerParams::validate(int n, int r, int l) const {
-  requireSize(K_v, n, n, "K_v");
-  requireSpd(K_v, "K_v");
-  requireSize(P, n, n, "P");
-  requireSpd(P, "P");
-  requireSize(K_f, n, n, "K_f");
-  requireSpd(K_f, "K_f");
-  if (!K_f.isDiagonal(0.0)) throw std::invalid_argument("K_f: expected a diagonal matrix (eq. 20)");
-  requireSize(Gamma1, l, l, "Gamma1");
-  requireSpd(Gamma1, "Gamma1");
-  if (taylor.p < 1) throw std::invalid_argument("taylor.p: expected an integer >= 1");
-  if (!(taylor.T > 0.0) || !std::isfinite(taylor.T))
-    throw std::invalid_argument("taylor.T: expected a finite interval length > 0");
-  requireSize(Gamma3, r * taylor.p, r * taylor.p, "Gamma3");
-  requireSpd(Gamma3, "Gamma3");
-  requireSize(B, n, n, "B");
-  if (!B.allFinite() || std::abs(B.determinant()) < 1e-12)
-    throw std::invalid_argument("B: expected a nonsingular matrix");
-  auto nonneg = [](double v, const char* name) {
-    if (!(v >= 0.0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string(name) + ": expected a finite number >= 0");
-  };
-  nonneg(rho_lambda, "rho_lambda");
-  nonneg(rho_f, "rho_f");
-  nonneg(eta, "eta");
-  nonneg(eps_min, "eps_min");
-  if (!(k_eps > 0.0) || !std::isfinite(k_eps))
-    throw std::invalid_argument("k_eps: expected a finite number > 0");
-  if (!(eps0 > 0.0) || !std::isfinite(eps0))
-    throw std::invalid_argument("eps0: expected a finite number > 0");
+std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) const {
+  std::vector<std::string> bad;
+  noteSpd(bad, "K_v", K_v, n);
+  noteSpd(bad, "P", P, n);
+  noteSpd(bad, "K_f", K_f, n);
+  if (K_f.rows() == n && K_f.cols() == n && !K_f.isDiagonal(0.0))
+    note(bad, "K_f", "expected a diagonal matrix (eq. 20)");
+  noteSpd(bad, "Gamma1", Gamma1, l);
+  noteRange(bad, "taylor.p", taylor.p);
+  noteRange(bad, "taylor.T", taylor.T);
+  if (taylor.p >= 1) noteSpd(bad, "Gamma3", Gamma3, r * taylor.p);
+  {
+    std::string what = checkSize(B, n, n);
+    if (what.empty()) what = checkWellConditioned(B);
+    note(bad, "B", what);
+  }
+  noteRange(bad, "rho_lambda", rho_lambda);
+  noteRange(bad, "rho_f", rho_f);
+  noteRange(bad, "eta", eta);
+  noteRange(bad, "eps_min", eps_min);
+  noteRange(bad, "k_eps", k_eps);
+  noteRange(bad, "eps0", eps0);
   if (theta_hat0.size() != l)
-    throw std::invalid_argument("theta_hat0: expected " + std::to_string(l) + " entries");
-  if (!theta_hat0.allFinite()) throw std::invalid_argument("theta_hat0: non-finite entry");
+    note(bad, "theta_hat0", "expected " + std::to_string(l) + " entries");
+  else if (!theta_hat0.allFinite())
+    note(bad, "theta_hat0", "non-finite entry");
 
   // sensorless extensions
-  auto positive = [](double v, const char* name) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw std::invalid_argument(std::string(name) + ": expected a finite number > 0");
-  };
   if (estimator == MultiplierEstimator::Blend) {
-    if (!(blend.weight >= 0.0 && blend.weight <= 1.0))
-      throw std::invalid_argument("blend.weight: expected a number in [0, 1]");
+    noteRange(bad, "blend.weight", blend.weight);
     if (blend.source != MultiplierEstimator::ModelMultiplier &&
         blend.source != MultiplierEstimator::MomentumObserver)
-      throw std::invalid_argument("blend.source: expected model_multiplier or momentum_observer");
+      note(bad, "blend.source", "expected model_multiplier or momentum_observer");
   }
-  nonneg(model_multiplier.time_constant, "model_multiplier.time_constant");
+  noteRange(bad, "model_multiplier.time_constant", model_multiplier.time_constant);
   const bool mm_used = estimator == MultiplierEstimator::ModelMultiplier ||
                        (estimator == MultiplierEstimator::Blend &&
                         blend.source == MultiplierEstimator::ModelMultiplier);
   if (mm_used && model_multiplier.torque == MultiplierTorque::Held &&
-      model_multiplier.time_constant == 0.0) {
+      model_multiplier.time_constant == 0.0 && K_f.size() > 0) {
     // one-sample loop lambda_k = lambda0 - w K_f lambda_{k-1}: needs w max(K_f) < 1
     const double w = estimator == MultiplierEstimator::Blend ? blend.weight : 1.0;
     if (w * K_f.diagonal().maxCoeff() >= 1.0)
-      throw std::invalid_argument(
-          "model_multiplier.torque: held without a filter closes the one-sample loop "
-          "lambda_k = lambda0 - w K_f lambda_(k-1), unstable for w max(K_f) >= 1; set "
-          "model_multiplier.time_constant > 0");
+      note(bad, "model_multiplier.torque",
+           "held without a filter closes the one-sample loop lambda_k = lambda0 - w K_f "
+           "lambda_(k-1), unstable for w max(K_f) >= 1; set model_multiplier.time_constant > 0");
   }
-  positive(momentum_observer.gain, "momentum_observer.gain");
-  nonneg(composite.gain, "composite.gain");
-  positive(composite.filter_bandwidth, "composite.filter_bandwidth");
-  nonneg(inertia_floor, "inertia_floor");
+  noteRange(bad, "momentum_observer.gain", momentum_observer.gain);
+  noteRange(bad, "composite.gain", composite.gain);
+  noteRange(bad, "composite.filter_bandwidth", composite.filter_bandwidth);
+  noteRange(bad, "inertia_floor", inertia_floor);
   if (theta_min.size() != 0 || theta_max.size() != 0) {
-    if (theta_min.size() != l)
-      throw std::invalid_argument("theta_min: expected " + std::to_string(l) + " entries");
-    if (theta_max.size() != l)
-      throw std::invalid_argument("theta_max: expected " + std::to_string(l) + " entries");
-    if (!theta_min.allFinite() || !theta_max.allFinite())
-      throw std::invalid_argument("theta_min, theta_max: non-finite entry");
-    if ((theta_min.array() > theta_max.array()).any())
-      throw std::invalid_argument("theta_min: expected theta_min <= theta_max");
-    if ((theta_hat0.array() < theta_min.array()).any() ||
-        (theta_hat0.array() > theta_max.array()).any())
-      throw std::invalid_argument("theta_hat0: expected inside [theta_min, theta_max]");
-    if (!Gamma1.isDiagonal(0.0))
-      throw std::invalid_argument("Gamma1: parameter bounds need a diagonal matrix");
+    if (theta_min.size() != l) note(bad, "theta_min", "expected " + std::to_string(l) + " entries");
+    if (theta_max.size() != l) note(bad, "theta_max", "expected " + std::to_string(l) + " entries");
+    if (theta_min.size() == l && theta_max.size() == l) {
+      if (!theta_min.allFinite() || !theta_max.allFinite())
+        note(bad, "theta_min", "non-finite entry in theta_min or theta_max");
+      else if ((theta_min.array() > theta_max.array()).any())
+        note(bad, "theta_min", "expected theta_min <= theta_max");
+      else if (theta_hat0.size() == l && ((theta_hat0.array() < theta_min.array()).any() ||
+                                          (theta_hat0.array() > theta_max.array()).any()))
+        note(bad, "theta_hat0", "expected inside [theta_min, theta_max]");
+    }
+    if (Gamma1.size() > 0 && !Gamma1.isDiagonal(0.0))
+      note(bad, "Gamma1", "parameter bounds need a diagonal matrix");
   }
+  return bad;
+}
+
+void PaperControllerParams::validate(int n, int r, int l) const {
+  const auto bad = violations(n, r, l);
+  if (bad.empty()) return;
+  std::string msg;
+  for (const auto& b : bad) msg += (msg.empty() ? "" : "; ") + b;
+  throw std::invalid_argument(msg);
 }
 
 double rhoLambdaFromBound(const Vector& bound, double T, int p) {

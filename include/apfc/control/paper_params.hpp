@@ -2,7 +2,11 @@
 // (docs/sensorless.md), with their validation. The law itself: paper_controller.hpp.
 #pragma once
 
+#include <string>
+#include <vector>
+
 #include "apfc/control/adaptation.hpp"
+#include "apfc/core/parameter.hpp"
 #include "apfc/core/types.hpp"
 #include "apfc/estimation/model_multiplier.hpp"
 #include "apfc/estimation/momentum_observer.hpp"
@@ -56,9 +60,16 @@ struct PaperControllerParams {
   // model multiplier and the observer then never meet an indefinite M_hat (docs/sensorless.md).
   double inertia_floor = 0.0;
 
-  // Throws std::invalid_argument naming the first field that is out of range or mis-sized.
+  // Every field out of range or mis-sized, one "key: what was expected" per entry (keys as in
+  // paperControllerParamSpecs()); empty: valid. The ranges are the table's.
+  std::vector<std::string> violations(int n, int r, int l) const;
+  // Throws std::invalid_argument listing every violation ("; "-separated).
   void validate(int n, int r, int l) const;
 };
+
+// The parameters' declaration: name (the scenario key under controller.), type, unit, default,
+// range and doc line. validate(), the scenario loader and docs/scenario-reference.md use it.
+const std::vector<ParamSpec>& paperControllerParamSpecs();
 
 // rho_lambda from eq. 14 with m = 1 (only the active interval's remainder enters, see
 // docs/paper-notes.md): rho_lambda = sum_k T^(p-1) / (p-1)! G_k for bounds |lambda_k^(p)| <= G_k.

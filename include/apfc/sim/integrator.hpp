@@ -14,7 +14,7 @@ struct IntegratorOptions {
   double dt = 1e-4;           // RK4 step; initial step of Dopri5 [s], > 0
   double abs_tol = 1e-9;      // Dopri5 absolute tolerance, > 0
   double rel_tol = 1e-9;      // Dopri5 relative tolerance, > 0
-  double dt_min = 1e-12;      // Dopri5: a step below this ends the run with an error [s], > 0
+  double dt_min = 1e-10;      // Dopri5: a step below this ends the run with an error [s], > 0
   double dt_max = 1e-3;       // Dopri5: largest step [s], > 0
   long max_steps = 20000000;  // Dopri5: attempted steps per run before the run ends with an error
 };
