@@ -3,27 +3,26 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apfc/scenario/controller_names.hpp"
+
 namespace apfc::study {
 
 const std::vector<ControllerEntry>& controllerRegistry() {
-  static const std::vector<ControllerEntry> table = {
-      {"paper",
-       "the paper's law: Taylor multiplier estimate (eq. 33), gradient adaptation (eq. 31)",
-       {"controller.type=paper", "controller.estimator=taylor", "controller.adaptation=gradient"}},
-      {"paper_model_multiplier",
-       "paper law, multiplier from the model (docs/sensorless.md), composite adaptation",
-       {"controller.type=paper", "controller.estimator=model_multiplier",
-        "controller.adaptation=composite"}},
-      {"paper_momentum_observer",
-       "paper law, multiplier from a generalised-momentum observer, composite adaptation",
-       {"controller.type=paper", "controller.estimator=momentum_observer",
-        "controller.adaptation=composite"}},
-      {"reduced_state", "reduced-state position/force control", {"controller.type=reduced_state"}},
-      {"adaptive_sensor",
-       "adaptive position/force control with a force sensor",
-       {"controller.type=adaptive_sensor"}},
-      {"impedance", "impedance control with a force sensor", {"controller.type=impedance"}},
-  };
+  // the scenario loader's names (apfc/scenario/controller_names.hpp): a comparison sets the name
+  // and, for the paper's law, its estimator and adaptation law explicitly, so that a scenario's own
+  // controller.estimator / controller.adaptation keys do not change what the name means
+  static const std::vector<ControllerEntry> table = [] {
+    std::vector<ControllerEntry> t;
+    for (const auto& c : apfc::controllerNameTable()) {
+      ControllerEntry e{c.name, c.doc, {std::string("controller.type=") + c.name}};
+      if (std::string(c.law) == "paper") {
+        e.overrides.push_back(std::string("controller.estimator=") + c.estimator);
+        e.overrides.push_back(std::string("controller.adaptation=") + c.adaptation);
+      }
+      t.push_back(std::move(e));
+    }
+    return t;
+  }();
   return table;
 }
 

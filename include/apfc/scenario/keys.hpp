@@ -1,19 +1,18 @@
-// Every scenario-file key, declared once: its path, type, default, unit and meaning.
-// The loader reads values through this table (unknown keys are errors), and `apfc keys`
-// prints it as the scenario reference (docs/scenario-reference.md is generated from it).
+// Every scenario-file key, declared once per component (apfc/core/parameter.hpp): path, type,
+// default, unit, range and meaning. The loader reads values through this table (unknown keys are
+// errors, defaults and ranges come from it), and `apfc keys` prints it as the scenario reference
+// (docs/scenario-reference.md; a test keeps the two equal). The controller's keys are
+// paperControllerParamSpecs() (apfc/control/paper_params.hpp) under "controller.".
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "apfc/core/parameter.hpp"
+
 namespace apfc {
 
-struct KeySpec {
-  const char* path;      // dotted key, e.g. "controller.K_v"
-  const char* type;      // number | integer | bool | string | vector | matrix | list
-  const char* fallback;  // default as written in YAML; "" when required or context-dependent
-  const char* doc;       // meaning, unit and valid range
-};
+using KeySpec = ParamSpec;
 
 // The whole table, in reference order.
 const std::vector<KeySpec>& scenarioKeys();
