@@ -14,7 +14,9 @@ set_target_properties(mujoco::mujoco PROPERTIES
   INTERFACE_INCLUDE_DIRECTORIES "${apfc_mujoco_existing_dirs}")
 
 add_library(apfc_mujoco
-  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_plant.cpp)
+  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_plant.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_plant_options.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_plant_step.cpp)
 add_library(apfc::mujoco ALIAS apfc_mujoco)
 set_target_properties(apfc_mujoco PROPERTIES EXPORT_NAME mujoco)
 target_link_libraries(apfc_mujoco PUBLIC apfc mujoco::mujoco)

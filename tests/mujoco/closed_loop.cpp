@@ -3,12 +3,11 @@
 // force stays within the bound measured here, the tool never leaves the table, and reruns are
 // bit-identical. A table out of reach is refused at configuration, a reachable table the controller
 // never touches ends the run with "no contact" instead of running on uncontrolled, and the loop
-// still converges with quantised, noisy, delayed encoders (SensedPlant).
+// still converges with quantised, noisy, delayed encoders (SimulationOptions::sensor).
 #include <gtest/gtest.h>
 
 #include <iostream>
 
-#include "apfc/mujoco/sensed_plant.hpp"
 #include "mujoco_test_support.hpp"
 
 namespace apfc::mujoco_test {
@@ -127,20 +126,20 @@ TEST(MujocoClosedLoop, ATableNeverTouchedEndsTheRunWithNoContact) {
 
 TEST(MujocoClosedLoop, ConvergesWithQuantisedNoisyDelayedEncoders) {
   auto sc = paperScenario();
-  MujocoPlantOptions o = twoLinkOptions(false);
-  o.sensor.counts_per_turn = 1L << 18;  // 2^18 counts per turn: 24 urad steps
-  o.sensor.q_noise_std = 1e-5;
-  o.sensor.qd_noise_std = 1e-3;
-  o.sensor.delay_samples = 1;
-  o.sensor.seed = 7;
-  MujocoPlant plant(o, sc->constraint.get());
-  SensedPlant sensed(plant);
-  const SimulationResult r = runPaper(*sc, sensed);
+  // the one encoder path: simulateSampled's JointSensor, the MuJoCo plant reporting the truth
+  JointSensorParams sensor;
+  sensor.counts_per_turn = 1L << 18;  // 2^18 counts per turn: 24 urad steps
+  sensor.q_noise_std = 1e-5;
+  sensor.qd_noise_std = 1e-3;
+  sensor.delay_samples = 1;
+  sensor.seed = 7;
+  MujocoPlant plant(twoLinkOptions(false), sc->constraint.get());
+  const SimulationResult r = runPaper(*sc, plant, -1.0, sensor);
   ASSERT_TRUE(r.ok()) << r.message << ": " << plant.lastError();
   const double e_last = maxPositionError(r.log, 15.0);
   const double f_mean = mean(r.log, "lambda_1", 10.0);
   std::cout << "[ info ] with 2^18 counts/turn, noise 1e-5 rad / 1e-3 rad/s, 1-sample delay: max "
-               "|q_measured - q_d| over t >= 15 s "
+               "|q - q_d| over t >= 15 s "
             << e_last << " rad, mean lambda_1 " << f_mean << " N\n";
   EXPECT_LT(e_last, 2e-3);
   EXPECT_NEAR(f_mean, 12.0, 1.0);

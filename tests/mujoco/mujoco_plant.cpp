@@ -44,6 +44,7 @@ TEST(MujocoPlantConfig, LoadErrorNamesTheFileAndMuJoCosMessage) {
   const std::string e2 = errorOf(o);
   EXPECT_NE(e2.find(o.model), std::string::npos) << e2;
   EXPECT_NE(e2.find("hinj"), std::string::npos) << e2;  // MuJoCo's own message
+  EXPECT_EQ(e2.find('\n'), std::string::npos) << "folded into one line: " << e2;
 }
 
 TEST(MujocoPlantConfig, InvalidOptionsAreAllListedByKey) {
@@ -51,10 +52,11 @@ TEST(MujocoPlantConfig, InvalidOptionsAreAllListedByKey) {
   o.timestep = -1.0;
   o.condim = 2;
   o.solimp = std::array<double, 5>{0.99, 0.9, 0.001, 0.5, 2.0};
-  o.sensor.delay_samples = -1;
+  o.bilateral_tolerance = 0.0;
   const std::string e = errorOf(o);
+  EXPECT_EQ(e.find('\n'), std::string::npos) << "one line: " << e;
   for (const char* key :
-       {"mujoco.timestep", "mujoco.condim", "mujoco.solimp", "mujoco.sensor.delay_samples"})
+       {"mujoco.timestep", "mujoco.condim", "mujoco.solimp", "mujoco.bilateral_tolerance"})
     EXPECT_NE(e.find(key), std::string::npos) << key << " in: " << e;
 }
 

@@ -32,12 +32,15 @@ inline MujocoPlantOptions twoLinkOptions(bool bilateral) {
   return o;
 }
 
-// The scenario's controller and reference on plant, in sampled mode (duration < 0: the scenario's).
-inline SimulationResult runPaper(const Scenario& sc, Plant& plant, double duration = -1.0) {
+// The scenario's controller and reference on plant, in sampled mode (duration < 0: the scenario's),
+// the controller reading the joints through sensor (default: ideal encoders).
+inline SimulationResult runPaper(const Scenario& sc, Plant& plant, double duration = -1.0,
+                                 const JointSensorParams& sensor = JointSensorParams{}) {
   auto reference = sc.makeReference();
   auto controller = sc.makeController();
   SimulationOptions opt = sc.sim;
   if (duration > 0.0) opt.duration = duration;
+  opt.sensor = sensor;
   return simulateSampled(plant, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
 }
 

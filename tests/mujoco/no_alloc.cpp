@@ -7,7 +7,6 @@
 #include <atomic>
 #include <cstddef>
 
-#include "apfc/mujoco/sensed_plant.hpp"
 #include "mujoco_test_support.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
@@ -107,12 +106,24 @@ TEST(MujocoNoAlloc, AdvanceAndMultipliersAfterWarmUp) {
   }
   MujocoPlantOptions o = twoLinkOptions(false);
   o.integrator = MujocoPlantOptions::Integrator::Rk4;
-  o.sensor.counts_per_turn = 1 << 16;
-  o.sensor.q_noise_std = 1e-5;
-  o.sensor.delay_samples = 2;
   MujocoPlant plant(o, sc->constraint.get());
-  SensedPlant sensed(plant);
-  EXPECT_EQ(allocationsInLoop(sensed, 300), 0) << "rk4 + sensor";
+  EXPECT_EQ(allocationsInLoop(plant, 300), 0) << "rk4";
+}
+
+TEST(MujocoNoAlloc, BilateralResetPlacesTheFollowerWithoutAllocating) {
+  if (!APFC_COUNT_MALLOC) GTEST_SKIP() << "AddressSanitizer owns malloc";
+  // reset() solves the follower's normal equations (Gauss-Newton): in the workspace sized at
+  // construction, not in a fresh MatrixXd
+  auto sc = paperScenario();
+  MujocoPlant plant(twoLinkOptions(true), sc->constraint.get());
+  const Vector q0 = Eigen::Vector2d(0.1, -0.2), qd0 = Eigen::Vector2d(0.3, -0.1);
+  ASSERT_EQ(plant.reset(0.0, q0, qd0), Status::Ok) << plant.lastError();
+  g_allocations = 0;
+  g_counting = true;
+  const Status s = plant.reset(0.0, q0, qd0);
+  g_counting = false;
+  EXPECT_EQ(s, Status::Ok) << plant.lastError();
+  EXPECT_EQ(g_allocations.load(), 0);
 }
 
 }  // namespace

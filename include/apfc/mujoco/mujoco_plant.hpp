@@ -30,6 +30,7 @@
 // reason in lastError().
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <algorithm>
 #include <array>
@@ -39,12 +40,12 @@
 #include <vector>
 
 #include "apfc/constraint/constraint.hpp"
-#include "apfc/sim/joint_sensor.hpp"
 #include "apfc/sim/plant.hpp"
 
 // MuJoCo's types (mujoco/mjmodel.h, mjdata.h); the header of this plant does not need them
 struct mjModel_;
 struct mjData_;
+struct mjContact_;
 
 namespace apfc {
 
@@ -87,9 +88,6 @@ struct MujocoPlantOptions {
                                        // a tool-table contact, > 0 (infinity: never)
   double bilateral_tolerance = 1e-6;   // bilateral: reset() fails if the plane is off by more [m]
 
-  // -- sensing (measuredQ/measuredQd; SensedPlant shows them to the controller)
-  JointSensorParams sensor;
-
   // Every violated bound, one "key: what" per entry (empty: valid). Does not open the model.
   std::vector<std::string> violations() const;
 };
@@ -123,10 +121,6 @@ class MujocoPlant final : public Plant {
   double constraintResidual() override;
   long steps() const override { return steps_; }
   std::string name() const override { return "mujoco"; }
-
-  // ---- sensing: the encoder readings at the current control instant (JointSensor)
-  const Vector& measuredQ() const { return sensor_.q(); }
-  const Vector& measuredQd() const { return sensor_.qd(); }
 
   // ---- configuration checks
   // MuJoCo steps per control period; throws std::invalid_argument unless period is a multiple of
@@ -190,9 +184,11 @@ class MujocoPlant final : public Plant {
   void checkReachable();
   void applyTorque(const VectorCRef& tau) noexcept;
   void readState() noexcept;
+  bool toolTableContact(const mjContact_& c) const noexcept;
   void scanContacts() noexcept;
   void noteContactChange(double t) noexcept;
   double normalForce() const noexcept;
+  void solveFollower(const Eigen::Vector3d& residual) noexcept;  // into delta_
   Status placeFollower() noexcept;
   // Records the reason (printf-style, into a fixed buffer: no allocation) and returns s.
   Status fail(Status s, const char* fmt, double a = 0.0, double b = 0.0) noexcept;
@@ -211,13 +207,15 @@ class MujocoPlant final : public Plant {
   std::vector<double> act_scale_;       // ctrl = tau * act_scale (1 / (gear gain))
   int tool_geom_ = -1, table_geom_ = -1, tool_body_ = -1;
   int eq_id_ = -1;
-  double eq_sign_ = 1.0;                    // +1: the tool body is the connect's body1, -1: body2
-  std::vector<int> free_qadr_, free_vadr_;  // follower's hinge/slide joints (bilateral)
-  std::vector<double> jac1_, jac2_;         // mj_jac outputs, row-major 3 x nv (bilateral)
-  Eigen::MatrixXd jfree_;                   // connect Jacobian on the follower's dofs (3 x nfree)
-  Vector warm_;                             // saved qacc_warmstart (nv)
+  double eq_sign_ = 1.0;                      // +1: the tool body is the connect's body1, -1: body2
+  std::vector<int> free_qadr_, free_vadr_;    // follower's hinge/slide joints (bilateral)
+  std::vector<double> jac1_, jac2_;           // mj_jac outputs, row-major 3 x nv (bilateral)
+  Eigen::MatrixXd jfree_;                     // connect Jacobian on the follower's dofs (3 x nfree)
+  Eigen::MatrixXd normal_;                    // jfree^T jfree + 1e-14 I (nfree x nfree)
+  Eigen::LDLT<Eigen::MatrixXd> normal_ldlt_;  // its factorisation (nfree)
+  Eigen::VectorXd grad_, delta_;              // jfree^T residual, the step (nfree)
+  Vector warm_;                               // saved qacc_warmstart (nv)
   Reach reach_;
-  JointSensor sensor_;
   Vector q_, qd_;
   double t_ = 0.0;
   long steps_ = 0;

@@ -1,10 +1,6 @@
-// A MujocoPlant as a sampled controller sees it: q() and qd() are the encoder readings
-// (MujocoPlant::measuredQ/measuredQd, i.e. its JointSensor), everything else is the plant's.
-//
-// simulateSampled hands plant.q() and plant.qd() to the controller, so running it on a SensedPlant
-// makes the controller see measurements only. The log's q and dq columns are then the readings
-// too; the true state stays available from the wrapped plant. With the default (ideal) sensor the
-// two are the same numbers.
+// A MujocoPlant as a sampled controller sees it. The encoders are simulateSampled's alone
+// (SimulationOptions::sensor, the scenario's sensor.* keys): the plant reports its true state, and
+// this view forwards every call to it unchanged. It stays for callers that still wrap the plant.
 #pragma once
 
 #include "apfc/mujoco/mujoco_plant.hpp"
@@ -23,15 +19,14 @@ class SensedPlant final : public Plant {
   }
   Status advance(double dt, const VectorCRef& tau) override { return p_.advance(dt, tau); }
   double time() const override { return p_.time(); }
-  // the readings, not the truth
-  const Vector& q() const override { return p_.measuredQ(); }
-  const Vector& qd() const override { return p_.measuredQd(); }
+  const Vector& q() const override { return p_.q(); }
+  const Vector& qd() const override { return p_.qd(); }
   Status multipliers(const VectorCRef& tau, VectorRef lambda) override {
     return p_.multipliers(tau, lambda);
   }
   double constraintResidual() override { return p_.constraintResidual(); }
   long steps() const override { return p_.steps(); }
-  std::string name() const override { return p_.name() + "+sensor"; }
+  std::string name() const override { return p_.name(); }
 
   MujocoPlant& plant() { return p_; }
 
