@@ -11,6 +11,7 @@ packages=(
   libmujoco-dev
   python3-matplotlib python3-numpy
   parallel
+  clang-format git
 )
 
 missing=()

@@ -122,11 +122,11 @@ TEST(ScenarioErrors, NonPositiveMass) {
 }
 TEST(ScenarioErrors, NonPositiveInterval) {
   expectError(withLine("taylor:", "taylor: {p: 2, T: 0.0, continuity: false}"),
-              "controller.taylor.T", "> 0");
+              "controller.taylor.T", "in (0, 1e6]");
 }
 TEST(ScenarioErrors, TooFewTaylorTerms) {
   expectError(withLine("taylor:", "taylor: {p: 0, T: 0.4, continuity: false}"),
-              "controller.taylor.p", ">= 1");
+              "controller.taylor.p", "in 1..16");
 }
 TEST(ScenarioErrors, GainNotPositiveDefinite) {
   expectError(withLine("K_v:", "K_v: [30, -1]"), "controller.K_v", "positive definite");

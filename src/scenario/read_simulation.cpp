@@ -87,6 +87,12 @@ void checkRunSize(const Reader& rd, const Scenario& sc, double mujoco_timestep) 
   const int rp = r * sc.paper.taylor.p;
   const double memory = rows * cols * 8.0 + 8.0 * (double(rp) * rp + double(l) * l + 8.0 * n * n);
   std::vector<std::pair<std::string, std::string>> bad;
+  // the analytic plant of sampled mode integrates each sample with steps of at most dt: a dt
+  // above the sample would silently run at the sample instead
+  if (sampled && rk4 && mujoco_timestep <= 0.0 && s.integrator.dt > s.control_period * (1 + 1e-12))
+    bad.emplace_back("simulation.dt", "expected a step <= the control period " +
+                                          fmt(s.control_period) + " s in sampled mode, got " +
+                                          fmt(s.integrator.dt));
   auto over = [&](const char* what, double v, double limit, const char* limit_key,
                   const std::string& keys) {
     if (v <= limit) return;
