@@ -178,8 +178,8 @@ TEST(Baselines, NoisySensorRunsRepeatExactly) {
 TEST(Baselines, BadControllerTypeIsAClearError) {
   const std::string e = loadError({"controller.type=pid"});
   EXPECT_NE(e.find("paper_2link.yaml:"), std::string::npos) << e;
-  EXPECT_NE(e.find("controller.type: expected one of paper, reduced_state, adaptive_sensor, "
-                   "impedance, got 'pid'"),
+  EXPECT_NE(e.find("controller.type: expected one of paper, paper_model_multiplier, "
+                   "paper_momentum_observer, reduced_state, adaptive_sensor, impedance, got 'pid'"),
             std::string::npos)
       << e;
 }

@@ -1,7 +1,7 @@
 // Hostile or careless input to the scenario loader (issue 15): repeated keys, empty values,
 // --set errors, oversized matrices, inconsistent integrator settings and runs too large to make.
-// Each is refused at load time with one line per error "FILE:LINE: KEY: ..." (or "--set KEY=V:
-// KEY: ..."), and by the CLI with exit status 2 and no output.
+// Each is refused at load time with one line per error "FILE:LINE: KEY: ..." (or "FILE: --set
+// KEY=V: KEY: ..."), and by the CLI with exit status 2 and no output.
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -103,13 +103,13 @@ TEST(ScenarioInput, EmptyValueInTheFile) {
 
 TEST(ScenarioInput, EmptyValueOnTheCommandLine) {
   EXPECT_EQ(loadError(kPaper, {"controller.K_f="}),
-            "--set controller.K_f=: controller.K_f: expected a value, got nothing");
+            kPaper + ": --set controller.K_f=: controller.K_f: expected a value, got nothing");
   expectCliRefuses({"controller.K_f="}, "--set controller.K_f=: controller.K_f");
 }
 
 TEST(ScenarioInput, SetErrorNamesTheOverride) {
   const std::string e = loadError(kPaper, {"controller.K_f=abc"});
-  EXPECT_EQ(e.rfind("--set controller.K_f=abc: controller.K_f: expected ", 0), 0u) << e;
+  EXPECT_EQ(e.rfind(kPaper + ": --set controller.K_f=abc: controller.K_f: expected ", 0), 0u) << e;
   // a range error on an override, and an unknown key
   EXPECT_EQ(
       loadError(kPaper, {"simulation.duration=-1"})
@@ -181,10 +181,10 @@ TEST(ScenarioInput, LimitsAreRaisedByKeysAndAllReportedAtOnce) {
   // every limit exceeded: each named, one line each
   const std::string e = loadError(kPaper, {"simulation.duration=1e7"});
   EXPECT_EQ(std::count(e.begin(), e.end(), '\n'), 2) << e;
-  for (const std::string key :
-       {"simulation.limits.max_steps: the run needs about 1e+11 integration",
-        "simulation.limits.max_csv_bytes: the run needs about",
-        "simulation.limits.max_memory_bytes: the run needs about", "\n" + kPaper + ":"})
+  for (const std::string& key : std::vector<std::string>{
+           "simulation.limits.max_steps: the run needs about 1e+11 integration",
+           "simulation.limits.max_csv_bytes: the run needs about",
+           "simulation.limits.max_memory_bytes: the run needs about", "\n" + kPaper + ":"})
     EXPECT_NE(e.find(key), std::string::npos) << key << " in " << e;
   // raised limits: the same run loads
   EXPECT_EQ(loadError(kPaper, {"simulation.duration=2e5", "simulation.limits.max_steps=1e10",

@@ -67,7 +67,7 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
                                        const std::vector<std::string>& overrides) {
   YAML::Node root = parseFile(file);
   std::map<std::string, std::string> set_by;
-  for (const auto& ov : overrides) set_by[scenario::applyOverride(root, ov)] = ov;
+  for (const auto& ov : overrides) set_by[scenario::applyOverride(root, file, ov)] = ov;
 
   auto sc = std::make_unique<Scenario>();
   sc->file = file;

@@ -58,7 +58,7 @@ std::string Reader::message(const std::string& path, const std::string& what) co
   // a key set (or one of whose parts was set) by --set is reported as that override
   for (const auto& [key, text] : overrides_)
     if (key == path || key.rfind(path + ".", 0) == 0 || path.rfind(key + ".", 0) == 0)
-      return "--set " + text + ": " + path + ": " + oneLine(what);
+      return file_ + ": --set " + text + ": " + path + ": " + oneLine(what);
   std::ostringstream os;
   os << file_;
   const int line = lineOf(path);
@@ -308,23 +308,22 @@ void Reader::walk(const YAML::Node& n, const std::string& prefix) const {
   }
 }
 
-std::string applyOverride(YAML::Node root, const std::string& ov) {
+std::string applyOverride(YAML::Node root, const std::string& file, const std::string& ov) {
+  const std::string where = file + ": --set " + ov + ": ";
   const auto eq = ov.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw ScenarioError("--set " + ov + ": expected KEY=VALUE");
+  if (eq == std::string::npos || eq == 0) throw ScenarioError(where + "expected KEY=VALUE");
   const std::string path = ov.substr(0, eq);
   const std::string text = ov.substr(eq + 1);
   if (findKey(path) == nullptr)
-    throw ScenarioError("--set " + ov + ": " + path +
-                        ": unknown key (see docs/scenario-reference.md)");
+    throw ScenarioError(where + path + ": unknown key (see docs/scenario-reference.md)");
   YAML::Node value;
   try {
     value = YAML::Load(text);
   } catch (const YAML::Exception& e) {
-    throw ScenarioError("--set " + ov + ": " + path + ": value is not YAML: " + e.msg);
+    throw ScenarioError(where + path + ": value is not YAML: " + e.msg);
   }
   if (value.IsNull() || text.find_first_not_of(" \t") == std::string::npos)
-    throw ScenarioError("--set " + ov + ": " + path + ": expected a value, got nothing");
+    throw ScenarioError(where + path + ": expected a value, got nothing");
   const auto parts = split(path);
   std::function<void(YAML::Node, size_t)> set = [&](YAML::Node n, size_t i) {
     if (i + 1 == parts.size()) {

@@ -1,6 +1,6 @@
 // The generic typed reader of a scenario file (private to src/scenario): values by dotted path,
 // defaults and ranges from the key table (keys.hpp), and every error as one line
-// "FILE:LINE: KEY: what was expected" (or "--set KEY=VALUE: KEY: ..." for an override).
+// "FILE:LINE: KEY: what was expected" (or "FILE: --set KEY=VALUE: KEY: ..." for an override).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -76,8 +76,9 @@ class Reader {
   std::map<std::string, std::string> overrides_;
 };
 
-// Applies "a.b.c=value" on the tree; returns the path. Throws ScenarioError naming the override.
-std::string applyOverride(YAML::Node root, const std::string& ov);
+// Applies "a.b.c=value" on the tree of file; returns the path. Throws ScenarioError
+// "FILE: --set a.b.c=value: a.b.c: what".
+std::string applyOverride(YAML::Node root, const std::string& file, const std::string& ov);
 
 // "a, b, c".
 std::string join(const std::vector<std::string>& v);
