@@ -103,7 +103,12 @@ TEST(ScenarioInput, EmptyValueInTheFile) {
 
 TEST(ScenarioInput, EmptyValueOnTheCommandLine) {
   EXPECT_EQ(loadError(kPaper, {"controller.K_f="}),
-            kPaper + ": --set controller.K_f=: controller.K_f: expected a value, got nothing");
+            kPaper +
+                ": --set controller.K_f=: controller.K_f: expected a value, got nothing (null "
+                "removes the key)");
+  // an explicit null removes the key (the default applies)
+  EXPECT_EQ(loadError(kPaper, {"controller.K_f=null"}), "");
+  EXPECT_EQ(loadScenario(kPaper, {"controller.K_f=3", "controller.K_f=~"})->paper.K_f(0, 0), 1.0);
   expectCliRefuses({"controller.K_f="}, "--set controller.K_f=: controller.K_f");
 }
 
@@ -113,10 +118,12 @@ TEST(ScenarioInput, SetErrorNamesTheOverride) {
   // a range error on an override, and an unknown key
   EXPECT_EQ(
       loadError(kPaper, {"simulation.duration=-1"})
-          .rfind("--set simulation.duration=-1: simulation.duration: expected a number > 0", 0),
+          .rfind(
+              kPaper + ": --set simulation.duration=-1: simulation.duration: expected a number > 0",
+              0),
       0u);
   EXPECT_EQ(loadError(kPaper, {"controller.nope=1"})
-                .rfind("--set controller.nope=1: controller.nope: unknown key", 0),
+                .rfind(kPaper + ": --set controller.nope=1: controller.nope: unknown key", 0),
             0u);
 }
 

@@ -135,7 +135,8 @@ Status MujocoPlant::placeFollower() noexcept {
         jfree_(row, k) =
             jac1_[static_cast<size_t>(row * m->nv + free_vadr_[static_cast<size_t>(k)])] -
             jac2_[static_cast<size_t>(row * m->nv + free_vadr_[static_cast<size_t>(k)])];
-    if (it > 0 && (jfree_.transpose() * r).norm() < 1e-15) break;
+    grad_.noalias() = jfree_.transpose() * r;
+    if (it > 0 && grad_.norm() < 1e-15) break;
     solveFollower(r);
     for (int k = 0; k < nf; ++k) d->qpos[free_qadr_[static_cast<size_t>(k)]] += delta_[k];
   }

@@ -322,14 +322,20 @@ std::string applyOverride(YAML::Node root, const std::string& file, const std::s
   } catch (const YAML::Exception& e) {
     throw ScenarioError(where + path + ": value is not YAML: " + e.msg);
   }
-  if (value.IsNull() || text.find_first_not_of(" \t") == std::string::npos)
-    throw ScenarioError(where + path + ": expected a value, got nothing");
+  // nothing after '=' is an error; an explicit null (or ~) removes the key: its default applies
+  if (text.find_first_not_of(" \t") == std::string::npos)
+    throw ScenarioError(where + path + ": expected a value, got nothing (null removes the key)");
+  const bool remove = value.IsNull();
   const auto parts = split(path);
   std::function<void(YAML::Node, size_t)> set = [&](YAML::Node n, size_t i) {
     if (i + 1 == parts.size()) {
-      n[parts[i]] = value;
+      if (remove)
+        n.remove(parts[i]);
+      else
+        n[parts[i]] = value;
       return;
     }
+    if (remove && !n[parts[i]].IsMap()) return;  // nothing to remove
     if (!n[parts[i]].IsMap()) n[parts[i]] = YAML::Node(YAML::NodeType::Map);
     set(n[parts[i]], i + 1);
   };

@@ -28,7 +28,7 @@ std::string scenario(const std::string& name) {
 }
 
 RunOutput run(const std::string& name, std::vector<std::string> overrides = {}) {
-  overrides.push_back("report.compare_with=");
+  overrides.push_back("report.compare_with=null");
   auto sc = loadScenario(scenario(name), overrides);
   return runScenario(*sc);
 }
@@ -132,7 +132,7 @@ TEST(MujocoScenarios, BilateralPlaneAgreesWithTheAnalyticPlant) {
   // loop the controller pulls both onto the same trajectory, so the one-step relative bound holds
   // for lambda over the whole run (measured 6.7e-5 N of 54 N) and q stays within 2e-4 rad
   // (measured 6.9e-5 rad over 5 s)
-  const std::vector<std::string> common{"simulation.duration=5", "report.compare_with="};
+  const std::vector<std::string> common{"simulation.duration=5", "report.compare_with=null"};
   std::vector<std::string> bi = common;
   bi.push_back("mujoco.model=../models/two_link_bilateral.xml");
   bi.push_back("mujoco.equality=plane");
