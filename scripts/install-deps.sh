@@ -17,6 +17,7 @@ packages=(
   parallel
   chromium
   clang-14 libfuzzer-14-dev
+  clang-format git
 )
 
 missing=()

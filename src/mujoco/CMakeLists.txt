@@ -15,6 +15,8 @@ set_target_properties(mujoco::mujoco PROPERTIES
 
 add_library(apfc_mujoco
   ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_plant.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_plant_options.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/mujoco_plant_step.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/payload.cpp)
 add_library(apfc::mujoco ALIAS apfc_mujoco)
 set_target_properties(apfc_mujoco PROPERTIES EXPORT_NAME mujoco)
