@@ -126,7 +126,7 @@ void PaperController::setInitialJointState(const Vector& q0, const Vector& qd0) 
 
 void PaperController::setForceMeasurement(const VectorCRef& lambda_meas) noexcept {
   if (source_->usesForceMeasurement() && !source_->setForceMeasurement(lambda_meas))
-    pending_ = Status::NonFinite;  // (no size-mismatch code in Status yet)
+    pending_ = Status::SizeMismatch;
 }
 
 void PaperController::initialState(double t0, VectorRef z) {

@@ -18,6 +18,10 @@ const char* toString(Status s) noexcept {
       return "adaptive integrator reached its maximum number of steps";
     case Status::Diverged:
       return "the state diverged";
+    case Status::IndefiniteInertia:
+      return "the estimated inertia matrix M(theta_hat, q) lost positive definiteness";
+    case Status::SizeMismatch:
+      return "an input of the wrong size (force reading or state)";
   }
   return "unknown status";
 }

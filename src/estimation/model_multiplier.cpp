@@ -53,8 +53,8 @@ Status ModelMultiplierEstimator::prepare(const VectorCRef& theta, const VectorCR
   // M_hat = L L^T and the unconstrained acceleration a = M_hat^-1 (tau - C_hat qd - G_hat)
   model_.mass(theta, q, *rdata_, M_);
   Mllt_.compute(M_);
-  // M_hat not positive definite (reported as NonFinite: Status has no code of its own for it yet)
-  if (Mllt_.info() != Eigen::Success) return Status::NonFinite;
+  // M_hat not positive definite
+  if (Mllt_.info() != Eigen::Success) return Status::IndefiniteInertia;
   model_.bias(theta, q, qd, *rdata_, h_);
   a_ = tau - h_;
   Mllt_.solveInPlace(a_);

@@ -98,7 +98,7 @@ TEST(IiwaSensorless, InertiaFloorKeepsTheModelMultiplierAlive) {
   const RunOutput bare =
       run(kPaper, {"simulation.duration=1.5", "controller.estimator=model_multiplier"});
   EXPECT_FALSE(bare.result.ok());
-  EXPECT_EQ(bare.result.status, Status::NonFinite)
+  EXPECT_EQ(bare.result.status, Status::IndefiniteInertia)
       << toString(bare.result.status);  // the indefinite M_hat
   EXPECT_NEAR(bare.result.t_end, 1.0, 0.01);
   // with the floor the same run goes on, lambda_min(M_hat) held at the floor

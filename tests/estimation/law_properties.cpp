@@ -255,7 +255,7 @@ TEST(LawProperties, WrongSizedForceReadingIsReported) {
   const Vector qd = Vector::Zero(2);
   ctrl.setForceMeasurement(Vector::Constant(2, 1.0));  // r = 1 expected
   tau.setConstant(7.0);
-  EXPECT_NE(ctrl.evaluate(0.0, sc.q0(), qd, ref, z, tau, zdot), Status::Ok);
+  EXPECT_EQ(ctrl.evaluate(0.0, sc.q0(), qd, ref, z, tau, zdot), Status::SizeMismatch);
   EXPECT_TRUE(tau.isZero(0.0)) << "tau on failure: " << tau.transpose();
   // reported once: the next evaluate with a good reading succeeds
   ctrl.setForceMeasurement(Vector::Constant(1, 6.0));

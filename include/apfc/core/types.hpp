@@ -21,6 +21,8 @@ enum class Status {
   StepTooSmall,        // adaptive integrator reached its minimum step
   TooManySteps,        // adaptive integrator reached its maximum step count
   Diverged,            // the state left any sensible bound
+  IndefiniteInertia,   // the estimated inertia M(theta_hat, q) is not positive definite
+  SizeMismatch,        // an input (e.g. a force reading) of the wrong size
 };
 
 // One-line description of a status, for error messages.

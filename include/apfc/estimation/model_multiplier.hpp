@@ -50,7 +50,8 @@ class ModelMultiplierEstimator {
   int dim() const { return r_; }
 
   // lambda_hat (r) at (q, qd) under joint torque tau (n), with the model at theta (l).
-  // Ok, NonFinite (M_hat not positive definite, or a non-finite result) or SingularConstraint.
+  // Ok, IndefiniteInertia (M_hat not positive definite), NonFinite (a non-finite result) or
+  // SingularConstraint.
   Status estimate(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
                   const VectorCRef& tau, VectorRef lambda_hat) noexcept;
 
