@@ -17,7 +17,7 @@ status=0
 for t in urdf scenario model_args; do
   mkdir -p "$build/corpus/$t"
   echo "fuzz: $t for ${secs}s"
-  if ! LSAN_OPTIONS=suppressions=$src/fuzz/lsan.supp "$build/fuzz/fuzz_$t" -max_total_time="$secs" -timeout=120 -rss_limit_mb=2048 -max_len=65536 \
+  if ! LSAN_OPTIONS=suppressions=$src/fuzz/lsan.supp "$build/fuzz/fuzz_$t" -seed=1 -max_total_time="$secs" -timeout=120 -rss_limit_mb=2048 -max_len=65536 \
     -artifact_prefix="$build/findings/$t-" -print_final_stats=1 \
     "$build/corpus/$t" "$build/seeds/$t" $([ "$t" = urdf ] && echo "$src/fuzz/regressions") \
     >"$build/fuzz_$t.log" 2>&1; then
