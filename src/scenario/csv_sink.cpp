@@ -7,6 +7,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "apfc/scenario/run.hpp"
+
 namespace apfc {
 
 CsvSink::CsvSink(std::string path) : path_(std::move(path)), tmp_(path_ + ".tmp") {
@@ -58,12 +60,7 @@ void CsvSink::finish() {
     std::remove(tmp_.c_str());
     throw std::runtime_error(path_ + ": write failed (disk full?)");
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp_, path_, ec);
-  if (ec) {
-    std::remove(tmp_.c_str());
-    throw std::runtime_error(path_ + ": cannot write: " + ec.message());
-  }
+  moveIntoPlace(tmp_, path_);
 }
 
 }  // namespace apfc

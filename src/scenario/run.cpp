@@ -223,6 +223,10 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
       throw std::runtime_error(path + ": write failed");
     }
   }
+  moveIntoPlace(tmp, path);
+}
+
+void moveIntoPlace(const std::string& tmp, const std::string& path) {
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {

@@ -31,5 +31,8 @@ nlohmann::json metricsJson(const RunMetrics& m);
 void writeCsv(const TrajectoryLog& log, const std::string& path);
 // Writes text to path through a temporary file and a rename (no half-written file).
 void writeFileAtomically(const std::string& path, const std::string& text);
+// Renames a complete temporary file onto path; on failure removes it and throws
+// std::runtime_error naming path.
+void moveIntoPlace(const std::string& tmp, const std::string& path);
 
 }  // namespace apfc
