@@ -46,11 +46,6 @@ TaskRun runIiwaTask(const TaskOptions& o) {
 
   MujocoPlantOptions po = *sc->mujoco;
   po.contact_loss_timeout = std::numeric_limits<double>::infinity();
-  if (o.encoder_noise) {
-    po.sensor.counts_per_turn = 1L << 20;
-    po.sensor.velocity = JointSensorParams::Velocity::Difference;
-    po.sensor.qd_filter_time_constant = 2e-3;
-  }
   MujocoPlant plant(po, sc->constraint.get());
   addPayload(plant, payload);
   const double h = 1e-3;

@@ -4,6 +4,7 @@
 
 #include "apfc/model/payload.hpp"
 #include "apfc/model/two_link.hpp"
+#include "apfc/sim/joint_sensor.hpp"
 #include "apfc/trajectory/fourier_excitation.hpp"
 
 namespace apfc::contact_test {
@@ -14,7 +15,17 @@ void simulate(TaskPhases& task, MujocoPlant& plant, const Vector& q0,
   const double h = task.params().period;
   const int n = plant.nq();
   if ((run.status = plant.reset(0.0, q0, Vector::Zero(n))) != Status::Ok) return;
-  task.reset(0.0, plant.measuredQ(), plant.measuredQd());
+  // the encoders (the plant-independent model of sim/joint_sensor.hpp): 2^20 counts per turn,
+  // velocity from the counts with a 2 ms filter
+  JointSensorParams sp;
+  if (o.encoder_noise) {
+    sp.counts_per_turn = 1L << 20;
+    sp.velocity = JointSensorParams::Velocity::Difference;
+    sp.qd_filter_time_constant = 2e-3;
+  }
+  JointSensor sensor(n, sp);
+  sensor.reset(plant.q(), plant.qd());
+  task.reset(0.0, sensor.q(), sensor.qd());
   run.theta_start = task.thetaHat();
   Vector tau(n), lam(1);
   const int table_geom = mj_name2id(plant.model(), mjOBJ_GEOM, plant.options().table_geom.c_str());
@@ -24,7 +35,8 @@ void simulate(TaskPhases& task, MujocoPlant& plant, const Vector& q0,
     const bool contact = plant.inContact();
     const bool watch = o.around_update && t >= 1.0;
     if (watch) o.around_update(true);
-    run.status = task.update(t, plant.measuredQ(), plant.measuredQd(), tau);
+    if (k > 0) sensor.sample(plant.q(), plant.qd(), h);
+    run.status = task.update(t, sensor.q(), sensor.qd(), tau);
     if (watch) o.around_update(false);
     if (run.status != Status::Ok) break;
     if (!excited && task.phase() >= 1) {
@@ -74,11 +86,6 @@ TaskRun runTwoLinkTask(const TaskOptions& o) {
   MujocoPlantOptions po;
   po.model = std::string(APFC_MODELS_DIR) + "/two_link.xml";
   po.contact_loss_timeout = std::numeric_limits<double>::infinity();
-  if (o.encoder_noise) {
-    po.sensor.counts_per_turn = 1L << 20;
-    po.sensor.velocity = JointSensorParams::Velocity::Difference;
-    po.sensor.qd_filter_time_constant = 2e-3;
-  }
   MujocoPlant plant(po, sc->constraint.get());
   addPayload(plant, payload);
   const double h = 1e-3;
