@@ -124,7 +124,7 @@ Each is a read-only view of one column of ``table`` (no copy); use ``.copy()`` t
           "_write_files",
           [](const RunHandle& h, const std::string& dir, bool csv) {
             py::gil_scoped_release release;
-            writeRunFiles(*h.run, h.compare.get(), dir, csv);
+            writeRunFiles(h.scenario.get(), *h.run, h.compare.get(), dir, csv);
           },
           py::arg("dir"), py::arg("csv") = true,
           "trajectory.csv and summary.json (and compare/) into an existing dir; see write().");

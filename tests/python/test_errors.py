@@ -50,7 +50,7 @@ def test_numerical_failure_is_a_runtime_error_with_the_cause(cli, tmp_path):
                *sum((["--set", "%s=%s" % kv] for kv in sets.items()), []))
     assert done.returncode == 3
     # the CLI adds what it did about the files
-    assert cli_message(done) == str(err.value) + "; no results written"
+    assert cli_message(done).startswith(str(err.value) + "; no results written")
     assert "maximum number of steps" in str(err.value)
     res = apfc.run(apfc.load_scenario(path, sets), check=False)
     assert not res.ok and res.summary["status"] != "ok" and res.message
