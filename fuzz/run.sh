@@ -26,4 +26,10 @@ for t in urdf scenario model_args; do
   fi
   grep -E '^stat::number_of_executed_units|^#[0-9]+.*DONE' "$build/fuzz_$t.log" | tail -2 || true
 done
+# APFC_FUZZ_GATING=0: a finding is reported (and its input kept) but does not fail the script; a
+# build failure still does
+if [ "$status" -ne 0 ] && [ "${APFC_FUZZ_GATING:-1}" = 0 ]; then
+  echo "fuzz: findings above are reported, not gating (APFC_FUZZ_GATING=0)" >&2
+  status=0
+fi
 exit $status
