@@ -46,6 +46,19 @@ py::object toPython(const nlohmann::json& j);
 // in place (no conversion object); anything else goes through arrayArg and is copied into buf.
 Eigen::Map<const Vector> vectorArgFast(const py::handle& o, int n, const char* what, Vector& buf);
 
+// Python callables looked up once, when the module is imported. A function-local static would
+// deadlock under threads: its initialiser imports a module, which can hand the GIL to another
+// thread that then waits on the same initialisation guard while holding the GIL.
+struct PyCallables {
+  py::object fspath;      // os.fspath
+  py::object json_loads;  // json.loads
+  py::object json_dumps;  // json.dumps
+};
+// The callables; valid once the module's init has run (kept for the process, never released: a
+// py::object released after the interpreter ends would crash).
+const PyCallables& callables();
+void initCallables();
+
 // Registers each concept's classes and functions on the module.
 void bindScenario(py::module_& m);
 void bindResult(py::module_& m);

@@ -26,10 +26,20 @@ InArray arrayArg(const py::handle& o, const char* what) {
   return a;
 }
 
-std::string pathArg(const py::object& o) {
-  static auto* fspath = new py::object(py::module_::import("os").attr("fspath"));
-  return (*fspath)(o).cast<std::string>();
+namespace {
+const PyCallables* g_callables = nullptr;
+}  // namespace
+
+const PyCallables& callables() { return *g_callables; }
+
+void initCallables() {
+  if (g_callables) return;
+  g_callables = new PyCallables{py::module_::import("os").attr("fspath"),
+                                py::module_::import("json").attr("loads"),
+                                py::module_::import("json").attr("dumps")};
 }
+
+std::string pathArg(const py::object& o) { return callables().fspath(o).cast<std::string>(); }
 
 Eigen::Map<const Vector> vectorArgFast(const py::handle& o, int n, const char* what, Vector& buf) {
   if (py::isinstance<py::array_t<double, py::array::c_style>>(o)) {
@@ -54,11 +64,7 @@ py::array_t<double> toNumpy(const Matrix& M) {
   return out;
 }
 
-py::object toPython(const nlohmann::json& j) {
-  // kept for the process (a static py::object would be released after Python ends)
-  static auto* loads = new py::object(py::module_::import("json").attr("loads"));
-  return (*loads)(j.dump());
-}
+py::object toPython(const nlohmann::json& j) { return callables().json_loads(j.dump()); }
 
 }  // namespace apfc::python
 
@@ -67,6 +73,7 @@ PYBIND11_MODULE(_apfc, m) {
       "apfc: adaptive position/force control of constrained robot arms without a force sensor.\n"
       "The compiled core; import it as `apfc`.";
   m.attr("__version__") = APFC_VERSION;
+  apfc::python::initCallables();
 #ifdef APFC_FIGURES_SOURCE
   // where Result.write finds the CLI's figure script: the source tree, then the install
   m.attr("_figure_scripts") = pybind11::make_tuple(APFC_FIGURES_SOURCE, APFC_FIGURES_INSTALLED);

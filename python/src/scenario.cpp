@@ -11,8 +11,7 @@ namespace {
 // YAML): numbers, booleans, lists.
 std::string yamlText(const py::handle& v) {
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
-  static auto* dumps = new py::object(py::module_::import("json").attr("dumps"));
-  return (*dumps)(v).cast<std::string>();
+  return callables().json_dumps(v).cast<std::string>();
 }
 
 std::vector<std::string> overrideList(const py::object& overrides) {

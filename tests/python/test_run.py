@@ -96,3 +96,28 @@ def test_gil_released_during_run():
     # with the GIL held by run, this loop would stall for the whole run
     gaps = np.diff([t0] + stamps)
     assert gaps.max() < 0.5 * wall, (gaps.max(), wall)
+
+
+
+THREADED_FIRST_CALLS = """
+import concurrent.futures, sys
+import apfc
+def case(kf):
+    sc = apfc.load_scenario(sys.argv[1], {"controller.K_f": kf, "simulation.duration": 0.2})
+    return apfc.run(sc).summary["scenario"]["name"]
+with concurrent.futures.ThreadPoolExecutor(max_workers=4) as pool:
+    print(" ".join(pool.map(case, (0.5, 1.0, 2.0, 4.0))))
+"""
+
+
+def test_first_calls_from_many_threads_at_once():
+    # a fresh interpreter whose first apfc calls come from four threads together: a Python callable
+    # initialised lazily inside the module would deadlock here (a thread holding the GIL waits on
+    # another's initialisation, which waits for the GIL)
+    import subprocess
+    import sys
+    done = subprocess.run([sys.executable, "-c", THREADED_FIRST_CALLS,
+                           scenario_path("paper_2link.yaml")],
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["paper_2link"] * 4
