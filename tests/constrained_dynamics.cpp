@@ -123,8 +123,9 @@ TEST(ConstrainedDynamics, NonFiniteInputIsReported) {
   EXPECT_NE(dyn.solve(0.0, q, qd, tau, qdd, lambda), Status::Ok);
 }
 
-TEST(ConstrainedDynamics, ClosedFormForOneConstraintEqualsGeneralPathToRounding) {
-  // r = 1: lambda = b / S against S's Cholesky solve, with Baumgarte terms and a disturbance
+TEST(ConstrainedDynamics, ClosedFormForOneConstraintEqualsGeneralPathBitForBit) {
+  // r = 1: lambda = (b / sqrt S) / sqrt S against S's Cholesky solve, with Baumgarte terms and a
+  // disturbance; bit for bit, so that the paper's chattering run does not drift after 10 s
   const TwoLinkParams p = gravityArm();
   TwoLinkModel model(p, TwoLinkParameterization::Masses);
   PlanarWorktable table({p.l1, p.l2}, 0.2);
@@ -137,7 +138,6 @@ TEST(ConstrainedDynamics, ClosedFormForOneConstraintEqualsGeneralPathToRounding)
   opt.baumgarte_beta = 3.0;
   ConstrainedDynamics dyn(model, model.parameters(), table, &dist, opt);
   test::Rng rng(2);
-  const double eps = std::numeric_limits<double>::epsilon();
   for (int k = 0; k < 200; ++k) {
     // off the manifold too: the Baumgarte terms then matter
     const Eigen::VectorXd q = rng.vec(2, 1.5), qd = rng.vec(2, 2.0), tau = rng.vec(2, 20.0);
@@ -145,9 +145,8 @@ TEST(ConstrainedDynamics, ClosedFormForOneConstraintEqualsGeneralPathToRounding)
     const Status s = dyn.solve(0.0, q, qd, tau, qdd, lambda);
     ASSERT_EQ(s, dyn.solveGeneral(0.0, q, qd, tau, qdd_g, lambda_g));
     if (s != Status::Ok) continue;
-    // a handful of roundings in b / S against two divisions by sqrt(S)
-    EXPECT_LE(std::abs(lambda[0] - lambda_g[0]), 16.0 * eps * std::abs(lambda_g[0]));
-    EXPECT_LE((qdd - qdd_g).norm(), 16.0 * eps * (qdd_g.norm() + std::abs(lambda_g[0])));
+    EXPECT_EQ(lambda[0], lambda_g[0]);
+    EXPECT_EQ(qdd, qdd_g);
   }
   // the singular configuration is refused by both
   PlanarWorktable top({1.0, 1.0}, 2.0);

@@ -1,5 +1,7 @@
 #include "apfc/sim/constrained_dynamics.hpp"
 
+#include <cmath>
+
 namespace apfc {
 
 ConstrainedDynamics::ConstrainedDynamics(const RobotModel& model, const Vector& theta,
@@ -42,8 +44,11 @@ Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRe
   if (!(S * M_.trace() > opt_.min_sigma * opt_.min_sigma)) return Status::SingularConstraint;
 
   // lambda = (J a_free + Jdot qd + Baumgarte terms) / S, qdd = a_free - M^-1 J^T lambda
+  // divided by sqrt(S) twice, as the general path's factor does, so that both paths agree to the
+  // last bit (the paper's run, chattering after 10 s, would otherwise drift by 1e-7 rad)
   const double b = constraintRhs(q, qd);
-  lambda(0) = b / S;
+  const double L = std::sqrt(S);
+  lambda(0) = (b / L) / L;
   qdd = a_free_;
   qdd.noalias() -= lambda(0) * MinvJt_.col(0);
   if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
