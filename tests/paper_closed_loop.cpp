@@ -136,13 +136,62 @@ TEST(PaperClosedLoop, LearningSignalOfTheTaylorLawVanishes) {
   EXPECT_LT(maxOver(runs().continuous.result.log, "J_xb2_1", 0.0), 1e-9);
 }
 
-TEST(PaperClosedLoop, MassEstimatesBarelyMove) {
-  // the gradient law's input xb2 is driven to zero fast: theta_hat stays within 1% of 0.5
-  for (const RunOutput* r : {&runs().continuous, &runs().sampled})
-    for (double th : r->metrics.final_theta_hat) {
-      EXPECT_GT(th, 0.5);
-      EXPECT_LT(th, 0.51);
+TEST(PaperClosedLoop, MassEstimatesFollowTheGradientLawAndSettle) {
+  // Sampled mode holds each sample's law over the period, so eq. 31 gives every logged step
+  // exactly: theta_hat(t_k+1) - theta_hat(t_k) = -T_s Gamma1^-1 Y(q, qd, qr_d, qr_dd)^T xb2, all at
+  // t_k (eq. 24, 26), recomputed here from the log and the scenario's reference alone.
+  auto sc = loadScenario(kPaper, {"simulation.mode=sampled"});
+  const auto& log = runs().sampled.result.log;
+  auto ref_gen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  auto md = sc->model->createData();
+  const Eigen::MatrixXd& P = sc->paper.P;
+  const Eigen::MatrixXd Ginv = sc->paper.Gamma1.inverse();
+  const double Ts = sc->sim.control_period;
+  const int n = 2, l = sc->model->numParameters();
+  Eigen::MatrixXd Y(n, l);
+  double worst = 0, scale = 0;
+  for (long k = 0; k + 1 < log.numRows(); ++k) {
+    Eigen::VectorXd q(n), qd(n), th(l), th_next(l);
+    for (int i = 0; i < n; ++i) {
+      q[i] = log.at(k, log.column("q_" + std::to_string(i + 1)));
+      qd[i] = log.at(k, log.column("dq_" + std::to_string(i + 1)));
     }
+    for (int j = 0; j < l; ++j) {
+      th[j] = log.at(k, log.column("theta_hat_" + std::to_string(j + 1)));
+      th_next[j] = log.at(k + 1, log.column("theta_hat_" + std::to_string(j + 1)));
+    }
+    ASSERT_EQ(ref_gen->evaluate(log.at(k, 0), ref), Status::Ok);
+    const Eigen::VectorXd xb1 = q - ref.q, xb2 = qd - ref.qd + P * xb1;
+    const Eigen::VectorXd qr_d = ref.qd - P * xb1, qr_dd = ref.qdd - P * (qd - ref.qd);
+    sc->model->regressor(q, qd, qr_d, qr_dd, *md, Y);
+    const Eigen::VectorXd step = -Ts * Ginv * Y.transpose() * xb2;
+    worst = std::max(worst, (th_next - th - step).cwiseAbs().maxCoeff());
+    scale = std::max(scale, step.cwiseAbs().maxCoeff());
+  }
+  // the log rounds nothing (doubles); the recomputation differs by the regressor's rounding
+  EXPECT_LT(worst, 1e-12 + 1e-9 * scale) << "largest step " << scale;
+
+  // Theorem 1 gives theta_hat bounded and, with xb2 -> 0, theta_hat_dot -> 0: the estimate
+  // settles. The manifold's motion does not excite the masses, so it settles near where it started,
+  // not at the truth [1, 1]. Continuous run, measured: theta_hat moves by 7.2e-4 and 2.5e-3 over
+  // [0, 10] s and by 3e-6 and 1.6e-5 over [10, 20] s, under a tenth of the first half. The sampled
+  // run does not settle as well: the held robust term chatters with xb2 ~ 2.4e-3 rad/s rms over
+  // [10, 20] s (not -> 0), and theta_hat_2 drifts by 3e-4 there; only boundedness is asserted.
+  const auto theta_at = [&](const RunOutput& r, double t, int j) {
+    const auto& lg = r.result.log;
+    return lg.at(std::lround(t / 1e-3), lg.column("theta_hat_" + std::to_string(j)));
+  };
+  for (int j = 1; j <= l; ++j) {
+    const double first =
+        std::abs(theta_at(runs().continuous, 10, j) - theta_at(runs().continuous, 0, j));
+    const double second =
+        std::abs(theta_at(runs().continuous, 20, j) - theta_at(runs().continuous, 10, j));
+    EXPECT_GT(first, 0.0);
+    EXPECT_LT(second, 0.1 * first) << "theta_hat_" << j;
+    for (const RunOutput* r : {&runs().continuous, &runs().sampled})
+      EXPECT_GT(std::abs(theta_at(*r, 20, j) - 1.0), 0.4) << "the masses are not identified";
+  }
 }
 
 TEST(PaperClosedLoop, MultiplierIsRightLateInTheRun) {
