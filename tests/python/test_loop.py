@@ -75,3 +75,37 @@ def test_sensor_law_reads_the_force_set_from_python():
     ctrl.force = np.array([7.5])
     ctrl.update(sc.control_period, sc.q0, sc.qd0)
     np.testing.assert_array_equal(ctrl.lambda_hat, [7.5])
+
+
+def pushed_loop(push, overrides):
+    """The sensorless law on MuJoCo with an unmodelled elbow push of `push` N m over [8, 9] s."""
+    import math
+    sc = apfc.load_scenario(scenario_path("paper_2link_sensorless_mujoco.yaml"),
+                            dict({"simulation.duration": 10.0}, **overrides))
+    ctrl = apfc.Controller.from_scenario(sc)
+    plant = apfc.Plant.from_scenario(sc)
+    ctrl.reset(sc.q0, sc.qd0)
+    q, qd = plant.q, plant.qd
+    worst = 0.0
+    for k in range(round(sc.duration / sc.control_period)):
+        t = sc.t0 + k * sc.control_period
+        tau = ctrl.update(t, q, qd)
+        d = push * math.sin(math.pi * (t - 8.0)) ** 2 if 8.0 <= t <= 9.0 else 0.0
+        applied = tau + np.array([0.0, d])
+        if t > 7.0:
+            worst = max(worst, abs(plant.contact_force(applied)[0] - ctrl.lambda_d[0]))
+        q, qd = plant.step(applied)
+    return ctrl, worst
+
+
+def test_unmodelled_push_drives_composite_adaptation_to_an_indefinite_inertia_and_says_so():
+    # composite adaptation reads the push as a parameter error: theta_hat_2 (m2) falls from 0.99
+    # through zero within 0.6 s. The controller stops with the cause named, never a NaN torque.
+    with pytest.raises(RuntimeError, match="lost positive definiteness"):
+        pushed_loop(0.5, {})
+    # a box on theta_hat (here [0.2, 5] kg) keeps M_hat definite: the run ends, the force held
+    ctrl, worst = pushed_loop(0.5, {"controller.theta_min": [0.2, 0.2],
+                                    "controller.theta_max": [5.0, 5.0]})
+    assert ctrl.status == "ok"
+    assert np.all(ctrl.theta_hat >= 0.2)
+    assert worst < 0.5 * ctrl.lambda_d[0], worst
