@@ -201,6 +201,19 @@ TEST(ScenarioInput, LimitsAreRaisedByKeysAndAllReportedAtOnce) {
   EXPECT_NE(loadError(kPaper, {"simulation.duration=2e5"}), "");
 }
 
+TEST(ScenarioInput, TaskTrajectoryGridCountsInTheMemoryEstimate) {
+  // 16 n bytes per IK node: 1e-9 s nodes over 8 s on 7 joints would take 9e11 bytes, refused
+  // before the grid is built; the CSV and step limits alone would let this run through
+  const std::string f = test::sourcePath("scenarios/iiwa14_table.yaml");
+  const std::string e = loadError(f, {"trajectory.grid_dt=1e-9"});
+  EXPECT_NE(e.find("simulation.limits.max_memory_bytes: the task trajectory's "
+                   "inverse-kinematics grid needs about 8.96e+11"),
+            std::string::npos)
+      << e;
+  EXPECT_NE(e.find("trajectory.grid_dt"), std::string::npos) << e;
+  EXPECT_EQ(e.find("max_steps"), std::string::npos) << e;
+}
+
 TEST(ScenarioInput, OneHourSampledIiwaOnMujocoLoads) {
 #ifdef APFC_HAVE_MUJOCO
   const std::string f = test::sourcePath("scenarios/iiwa14_table_mujoco.yaml");

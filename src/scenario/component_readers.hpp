@@ -37,5 +37,9 @@ void readDisturbance(const Reader& rd, Scenario& sc, const LoadState& ls);  // d
 // The run's size estimated up front (steps, output rows, memory) against simulation.limits.*;
 // mujoco_timestep: the MuJoCo step when the plant is MuJoCo (else <= 0).
 void checkRunSize(const Reader& rd, const Scenario& sc, double mujoco_timestep);
+// The memory of a task trajectory's IK grid (16 n bytes per node), against
+// simulation.limits.max_memory_bytes, before the grid is built (checkRunSize counts it again in
+// the total).
+void checkIkGridSize(const Reader& rd, const Scenario& sc);
 
 }  // namespace apfc::scenario

@@ -206,8 +206,8 @@ const std::vector<KeySpec>& simulationKeys() {
       {"simulation.limits.max_csv_bytes", "number", "2e10", "B", "> 0",
        "Largest accepted estimate of trajectory.csv's size (rows x columns x 20 bytes)."},
       {"simulation.limits.max_memory_bytes", "number", "1.6e10", "B", "> 0",
-       "Largest accepted estimate of the run's memory (the log's rows x columns x 8 bytes and "
-       "the controller's gain matrices)."},
+       "Largest accepted estimate of the run's memory (the log's rows x columns x 8 bytes, "
+       "the controller's gain matrices and a task trajectory's IK grid, 16 n bytes per node)."},
   };
   return keys;
 }

@@ -22,6 +22,7 @@ void readInitial(const Reader& rd, Scenario& sc, const LoadState& ls) {
   sc.q_guess = rd.has("trajectory.q_guess") ? rd.vector("trajectory.q_guess", n) : sc.q0;
   if (sc.trajectory_type == "task")
     sc.posture = rd.has("trajectory.posture") ? rd.vector("trajectory.posture", n) : sc.q0;
+  checkIkGridSize(rd, sc);
   if (from_ref) {
     // at rest at q_d(t0)
     std::unique_ptr<ReferenceGenerator> gen;

@@ -63,6 +63,24 @@ void readJointSensor(const Reader& rd, Scenario& sc) {
     rd.fail("sensor", "a non-ideal joint sensor needs simulation.mode: sampled");
 }
 
+namespace {
+double ikGridBytes(const Scenario& sc) {
+  if (sc.trajectory_type != "task") return 0.0;
+  return 16.0 * sc.model->nq() * (std::floor(sc.sim.duration / sc.task_options.grid_dt) + 1.0);
+}
+}  // namespace
+
+void checkIkGridSize(const Reader& rd, const Scenario& sc) {
+  const double bytes = ikGridBytes(sc), limit = rd.number("simulation.limits.max_memory_bytes");
+  if (bytes <= limit) return;
+  std::ostringstream os;
+  os << "the task trajectory's inverse-kinematics grid needs about " << bytes
+     << " bytes of memory, over the limit " << limit
+     << " (simulation.limits.max_memory_bytes); change simulation.duration or trajectory.grid_dt "
+        "or raise simulation.limits.max_memory_bytes";
+  rd.fail("simulation.limits.max_memory_bytes", os.str());
+}
+
 void checkRunSize(const Reader& rd, const Scenario& sc, double mujoco_timestep) {
   const SimulationOptions& s = sc.sim;
   const double max_steps = rd.number("simulation.limits.max_steps");
@@ -85,7 +103,8 @@ void checkRunSize(const Reader& rd, const Scenario& sc, double mujoco_timestep) 
   const double rows = std::floor(s.duration / s.output_dt) + 1.0;
   const double csv = rows * cols * 20.0;
   const int rp = r * sc.paper.taylor.p;
-  const double memory = rows * cols * 8.0 + 8.0 * (double(rp) * rp + double(l) * l + 8.0 * n * n);
+  double memory = rows * cols * 8.0 + 8.0 * (double(rp) * rp + double(l) * l + 8.0 * n * n);
+  memory += ikGridBytes(sc);  // node positions and spline second derivatives (2 n per node)
   std::vector<std::pair<std::string, std::string>> bad;
   // the analytic plant of sampled mode integrates each sample with steps of at most dt: a dt
   // above the sample would silently run at the sample instead
@@ -106,7 +125,9 @@ void checkRunSize(const Reader& rd, const Scenario& sc, double mujoco_timestep) 
   over("bytes of trajectory.csv", csv, max_csv, "simulation.limits.max_csv_bytes",
        "simulation.duration or simulation.output_dt");
   over("bytes of memory", memory, max_mem, "simulation.limits.max_memory_bytes",
-       "simulation.duration or simulation.output_dt");
+       sc.trajectory_type == "task"
+           ? "simulation.duration, simulation.output_dt or trajectory.grid_dt"
+           : "simulation.duration or simulation.output_dt");
   // the time grid itself: t0 + k dt must still advance in double precision
   if (s.t0 + s.duration == s.t0 || s.duration / step > 9e15)
     bad.emplace_back("simulation.duration", "expected a duration that the step " + fmt(step) +
