@@ -46,6 +46,11 @@ py::object toPython(const nlohmann::json& j);
 // in place (no conversion object); anything else goes through arrayArg and is copied into buf.
 Eigen::Map<const Vector> vectorArgFast(const py::handle& o, int n, const char* what, Vector& buf);
 
+// msg with every byte that is not part of a valid UTF-8 sequence replaced by U+FFFD: a message
+// quoting a malformed input file must still reach Python (which raises an empty exception when it
+// cannot decode one).
+std::string utf8Message(const std::string& msg);
+
 // Python callables looked up once, when the module is imported. A function-local static would
 // deadlock under threads: its initialiser imports a module, which can hand the GIL to another
 // thread that then waits on the same initialisation guard while holding the GIL.

@@ -16,7 +16,7 @@ class PyController {
       c_ = sc_->makeController();
       refgen_ = sc_->makeReference();
     } catch (const std::exception& e) {
-      throw py::value_error(sc_->file + ": " + e.what());
+      throw py::value_error(utf8Message(sc_->file + ": " + e.what()));
     }
     ref_ = sc_->ref_template;
     s_ = std::make_unique<SampledController>(*c_, period);
@@ -83,7 +83,7 @@ class PyController {
       try {
         paper->setInitialJointState(q0, qd0);
       } catch (const std::exception& e) {
-        throw py::value_error(std::string("reset: ") + e.what());
+        throw py::value_error(utf8Message(std::string("reset: ") + e.what()));
       }
     }
     s_->reset(t0);

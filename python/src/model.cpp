@@ -150,7 +150,7 @@ PyModel fromUrdf(const py::object& file, const py::object& base, const py::objec
   try {
     chain = std::make_shared<const rbd::Chain>(urdf::loadChainFromUrdf(path, b, t));
   } catch (const std::exception& e) {
-    throw py::value_error(e.what());  // "<file>: <element>: <what was expected>"
+    throw py::value_error(utf8Message(e.what()));  // "<file>: <element>: <what was expected>"
   }
   rbd::ChainRobotModelOptions mo;
   mo.parameterisation =
@@ -159,7 +159,7 @@ PyModel fromUrdf(const py::object& file, const py::object& base, const py::objec
   try {
     return PyModel(std::make_shared<const rbd::ChainRobotModel>(chain, g, mo));
   } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": base parameters: " + e.what());
+    throw std::runtime_error(utf8Message(path + ": base parameters: " + e.what()));
   }
 #else
   (void)file, (void)base, (void)tip, (void)gravity, (void)parameterization;

@@ -39,6 +39,45 @@ void initCallables() {
                                 py::module_::import("json").attr("dumps")};
 }
 
+std::string utf8Message(const std::string& msg) {
+  std::string out;
+  out.reserve(msg.size());
+  const auto* b = reinterpret_cast<const unsigned char*>(msg.data());
+  const std::size_t n = msg.size();
+  for (std::size_t i = 0; i < n;) {
+    // the length a lead byte announces, and the range its first continuation byte must lie in
+    // (overlong forms, surrogates and code points past U+10FFFF excluded, RFC 3629)
+    int len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;
+    if (b[i] < 0x80)
+      len = 1;
+    else if (b[i] >= 0xC2 && b[i] <= 0xDF)
+      len = 2;
+    else if (b[i] >= 0xE0 && b[i] <= 0xEF) {
+      len = 3;
+      if (b[i] == 0xE0) lo = 0xA0;
+      if (b[i] == 0xED) hi = 0x9F;
+    } else if (b[i] >= 0xF0 && b[i] <= 0xF4) {
+      len = 4;
+      if (b[i] == 0xF0) lo = 0x90;
+      if (b[i] == 0xF4) hi = 0x8F;
+    }
+    bool ok = len > 0 && i + len <= n;
+    for (int k = 1; ok && k < len; ++k) {
+      const unsigned char c = b[i + k];
+      ok = k == 1 ? (c >= lo && c <= hi) : (c >= 0x80 && c <= 0xBF);
+    }
+    if (ok) {
+      out.append(msg, i, len);
+      i += len;
+    } else {
+      out += "\xEF\xBF\xBD";  // U+FFFD
+      ++i;
+    }
+  }
+  return out;
+}
+
 std::string pathArg(const py::object& o) { return callables().fspath(o).cast<std::string>(); }
 
 Eigen::Map<const Vector> vectorArgFast(const py::handle& o, int n, const char* what, Vector& buf) {

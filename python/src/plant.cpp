@@ -29,7 +29,7 @@ class PyPlant {
         plant_ = std::make_unique<AnalyticPlant>(*dyn_, sc_->sim.integrator, sc_->sim.project);
       }
     } catch (const std::exception& e) {
-      throw py::value_error(sc_->file + ": " + e.what());
+      throw py::value_error(utf8Message(sc_->file + ": " + e.what()));
     }
     tau_.setZero(plant_->nq());
     lambda_.setZero(plant_->numMultipliers());

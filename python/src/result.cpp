@@ -45,12 +45,12 @@ std::shared_ptr<const RunOutput> runOne(const Scenario& sc) {
     py::gil_scoped_release release;  // other Python threads run meanwhile
     return std::make_shared<const RunOutput>(runScenario(sc));
   } catch (const ScenarioError& e) {
-    throw py::value_error(e.what());
+    throw py::value_error(utf8Message(e.what()));
   } catch (const std::invalid_argument& e) {
-    throw py::value_error(sc.file + ": " + e.what());
+    throw py::value_error(utf8Message(sc.file + ": " + e.what()));
   } catch (const std::exception& e) {
     // e.g. the MuJoCo model cannot be loaded
-    throw py::value_error(sc.file + ": " + e.what());
+    throw py::value_error(utf8Message(sc.file + ": " + e.what()));
   }
 }
 
@@ -60,19 +60,19 @@ RunHandle run(const ScenarioPtr& sc, const py::object& compare, bool check) {
   h.scenario = sc;
   h.run = runOne(*sc);
   if (check && !h.run->result.ok())
-    throw std::runtime_error(sc->file + ": run failed: " + h.run->result.message);
+    throw std::runtime_error(utf8Message(sc->file + ": run failed: " + h.run->result.message));
   const bool with_compare = compare.is_none() ? !sc->compare_with.empty() : compare.cast<bool>();
   if (with_compare && !sc->compare_with.empty() && h.run->result.ok()) {
     std::shared_ptr<Scenario> other;
     try {
       other = loadScenario(sc->compare_with);
     } catch (const std::exception& e) {
-      throw py::value_error(std::string("report.compare_with: ") + e.what());
+      throw py::value_error(utf8Message(std::string("report.compare_with: ") + e.what()));
     }
     h.compare = runOne(*other);
     if (check && !h.compare->result.ok())
-      throw std::runtime_error(sc->compare_with +
-                               ": comparison run failed: " + h.compare->result.message);
+      throw std::runtime_error(
+          utf8Message(sc->compare_with + ": comparison run failed: " + h.compare->result.message));
   }
   return h;
 }

@@ -40,10 +40,10 @@ ScenarioPtr load(const py::object& path, const py::object& overrides) {
   try {
     return loadScenario(file, sets);
   } catch (const ScenarioError& e) {
-    throw py::value_error(e.what());
+    throw py::value_error(utf8Message(e.what()));
   } catch (const std::exception& e) {
     // the CLI's message for any other loading failure
-    throw py::value_error(file + ": " + e.what());
+    throw py::value_error(utf8Message(file + ": " + e.what()));
   }
 }
 

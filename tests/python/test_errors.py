@@ -87,3 +87,16 @@ def test_bad_calls_raise_instead_of_aborting():
                              parameterization="minimal")
     with pytest.raises(ValueError, match="link .nowhere.: no such link"):
         apfc.Model.from_urdf(os.path.join(SOURCE_DIR, "models", "planar3.urdf"), tip="nowhere")
+
+
+def test_message_quoting_malformed_utf8_still_reaches_python(tmp_path):
+    # the loader quotes the bad value, bytes and all; Python gets it with U+FFFD for the bytes that
+    # are not UTF-8 (an undecodable message used to arrive as an empty ValueError)
+    text = open(scenario_path("paper_2link.yaml"), "rb").read()
+    bad = tmp_path / "bad.yaml"
+    bad.write_bytes(text.replace(b"  Gamma1: 10", b"  Gamma1: z\xff\xfe2", 1))
+    with pytest.raises(ValueError) as err:
+        apfc.load_scenario(str(bad))
+    msg = str(err.value)
+    assert msg.startswith(str(bad) + ":") and "controller.Gamma1" in msg, msg
+    assert "z\ufffd\ufffd2" in msg, msg
