@@ -1,12 +1,16 @@
 // The parameter tables (apfc/core/parameter.hpp): every range parses, every literal default lies
-// in its range, and the scenario defaults are the components' in-class defaults (one set of
-// numbers, whichever way a component is configured).
+// in its range, and the scenario defaults are the components' in-class defaults. The tables read
+// those defaults (core/default_text.hpp), so the numbers are written once; the checks below hold
+// the text's round trip through YAML, which the loader parses.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 
 #include "apfc/control/paper_params.hpp"
+#include "apfc/core/default_text.hpp"
 #include "apfc/core/matrix_checks.hpp"
 #include "apfc/scenario/keys.hpp"
 #include "apfc/sim/constrained_dynamics.hpp"
@@ -62,6 +66,25 @@ TEST(ParameterTable, RangeChecksSayWhatWasExpected) {
   EXPECT_EQ(checkRange(half, 1e6), "");
   const ParamSpec ints{"p", "integer", "2", "", "1..16", "p"};
   EXPECT_EQ(checkRange(ints, 17), "expected an integer in 1..16, got 17");
+}
+
+TEST(ParameterTable, DefaultTextReadsBackExactly) {
+  EXPECT_STREQ(defaultText(20.0), "20");
+  EXPECT_STREQ(defaultText(1e-3), "0.001");
+  EXPECT_STREQ(defaultText(1e-9), "1e-9");
+  EXPECT_STREQ(defaultText(1e10), "1e10");
+  EXPECT_STREQ(defaultText(-2.5e-300), "-2.5e-300");
+  EXPECT_STREQ(defaultText(20000000L), "20000000");
+  // any double: the shortest text that the loader's YAML parse turns back into the same bits
+  std::uint64_t x = 0x9E3779B97F4A7C15ull;
+  for (int k = 0; k < 2000; ++k) {
+    x ^= x << 13, x ^= x >> 7, x ^= x << 17;
+    double v;
+    std::memcpy(&v, &x, sizeof v);
+    if (!std::isfinite(v)) continue;
+    const char* text = defaultText(v);
+    EXPECT_EQ(YAML::Load(text).as<double>(), v) << text;
+  }
 }
 
 TEST(ParameterTable, ScenarioDefaultsAreTheComponentsDefaults) {

@@ -4,11 +4,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "apfc/core/default_text.hpp"
 #include "apfc/core/matrix_checks.hpp"
 
 namespace apfc {
 
 const std::vector<ParamSpec>& paperControllerParamSpecs() {
+  static const PaperControllerParams d;  // the defaults, written once: in the struct
   static const std::vector<ParamSpec> specs = {
       {"K_v", "matrix", "30", "", "SPD",
        "Velocity-error gain K_v (n x n); eq. 46 wants its smallest eigenvalue > 1/2. Scalar, "
@@ -22,15 +24,15 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
        "Taylor-coefficient adaptation gain Gamma3 (r p x r p); the law uses Gamma3^-1 (eq. 33)."},
       {"B", "matrix", "1", "", "cond <= 1e12",
        "Input matrix B of tau = B Gamma (n x n), nonsingular (identity in the paper)."},
-      {"rho_f", "number", "1", "N m", ">= 0", "rho_f of eq. 34 and 42-44."},
-      {"rho_lambda", "number", "0", "N", ">= 0",
+      {"rho_f", "number", defaultText(d.rho_f), "N m", ">= 0", "rho_f of eq. 34 and 42-44."},
+      {"rho_lambda", "number", defaultText(d.rho_lambda), "N", ">= 0",
        "Bound of the Taylor remainder (eq. 13-14). Ignored when lambda_p_bound is given."},
       {"lambda_p_bound", "vector", "", "N/s^p", ">= 0",
        "Bounds G_k on |lambda_k^(p)| (r); if given, rho_lambda comes from eq. 14 with m = 1."},
-      {"eta", "number", "0", "N m", ">= 0", "Disturbance bound eta of eq. 16."},
-      {"k_eps", "number", "1", "s", "> 0", "k_eps of eq. 35."},
-      {"eps0", "number", "100", "", "> 0", "eps(0) of eq. 35."},
-      {"eps_min", "number", "0", "", ">= 0", "Floor of eps (0: the paper)."},
+      {"eta", "number", defaultText(d.eta), "N m", ">= 0", "Disturbance bound eta of eq. 16."},
+      {"k_eps", "number", defaultText(d.k_eps), "s", "> 0", "k_eps of eq. 35."},
+      {"eps0", "number", defaultText(d.eps0), "", "> 0", "eps(0) of eq. 35."},
+      {"eps_min", "number", defaultText(d.eps_min), "", ">= 0", "Floor of eps (0: the paper)."},
       {"theta_hat0", "vector", "", "", "",
        "Initial parameter estimate (l). Give this or theta_hat0_scale."},
       {"theta_hat0_scale", "number", "", "", "> 0",
@@ -42,29 +44,29 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
       {"model_multiplier.torque", "string", "current", "", "",
        "model_multiplier: the torque it uses, current (this evaluation, algebraic loop solved in "
        "closed form) or held (the previous sample's, sampled mode)."},
-      {"model_multiplier.time_constant", "number", "0", "s", ">= 0",
-       "model_multiplier: first-order filter time constant (0: no filter)."},
-      {"momentum_observer.gain", "number", "50", "1/s", "> 0",
+      {"model_multiplier.time_constant", "number", defaultText(d.model_multiplier.time_constant),
+       "s", ">= 0", "model_multiplier: first-order filter time constant (0: no filter)."},
+      {"momentum_observer.gain", "number", defaultText(d.momentum_observer.gain), "1/s", "> 0",
        "momentum_observer: observer gain K_O (first-order lag 1 / K_O)."},
-      {"blend.weight", "number", "0.5", "", "[0, 1]",
+      {"blend.weight", "number", defaultText(d.blend.weight), "", "[0, 1]",
        "blend: w in lambda_hat = (1 - w) taylor + w observable."},
       {"blend.source", "string", "model_multiplier", "", "",
        "blend: the observable estimate, model_multiplier or momentum_observer."},
       {"adaptation", "string", "(from controller.type)", "", "",
        "Parameter law: gradient (eq. 31, the paper) or composite (tracking + tangent-space "
        "prediction error, docs/sensorless.md). Overrides what a registry name sets."},
-      {"composite.gain", "number", "1000", "(rad/s)/(N m)", ">= 0",
+      {"composite.gain", "number", defaultText(d.composite.gain), "(rad/s)/(N m)", ">= 0",
        "composite: prediction-error weight k_e."},
-      {"composite.filter_bandwidth", "number", "10", "1/s", "> 0",
-       "composite: bandwidth of the torque/regressor filter."},
+      {"composite.filter_bandwidth", "number", defaultText(d.composite.filter_bandwidth), "1/s",
+       "> 0", "composite: bandwidth of the torque/regressor filter."},
       {"theta_min", "vector", "", "", "", "Lower bounds of theta_hat (l), with theta_max."},
       {"theta_max", "vector", "", "", "", "Upper bounds of theta_hat (l), with theta_min."},
-      {"inertia_floor", "number", "0", "kg m^2", ">= 0",
+      {"inertia_floor", "number", defaultText(d.inertia_floor), "kg m^2", ">= 0",
        "Floor delta of lambda_min(M(theta_hat, q)) (0: off): the adaptation is projected so "
        "that the estimated inertia stays positive definite (docs/sensorless.md)."},
-      {"taylor.p", "integer", "2", "", "1..16",
+      {"taylor.p", "integer", defaultText(d.taylor.p), "", "1..16",
        "Taylor terms per multiplier (section II); Gamma3 is r p x r p."},
-      {"taylor.T", "number", "0.4", "s", "(0, 1e6]",
+      {"taylor.T", "number", defaultText(d.taylor.T), "s", "(0, 1e6]",
        "Taylor interval length T; at least the integration step (or the control period)."},
       {"taylor.continuity", "bool", "false", "", "",
        "false: each interval's coefficients start at 0 (the paper); true: from the previous "

@@ -3,10 +3,20 @@
 #include <sstream>
 
 #include "apfc/control/paper_params.hpp"
+#include "apfc/core/default_text.hpp"
+#include "apfc/sim/constrained_dynamics.hpp"
+#include "apfc/sim/simulation.hpp"
 
 namespace apfc {
 
 namespace {
+
+// The defaults, written once: in the components' structs (the tables below read them; a function
+// keeps their construction before any table's, whatever the order of static initialisation).
+const SimulationOptions& simDefaults() {
+  static const SimulationOptions s;
+  return s;
+}
 
 const std::vector<KeySpec>& generalKeys() {
   static const std::vector<KeySpec> keys = {
@@ -164,42 +174,51 @@ const std::vector<KeySpec>& controllerKeys() {
 }
 
 const std::vector<KeySpec>& forceSensorKeys() {
+  const SimulationOptions& sim = simDefaults();
   static const std::vector<KeySpec> keys = {
-      {"force_sensor.bandwidth", "number", "100", "Hz", ">= 0",
+      {"force_sensor.bandwidth", "number", defaultText(sim.force_sensor.bandwidth), "Hz", ">= 0",
        "Simulated force sensor (reduced_state, adaptive_sensor): first-order low-pass "
        "cut-off (0: unfiltered)."},
-      {"force_sensor.noise_std", "number", "0", "N", ">= 0",
+      {"force_sensor.noise_std", "number", defaultText(sim.force_sensor.noise_std), "N", ">= 0",
        "Force sensor white-noise standard deviation per reading."},
-      {"force_sensor.bias", "number", "0", "N", "", "Force sensor constant bias."},
-      {"force_sensor.seed", "integer", "1", "", ">= 0",
-       "Force sensor noise seed (deterministic runs)."},
+      {"force_sensor.bias", "number", defaultText(sim.force_sensor.bias), "N", "",
+       "Force sensor constant bias."},
+      {"force_sensor.seed", "integer", defaultText(static_cast<long>(sim.force_sensor.seed)), "",
+       ">= 0", "Force sensor noise seed (deterministic runs)."},
   };
   return keys;
 }
 
 const std::vector<KeySpec>& simulationKeys() {
+  const SimulationOptions& sim = simDefaults();
+  static const DynamicsOptions dyn;
   static const std::vector<KeySpec> keys = {
       {"simulation.mode", "string", "continuous", "", "",
        "continuous (plant and controller states in one ODE, the paper) or sampled "
        "(controller at control_rate, torque held)."},
-      {"simulation.duration", "number", "20", "s", "> 0", "Run length."},
-      {"simulation.output_dt", "number", "0.001", "s", "> 0", "Output period."},
-      {"simulation.control_rate", "number", "1000", "Hz", "(0, 1e7]",
+      {"simulation.duration", "number", defaultText(sim.duration), "s", "> 0", "Run length."},
+      {"simulation.output_dt", "number", defaultText(sim.output_dt), "s", "> 0", "Output period."},
+      {"simulation.control_rate", "number", defaultText(1.0 / sim.control_period), "Hz", "(0, 1e7]",
        "Sampled mode's controller rate."},
       {"simulation.integrator", "string", "rk4", "", "", "rk4 (fixed step) or dopri5 (adaptive)."},
-      {"simulation.dt", "number", "1e-4", "s", "[1e-9, 1]",
+      {"simulation.dt", "number", defaultText(sim.integrator.dt), "s", "[1e-9, 1]",
        "rk4 step; dopri5 initial step (see docs/paper-notes.md for the choice)."},
-      {"simulation.abs_tol", "number", "1e-9", "", "> 0", "dopri5 absolute tolerance."},
-      {"simulation.rel_tol", "number", "1e-9", "", "> 0", "dopri5 relative tolerance."},
-      {"simulation.dt_min", "number", "1e-10", "s", "> 0",
+      {"simulation.abs_tol", "number", defaultText(sim.integrator.abs_tol), "", "> 0",
+       "dopri5 absolute tolerance."},
+      {"simulation.rel_tol", "number", defaultText(sim.integrator.rel_tol), "", "> 0",
+       "dopri5 relative tolerance."},
+      {"simulation.dt_min", "number", defaultText(sim.integrator.dt_min), "s", "> 0",
        "dopri5 minimum step: a smaller one ends the run with an error."},
-      {"simulation.dt_max", "number", "0.001", "s", "> 0", "dopri5 maximum step, >= dt_min."},
-      {"simulation.max_steps", "integer", "20000000", "", ">= 1",
+      {"simulation.dt_max", "number", defaultText(sim.integrator.dt_max), "s", "> 0",
+       "dopri5 maximum step, >= dt_min."},
+      {"simulation.max_steps", "integer", defaultText(sim.integrator.max_steps), "", ">= 1",
        "dopri5 step budget (attempts): reaching it ends the run with an error."},
       {"simulation.project", "bool", "true", "", "",
        "Project (q, qd) onto Phi = 0, J qd = 0 after every integrator step."},
-      {"simulation.baumgarte_alpha", "number", "0", "1/s", ">= 0", "Baumgarte velocity gain."},
-      {"simulation.baumgarte_beta", "number", "0", "1/s", ">= 0", "Baumgarte position gain."},
+      {"simulation.baumgarte_alpha", "number", defaultText(dyn.baumgarte_alpha), "1/s", ">= 0",
+       "Baumgarte velocity gain."},
+      {"simulation.baumgarte_beta", "number", defaultText(dyn.baumgarte_beta), "1/s", ">= 0",
+       "Baumgarte position gain."},
       {"simulation.limits.max_steps", "number", "1e10", "", "> 0",
        "Largest accepted estimate of integration steps (plant steps and controller samples); a "
        "run over it is refused when the scenario loads."},
@@ -260,22 +279,24 @@ const std::vector<KeySpec>& mujocoKeys() {
 }
 
 const std::vector<KeySpec>& sensorKeys() {
+  const SimulationOptions& sim = simDefaults();
   static const std::vector<KeySpec> keys = {
-      {"sensor.counts_per_turn", "integer", "0", "", ">= 0",
+      {"sensor.counts_per_turn", "integer", defaultText(sim.sensor.counts_per_turn), "", ">= 0",
        "Sampled mode: encoder counts per revolution the controller reads q through (0: no "
        "quantisation)."},
-      {"sensor.q_noise_std", "number", "0", "rad", ">= 0",
+      {"sensor.q_noise_std", "number", defaultText(sim.sensor.q_noise_std), "rad", ">= 0",
        "Sampled mode: white noise on the q reading."},
-      {"sensor.qd_noise_std", "number", "0", "rad/s", ">= 0",
+      {"sensor.qd_noise_std", "number", defaultText(sim.sensor.qd_noise_std), "rad/s", ">= 0",
        "Sampled mode: white noise on the qd reading (direct velocity)."},
       {"sensor.velocity", "string", "direct", "", "",
        "Sampled mode: qd reading, direct (true qd + noise) or difference (backward "
        "difference of the q readings)."},
-      {"sensor.velocity_filter", "number", "0", "s", ">= 0",
+      {"sensor.velocity_filter", "number", defaultText(sim.sensor.qd_filter_time_constant), "s",
+       ">= 0",
        "Sampled mode: time constant of a first-order low-pass on the qd reading (0: none)."},
-      {"sensor.delay_samples", "integer", "0", "control samples", "0..16",
-       "Sampled mode: pure delay of the readings."},
-      {"sensor.seed", "integer", "1", "", ">= 0",
+      {"sensor.delay_samples", "integer", defaultText(sim.sensor.delay_samples), "control samples",
+       "0..16", "Sampled mode: pure delay of the readings."},
+      {"sensor.seed", "integer", defaultText(static_cast<long>(sim.sensor.seed)), "", ">= 0",
        "Sampled mode: noise seed (same seed, same readings)."},
   };
   return keys;
