@@ -31,6 +31,8 @@ void readJointSensor(const Reader& rd, Scenario& sc);                       // s
 void readInitial(const Reader& rd, Scenario& sc, const LoadState& ls);      // initial.*
 void readController(const Reader& rd, Scenario& sc, const LoadState& ls);   // controller.*
 void readMujoco(const Reader& rd, Scenario& sc, const LoadState& ls);       // plant, mujoco.*
+void readPayload(const Reader& rd, Scenario& sc);                           // payload.*
+void readPhases(const Reader& rd, Scenario& sc, const LoadState& ls);       // phases, task.*
 void readForceSensor(const Reader& rd, Scenario& sc);                       // force_sensor.*
 void readReport(const Reader& rd, Scenario& sc);                            // report.*
 void readDisturbance(const Reader& rd, Scenario& sc, const LoadState& ls);  // disturbance.*

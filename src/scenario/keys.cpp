@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "apfc/control/paper_params.hpp"
+#include "apfc/scenario/phase_keys.hpp"
 
 namespace apfc {
 
@@ -330,6 +331,7 @@ const std::vector<KeySpec>& scenarioKeys() {
     add(forceSensorKeys());
     add(simulationKeys());
     add(mujocoKeys());
+    add(phaseTaskKeys());
     add(sensorKeys());
     add(reportKeys());
     add(disturbanceKeys());

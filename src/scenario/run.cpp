@@ -9,9 +9,11 @@
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/scenario/arm_geometry.hpp"
 #include "apfc/scenario/csv_sink.hpp"
+#include "apfc/scenario/phase_task.hpp"
 #include "apfc/sim/analytic_plant.hpp"
 #ifdef APFC_HAVE_MUJOCO
 #include "apfc/mujoco/mujoco_plant.hpp"
+#include "apfc/mujoco/payload.hpp"
 #include "apfc/mujoco/sensed_plant.hpp"
 #endif
 
@@ -124,12 +126,23 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   if (sc.plant == "mujoco") {
 #ifdef APFC_HAVE_MUJOCO
     // MuJoCo as the plant; the controller sees the encoder readings (SensedPlant)
-    MujocoPlant plant(*sc.mujoco, sc.constraint.get());
-    SensedPlant sensed(plant);
-    out.result =
-        simulateSampled(sensed, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
-    if (!out.result.ok() && plant.lastError()[0] != '\0')
-      out.result.message += ": " + std::string(plant.lastError());
+    // a contact task applies the contact-loss timeout itself, inside its pressing phases
+    MujocoPlantOptions po = *sc.mujoco;
+    if (sc.phase_task) po.contact_loss_timeout = std::numeric_limits<double>::infinity();
+    MujocoPlant plant(po, sc.constraint.get());
+    if (sc.payload) addPayload(plant, sc.payload->payload);
+    if (sc.phase_task) {
+      PhaseRunOutput task = runPhaseTask(sc, plant, opt);
+      out.result = std::move(task.result);
+      out.summary["phases"] = std::move(task.phases);
+      out.summary["events"] = std::move(task.events);
+    } else {
+      SensedPlant sensed(plant);
+      out.result =
+          simulateSampled(sensed, *controller, *reference, sc.ref_template, sc.q0, sc.qd0, opt);
+      if (!out.result.ok() && plant.lastError()[0] != '\0')
+        out.result.message += ": " + std::string(plant.lastError());
+    }
     plant_info = mujocoSummary(plant, out.result);
 #else
     throw std::runtime_error("plant: mujoco: this build has no MuJoCo support");

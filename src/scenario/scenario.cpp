@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "apfc/scenario/phase_task.hpp"
 #include "component_readers.hpp"
 
 namespace apfc {
@@ -32,8 +33,11 @@ std::unique_ptr<Controller> Scenario::makeController() const {
 }
 
 std::unique_ptr<ConstrainedDynamics> Scenario::makeDynamics() const {
-  return std::make_unique<ConstrainedDynamics>(*model, model->parameters(), *constraint,
-                                               disturbance.get(), dynamics);
+  // the plant's parameters: the arm's, and the payload's on the tool
+  const Vector theta =
+      payload ? Vector(model->parameters() + payload->theta_shift) : Vector(model->parameters());
+  return std::make_unique<ConstrainedDynamics>(*model, theta, *constraint, disturbance.get(),
+                                               dynamics);
 }
 
 namespace {
@@ -87,6 +91,8 @@ std::unique_ptr<Scenario> loadScenario(const std::string& file,
   scenario::readInitial(rd, *sc, ls);
   scenario::readController(rd, *sc, ls);
   scenario::readMujoco(rd, *sc, ls);  // and the run's size, which needs MuJoCo's step
+  scenario::readPayload(rd, *sc);
+  scenario::readPhases(rd, *sc, ls);
   scenario::readForceSensor(rd, *sc);
   scenario::readReport(rd, *sc);
   scenario::readDisturbance(rd, *sc, ls);

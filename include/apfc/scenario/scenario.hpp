@@ -27,6 +27,8 @@
 namespace apfc {
 
 struct MujocoPlantOptions;  // apfc/mujoco/mujoco_plant.hpp (builds with MuJoCo)
+struct PhaseTaskSpec;       // apfc/scenario/phase_task.hpp
+struct ScenarioPayload;     // apfc/scenario/phase_task.hpp
 
 // Bad scenario input; what() is the one-line message.
 class ScenarioError : public std::runtime_error {
@@ -52,6 +54,10 @@ struct Scenario {
   // from these options, validated when the scenario loaded; sampled mode).
   std::string plant = "analytic";
   std::shared_ptr<const MujocoPlantOptions> mujoco;
+  // phases: and task.* (MuJoCo only): the contact task run instead of one law (null: none);
+  // payload.*: the payload on the tool, known to the plant only (null: none)
+  std::shared_ptr<const PhaseTaskSpec> phase_task;
+  std::shared_ptr<const ScenarioPayload> payload;
 
   // paper | reduced_state | adaptive_sensor (paper with estimator measured) | impedance
   std::string controller_type = "paper";
