@@ -39,6 +39,11 @@ const std::vector<ParamSpec>& phaseTaskKeys() {
       {"task.path_start_time", "number", "1", "s", ">= 0",
        "phases: the pressing path runs from rest over this time (s' = (1 - cos(pi t / T)) / 2), "
        "0: as given."},
+      {"task.table_move.after_press", "number", "", "s", ">= 0",
+       "phases: MuJoCo's table geom moves by task.table_move.shift this long after press "
+       "starts: a contact loss in the middle of pressing, to exercise task.loss_policy."},
+      {"task.table_move.shift", "vector", "", "m", "",
+       "phases: the table's move in the world (3), with task.table_move.after_press."},
       {"task.blend_time", "number", "0.02", "s", "> 0",
        "phases: the bumpless crossfade of a switch of laws, >= one control period."},
       {"task.observer_gain", "number", "100", "1/s", "> 0",

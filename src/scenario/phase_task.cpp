@@ -6,6 +6,8 @@
 
 #include "apfc/scenario/scenario.hpp"
 #ifdef APFC_HAVE_MUJOCO
+#include <mujoco/mujoco.h>
+
 #include "apfc/mujoco/mujoco_plant.hpp"
 #endif
 
@@ -123,7 +125,9 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
   sensor.reset(plant.q(), plant.qd());
   task.reset(opt.t0, sensed ? sensor.q() : plant.q(), sensed ? sensor.qd() : plant.qd());
   Vector tau = Vector::Zero(n), tau_prev = Vector::Zero(n), lam(1), theta(l);
-  double t = opt.t0;
+  double t = opt.t0, press_start = -1.0;
+  bool table_moved = false;
+  const int table_geom = mj_name2id(plant.model(), mjOBJ_GEOM, plant.options().table_geom.c_str());
   for (long k = 0; k <= nsamples; ++k) {
     t = opt.t0 + static_cast<double>(k) * h;
     if (sensed && k > 0) sensor.sample(plant.q(), plant.qd(), h);
@@ -198,6 +202,16 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
       res.log.append(row.data());
     }
     if (task.done() || k == nsamples) break;
+    if (p < static_cast<int>(np) &&
+        spec.params.phases[static_cast<size_t>(p)].kind == Kind::Press && press_start < 0.0)
+      press_start = t;
+    if (spec.table_move_after >= 0.0 && press_start >= 0.0 && !table_moved &&
+        t >= press_start + spec.table_move_after - 0.5 * h && table_geom >= 0) {
+      // the scripted contact loss: the table leaves (once)
+      for (int i = 0; i < 3; ++i)
+        const_cast<mjModel*>(plant.model())->geom_pos[3 * table_geom + i] += spec.table_shift[i];
+      table_moved = true;
+    }
     if ((st = plant.advance(h, tau)) != Status::Ok) {
       fail(st, t, "plant integration");
       break;

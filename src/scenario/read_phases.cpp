@@ -145,6 +145,12 @@ void readSettings(const Reader& rd, const Scenario& sc, const LoadState& ls, Pha
   tp.retract_move.accel_time = rd.number("task.retract.accel_time");
   tp.retract_move.stop_time = rd.number("task.retract.stop_time");
   s.path_start_time = rd.number("task.path_start_time");
+  if (rd.has("task.table_move.after_press")) {
+    s.table_move_after = rd.number("task.table_move.after_press");
+    s.table_shift = rd.vector("task.table_move.shift", 3);
+  } else if (rd.has("task.table_move.shift")) {
+    rd.fail("task.table_move.after_press", "missing required key (with task.table_move.shift)");
+  }
   FreeSpaceControllerParams& f = s.free;
   f.K_v =
       rd.has("task.free.K_v") ? rd.vector("task.free.K_v", ls.n) : Vector(sc.paper.K_v.diagonal());

@@ -16,6 +16,11 @@ if(TARGET apfc_mujoco)
   target_compile_definitions(test_contact_mujoco PRIVATE
     APFC_MODELS_DIR="${PROJECT_SOURCE_DIR}/models" APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(test_contact_mujoco DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  # the task from the scenario files (phases:, payload:) through the loader and runScenario
+  add_executable(test_contact_scenarios phase_scenarios.cpp)
+  target_link_libraries(test_contact_scenarios PRIVATE apfc_scenario GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_contact_scenarios PRIVATE APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(test_contact_scenarios DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
   # its own binary: it interposes malloc for the whole process
   add_executable(test_contact_no_alloc no_alloc.cpp task_support.cpp)
   target_link_libraries(test_contact_no_alloc PRIVATE apfc_mujoco apfc_scenario GTest::gtest

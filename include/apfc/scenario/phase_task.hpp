@@ -33,6 +33,10 @@ struct PhaseTaskSpec {
   double excitation_clearance = 0.0;  // [m] above the surface all along the excitation
   double path_start_time = 1.0;       // [s] the pressing path's smooth start (0: none)
   Vector q_start;                     // the run's start pose, at rest (n)
+  // task.table_move: MuJoCo's table geom moves by table_shift (world, 3) this long after press
+  // starts (< 0: never), a contact loss that exercises the loss policy
+  double table_move_after = -1.0;
+  Vector table_shift;
 };
 
 // The payload on the tool, known to the plant only (payload.*).

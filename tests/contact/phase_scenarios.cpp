@@ -1,0 +1,231 @@
+// The contact task from scenario files (issue 12): phases:, task.* and payload: through the loader
+// and runScenario, the summary's phases and events blocks checked against the issue's goals, the
+// loss policy from a scenario (the table moves away mid-press), and the loader's refusals.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "apfc/scenario/run.hpp"
+#include "apfc/scenario/scenario.hpp"
+
+namespace apfc {
+namespace {
+
+std::string scenarioPath(const std::string& name) {
+  return std::string(APFC_SOURCE_DIR) + "/scenarios/" + name + ".yaml";
+}
+
+const nlohmann::json* phase(const nlohmann::json& s, const std::string& name) {
+  for (const auto& p : s["phases"])
+    if (p["name"] == name) return &p;
+  return nullptr;
+}
+
+void print(const std::string& what, const nlohmann::json& s) {
+  nlohmann::json ev = s["events"];
+  ev.erase("log");
+  std::cout << "[ info ] " << what << " events " << ev.dump() << "\n";
+  for (const auto& p : s["phases"]) std::cout << "[ phase ] " << p.dump() << "\n";
+}
+
+const RunOutput& twoLink() {
+  static const RunOutput out =
+      runScenario(*loadScenario(scenarioPath("paper_2link_approach_mujoco")));
+  return out;
+}
+
+TEST(PhaseScenarios, TwoLinkMeetsTheGoals) {
+  const RunOutput& out = twoLink();
+  ASSERT_TRUE(out.result.ok()) << out.result.message;
+  const nlohmann::json& s = out.summary;
+  print("paper_2link_approach_mujoco", s);
+  const nlohmann::json& ev = s["events"];
+  EXPECT_TRUE(ev["done"].get<bool>());
+  EXPECT_FALSE(ev["aborted"].get<bool>());
+  // MuJoCo's first contact is the plant's own, beside the detector's
+  ASSERT_TRUE(ev["first_contact_at"].is_number());
+  EXPECT_EQ(ev["first_contact_at"], s["plant"]["first_contact_at"]);
+  // identification in free motion: the 0.5 kg payload moves theta by 38 %; after the excitation
+  // the estimate is within 5 % before any contact
+  EXPECT_GT(ev["theta_hat_relative_error_at_start"].get<double>(), 0.3);
+  EXPECT_LT((*phase(s, "excite"))["theta_hat_relative_error_at_end"].get<double>(), 0.05);
+  EXPECT_GT(ev["excitation_condition_number"].get<double>(), 1.0);
+  // the issue's goals, here with lambda_d = 6 N
+  const double latency = ev["detection_latency"].get<double>();
+  EXPECT_GE(latency, 0.0);
+  EXPECT_LE(latency, 5e-3 + 1e-9);
+  EXPECT_EQ(ev["false_detections"].get<int>(), 0);
+  EXPECT_EQ(ev["false_releases"].get<int>(), 0);
+  EXPECT_LT(ev["impact_peak_lambda_mujoco"].get<double>(), 3.0 * 6.0);
+  const nlohmann::json& press = *phase(s, "press");
+  EXPECT_LT(press["max_abs_lambda_minus_lambda_d"].get<double>(), 0.5);
+  EXPECT_LT(press["rms_lambda_minus_lambda_d"].get<double>(),
+            press["max_abs_lambda_minus_lambda_d"].get<double>());
+  ASSERT_TRUE(ev["release_latency"].is_number());
+  EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
+  // phases in order, each ending where the next starts
+  const auto& ph = s["phases"];
+  for (size_t i = 1; i < ph.size(); ++i)
+    EXPECT_NEAR(ph[i]["start"].get<double>(), ph[i - 1]["end"].get<double>(), 1e-9) << i;
+  // the CSV's phase column follows the phases (the last row, the task's end: the phase count)
+  const int col = out.result.log.column("phase");
+  ASSERT_GE(col, 0);
+  EXPECT_EQ(out.result.log.at(0, col), 0.0);
+  EXPECT_EQ(out.result.log.at(out.result.log.numKeptRows() - 1, col),
+            static_cast<double>(ph.size()));
+}
+
+TEST(PhaseScenarios, TwoLinkIsDeterministic) {
+  const RunOutput again = runScenario(*loadScenario(scenarioPath("paper_2link_approach_mujoco")));
+  EXPECT_EQ(again.summary["events"], twoLink().summary["events"]);
+  EXPECT_EQ(again.summary["phases"], twoLink().summary["phases"]);
+  ASSERT_EQ(again.result.log.numKeptRows(), twoLink().result.log.numKeptRows());
+  const long cells = again.result.log.numKeptRows() * again.result.log.numColumns();
+  long differing = 0;
+  for (long i = 0; i < cells; ++i)
+    differing += again.result.log.data()[i] != twoLink().result.log.data()[i];
+  EXPECT_EQ(differing, 0);
+}
+
+TEST(PhaseScenarios, ContactLostMidPressStopsSafely) {
+  // the table moves 5 cm away (out of the tool's way) 3 s into pressing: task.loss_policy stop
+  const auto sc =
+      loadScenario(scenarioPath("paper_2link_approach_mujoco"),
+                   {"task.table_move.after_press=3.0", "task.table_move.shift=[0.0, 0.05, 0.0]"});
+  const RunOutput out = runScenario(*sc);
+  ASSERT_TRUE(out.result.ok()) << out.result.message;
+  const nlohmann::json& s = out.summary;
+  print("contact lost mid-press", s);
+  const nlohmann::json& ev = s["events"];
+  const double t_press = (*phase(s, "press"))["start"].get<double>();
+  double mj_lost = -1.0;
+  for (const auto& e : s["plant"]["contact_events"])
+    if (e["t"].get<double>() >= t_press + 3.0 - 1e-9) {
+      mj_lost = e["t"].get<double>();
+      break;
+    }
+  ASSERT_GT(mj_lost, 0.0);
+  ASSERT_TRUE(ev["contact_lost_at"].is_number());
+  const double lost = ev["contact_lost_at"].get<double>();
+  EXPECT_GE(lost, mj_lost - 1e-9);
+  EXPECT_LE(lost - mj_lost, 10e-3);
+  EXPECT_TRUE(ev["aborted"].get<bool>());
+  EXPECT_TRUE(ev["done"].get<bool>());
+  // the policy ran: no release, the retract did, from the loss on
+  EXPECT_FALSE((*phase(s, "release"))["ran"].get<bool>());
+  EXPECT_GE((*phase(s, "retract"))["start"].get<double>(), lost - 1e-9);
+  // stopped safely: the tool does not run on into the space the table left (y = 0 was its face)
+  // and ends retracted below it
+  const int y = out.result.log.column("q_1");
+  ASSERT_GE(y, 0);
+  double y_max = -1.0, y_end = 0.0;
+  const TrajectoryLog& log = out.result.log;
+  for (long k = 0; k < log.numKeptRows(); ++k) {
+    if (log.at(k, 0) < lost) continue;
+    const double q1 = log.at(k, log.column("q_1")), q2 = log.at(k, log.column("q_2"));
+    const double tip_y = std::sin(q1) + std::sin(q1 + q2);
+    y_max = std::max(y_max, tip_y);
+    y_end = tip_y;
+  }
+  std::cout << "[ info ] MuJoCo loss " << mj_lost << " s, detected " << lost
+            << " s; tool beyond the old face " << y_max << " m, at the end " << y_end << " m\n";
+  EXPECT_LT(y_max, 0.02);
+  EXPECT_LT(y_end, -0.03);
+}
+
+std::string withText(const std::string& name, const std::string& from, const std::string& to) {
+  std::ifstream in(scenarioPath(name));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  const std::string file = scenarioPath("_phase_test_" + std::to_string(std::rand()));
+  std::ofstream(file) << text;
+  return file;
+}
+
+std::string loadError(const std::string& file) {
+  std::string what;
+  try {
+    loadScenario(file);
+  } catch (const ScenarioError& e) {
+    what = e.what();
+  }
+  std::remove(file.c_str());
+  return what;
+}
+
+TEST(PhaseScenarios, TheLoaderRefusesBadPhases) {
+  // the analytic plant is refused, naming the key
+  const std::string analytic =
+      withText("paper_2link_approach_mujoco",
+               "plant: mujoco\nmujoco:\n  model: ../models/two_link.xml   # table face y = 0 on "
+               "the +y side\n  timestep: 1.0e-4\n  integrator: euler\n  contact_loss_timeout: 0.25 "
+               "     # inside ramp and press only\n",
+               "plant: analytic\n");
+  const std::string a = loadError(analytic);
+  EXPECT_NE(a.find(": phases: expected plant: mujoco"), std::string::npos) << a;
+  // an entry's bad key at its line, one line
+  const std::string e1 = loadError(withText("paper_2link_approach_mujoco",
+                                            "{kind: approach, name: approach, speed: 0.05",
+                                            "{kind: approach, name: approach, speed: -0.05"));
+  EXPECT_NE(e1.find("_phase_test_"), std::string::npos);
+  EXPECT_NE(e1.find(":74: phases[4].speed: expected a number > 0"), std::string::npos) << e1;
+  EXPECT_EQ(e1.find('\n'), std::string::npos);
+  const std::string e2 =
+      loadError(withText("paper_2link_approach_mujoco", "{kind: ramp,", "{kind: rampp,"));
+  EXPECT_NE(e2.find("phases[5].kind: expected move, excite"), std::string::npos) << e2;
+  const std::string e3 =
+      loadError(withText("paper_2link_approach_mujoco", "  mass: 0.5 ", "  mass: -0.5 "));
+  EXPECT_NE(e3.find(": payload.mass: expected a number >= 0"), std::string::npos) << e3;
+  const std::string e4 =
+      loadError(withText("paper_2link_approach_mujoco", "clearance: 0.1}", "clearance: 0.5}"));
+  EXPECT_NE(e4.find(": task.excitation.clearance: "), std::string::npos) << e4;
+}
+
+}  // namespace
+}  // namespace apfc
+
+namespace apfc {
+namespace {
+
+TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
+  const RunOutput out = runScenario(*loadScenario(scenarioPath("iiwa14_approach_press_mujoco")));
+  ASSERT_TRUE(out.result.ok()) << out.result.message;
+  const nlohmann::json& s = out.summary;
+  print("iiwa14_approach_press_mujoco", s);
+  const nlohmann::json& ev = s["events"];
+  const nlohmann::json& press = *phase(s, "press");
+  // what holds on this arm: the sequence runs through, the estimate improves in free motion,
+  // contact is detected within 0..5 ms of MuJoCo's, no false detection before it (encoder model
+  // on), the release within 10 ms, pressing for at least 8 s
+  EXPECT_TRUE(ev["done"].get<bool>());
+  EXPECT_FALSE(ev["aborted"].get<bool>());
+  EXPECT_LT((*phase(s, "excite"))["theta_hat_relative_error_at_end"].get<double>(),
+            ev["theta_hat_relative_error_at_start"].get<double>());
+  const double latency = ev["detection_latency"].get<double>();
+  EXPECT_GE(latency, 0.0);
+  EXPECT_LE(latency, 5e-3 + 1e-9);
+  const double first = ev["first_contact_at"].get<double>();
+  int false_before = 0;
+  for (const auto& e : ev["log"])
+    false_before += e["event"] == "contact_detected" && !e["mujoco_contact"].get<bool>() &&
+                    e["t"].get<double>() < first;
+  EXPECT_EQ(false_before, 0);
+  ASSERT_TRUE(ev["release_latency"].is_number());
+  EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
+  EXPECT_GE(press["end"].get<double>() - press["start"].get<double>(), 8.0);
+  // what does not hold (docs/contact-tasks.md): printed, not asserted
+  std::cout << "[ goal missed? ] impact peak " << ev["impact_peak_lambda_mujoco"]
+            << " N (goal < 30 N); press max |lambda_mj - lambda_d| "
+            << press["max_abs_lambda_minus_lambda_d"] << " N (goal < 0.5 N), mean "
+            << press["mean_lambda_mujoco"] << " N for 10 N; false detections (all after the "
+            << "release) " << ev["false_detections"] << " (goal 0)\n";
+}
+
+}  // namespace
+}  // namespace apfc
