@@ -16,7 +16,7 @@ target_compile_definitions(apfc_cli PRIVATE
   APFC_MODELS_SOURCE_DIR="${PROJECT_SOURCE_DIR}/models"
   APFC_PROJECT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 install(TARGETS apfc_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT cli)
-install(FILES figures.py compare.py study.py DESTINATION ${CMAKE_INSTALL_DATADIR}/apfc
+install(FILES figures.py phase_figures.py compare.py study.py DESTINATION ${CMAKE_INSTALL_DATADIR}/apfc
         COMPONENT cli)
 
 # `apfc report`: web/ bundled by esbuild (npm ci from the committed package-lock.json) into one

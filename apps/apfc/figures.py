@@ -10,7 +10,8 @@ Reads RUN_DIR/trajectory.csv and RUN_DIR/summary.json; writes fig3.png ... fig8.
   drawn per link, each over its true value), fig8 input torques. With more than two joints each
   joint gets its own panel. A task-space run (trajectory.type: task) with RUN_DIR/tool_path.csv
   also gets fig_tool_path.png: the tool point's path seen along the constraint normal, and its
-  error along the normal.
+  error along the normal. A contact task (phases:) has its phases shaded and the detector's
+  contact and release marked on every figure, and fig_phases.png (phase_figures.py).
 """
 import argparse
 import csv
@@ -23,6 +24,8 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from phase_figures import PHASES, fig_phases, mark_phases  # noqa: E402  (beside this script)
 
 
 def read_csv(path):
@@ -63,6 +66,7 @@ def panels(k, title, per_panel):
 
 
 def finish(fig, axes, title, ylabel, path):
+    mark_phases(axes)
     for a in set(axes):
         a.grid(True, alpha=0.3)
         a.legend(loc="best", fontsize=8)
@@ -206,6 +210,8 @@ def main():
     with open(os.path.join(args.run_dir, "summary.json")) as f:
         summary = json.load(f)
     name = tex_safe(summary.get("scenario", {}).get("name", ""))
+    PHASES["phases"] = [p for p in summary.get("phases", []) if p.get("ran", True)]
+    PHASES["events"] = summary.get("events", {})
     t = cols["t"]
     q, qd = indexed(cols, "q"), indexed(cols, "qd")
     dq, dqd = indexed(cols, "dq"), indexed(cols, "dqd")
@@ -293,6 +299,9 @@ def main():
         fig.tight_layout()
         fig.savefig(os.path.join(out, "fig_mujoco_force.png"), dpi=110)
         plt.close(fig)
+
+    if PHASES["phases"] and "contact_mujoco" in cols:
+        fig_phases(t, cols, summary, name, out)
 
     # this run beside the comparison run (report.compare_with): force and its estimate
     cdir = os.path.join(args.run_dir, "compare")
