@@ -75,6 +75,8 @@ task:
   start_height: 0.05              # at rest 5 cm above the circle's start
   path_start_time: 1.0            # the circle from rest over its first second
   observer_gain: 100.0
+  adapt_in_contact: false         # theta_hat held from the switch on: adapting in contact moved it
+                                  # along the unobservable weight (press max error 9.6 N, 5.1 N held)
   free: {Lambda: 10, Gamma_scale: 0.1}   # K_v: controller.K_v
   excitation: {amplitude: 0.3, period: 4.0, cycles: 3, clearance: 0.06}
   approach: {accel_time: 0.2}

@@ -95,6 +95,7 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
   tau_con_.setZero(n_);
   tau_prev_.setZero(n_);
   theta_.setZero(l);
+  theta_switch_.setZero(l);
   q_from_.setZero(n_);
   qv_.setZero(n_);
   qdv_.setZero(n_);
@@ -179,6 +180,7 @@ void TaskPhases::startSwitch(bool to_constrained, double t, const VectorCRef& q,
     // theta_hat of the free-space law into the constrained law's fresh state
     free_.thetaHat(z_free_, theta_);
     seed_(theta_, qv_, qdv_, t, z_con_);
+    theta_switch_ = theta_;
     con_active_ = true;
     log(t, TaskEvent::Kind::SwitchToConstrained);
   } else {
@@ -360,6 +362,7 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
     const Status s2 = con_.evaluate(t, q, qd, con_ref_, z_con_, tau_con_, zd_con_);
     if (st == Status::Ok) st = s1 != Status::Ok ? s1 : s2;
     con_.advance(p_.period, zd_con_, z_con_);
+    if (!p_.adapt_in_contact) z_con_.head(theta_switch_.size()) = theta_switch_;
     con_.normalize(z_con_);
   }
   // 4. tau: (1 - beta) tau_from + beta tau_to over blend_time

@@ -55,6 +55,9 @@ const std::vector<ParamSpec>& phaseTaskKeys() {
       {"task.loss_policy", "string", "stop", "", "",
        "phases: a contact loss while pressing: stop (switch to the free law at once, run the "
        "first retract after press, end the task)."},
+      {"task.adapt_in_contact", "bool", "true", "", "",
+       "phases: false holds theta_hat in ramp, press and release at its value at the switch "
+       "(the weight along the normal is not observable in contact)."},
       {"task.detector.k_on", "number", "6", "", "> 0",
        "phases: contact threshold max(k_on sigma, on_floor) over the calibration window's "
        "bias."},

@@ -131,6 +131,7 @@ void readSettings(const Reader& rd, const Scenario& sc, const LoadState& ls, Pha
   tp.loss_fraction = rd.number("task.loss_fraction");
   tp.force_reached_fraction = rd.number("task.force_reached_fraction");
   rd.choice("task.loss_policy", {"stop"});
+  tp.adapt_in_contact = rd.boolean("task.adapt_in_contact");
   ContactDetectorParams& d = tp.detector;
   d.k_on = rd.number("task.detector.k_on");
   d.k_off = rd.number("task.detector.k_off");

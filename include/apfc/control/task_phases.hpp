@@ -72,6 +72,9 @@ struct TaskPhasesParams {
   double force_reached_fraction = 0.95;  // ForceReached when lambda_hat >= this * lambda_d
   double loss_fraction = 0.7;  // Press: a contact loss when lambda_hat - b < this * lambda_d, or
                                // on the detector's release; in [0, 1)
+  // false: theta_hat is held in the constrained phases at its value at the switch (in contact the
+  // weight along the normal cannot be told from the contact force, docs/contact-tasks.md)
+  bool adapt_in_contact = true;
   NormalMoveParams approach_move;  // IK and smoothing of Approach (speed: the phase's)
   NormalMoveParams retract_move;   // IK and smoothing of Retract (speed, distance: phase's)
 };
@@ -155,7 +158,7 @@ class TaskPhases {
   NormalMove approach_, retract_;
   int n_, r_;
   Vector z_free_, zd_free_, z_con_, zd_con_, tau_free_, tau_con_, tau_prev_, theta_, q_from_, qv_,
-      qdv_;
+      qdv_, theta_switch_;
   Matrix J_;
   Reference free_ref_, con_ref_, path_ref_;
   int phase_ = 0;
