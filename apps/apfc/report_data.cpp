@@ -128,6 +128,7 @@ std::unique_ptr<Scenario> rebuildScenario(const RunInput& run, std::string& why)
   // only the robot and the constraint are wanted: the plant is taken analytic
   values["plant"] = "analytic";
   values.erase("mujoco");
+  for (const char* k : {"phases", "task", "payload"}) values.erase(k);  // a contact task's (MuJoCo)
   if (values.contains("report")) values["report"].erase("compare_with");
   static int counter = 0;
   const fs::path tmp = fs::temp_directory_path() / ("apfc-report-" + std::to_string(getpid()) +

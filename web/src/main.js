@@ -120,7 +120,7 @@ function start() {
   const grid = el("div", { className: "plots" });
   plotSec.append(grid);
   main.append(plotSec);
-  state.plots = new Plots(grid, data.plot, runs.map((r) => r.name));
+  state.plots = new Plots(grid, data.plot, runs.map((r) => r.name), runs[0].summary);
   if (state.player) state.player.seek(0);
 
   Object.assign(api, {

@@ -60,6 +60,44 @@ function timeLine(getTime) {
   };
 }
 
+// A contact task's phases (summary.json "phases", issue 12) as shaded bands behind the series, and
+// the detector's contact and release (summary "events") as vertical lines.
+const PHASE_FILL = {
+  move: "rgba(0,0,0,0.05)", excite: "rgba(240,180,60,0.15)", hold: "rgba(0,0,0,0.03)",
+  approach: "rgba(60,140,230,0.12)", ramp: "rgba(230,80,80,0.12)", press: "rgba(230,60,60,0.2)",
+  release: "rgba(160,90,220,0.15)", retract: "rgba(60,180,60,0.12)",
+};
+function phaseBands(summary) {
+  const phases = ((summary && summary.phases) || []).filter((p) => p.start != null);
+  const ev = (summary && summary.events) || {};
+  const marks = [["contact_detected_at", "#2f9e44"], ["release_detected_at", "#862e9c"], ["contact_lost_at", "#e03131"]];
+  return {
+    hooks: {
+      drawClear: (u) => {
+        if (!phases.length) return;
+        const c = u.ctx, top = u.bbox.top, h = u.bbox.height;
+        c.save();
+        for (const p of phases) {
+          const a = u.valToPos(p.start, "x", true), b = u.valToPos(p.end, "x", true);
+          c.fillStyle = PHASE_FILL[p.kind] || "rgba(0,0,0,0.04)";
+          c.fillRect(a, top, b - a, h);
+        }
+        for (const [key, color] of marks) {
+          if (ev[key] == null) continue;
+          const x = Math.round(u.valToPos(ev[key], "x", true));
+          c.strokeStyle = color;
+          c.lineWidth = devicePixelRatio;
+          c.beginPath();
+          c.moveTo(x, top);
+          c.lineTo(x, top + h);
+          c.stroke();
+        }
+        c.restore();
+      },
+    },
+  };
+}
+
 // Tick labels that stay distinct for tiny or huge values (a residual of 1e-14).
 function tickLabels(splits) {
   const m = Math.max(...splits.map((v) => Math.abs(v)));
@@ -68,7 +106,7 @@ function tickLabels(splits) {
 }
 
 export class Plots {
-  constructor(container, plot, runNames) {
+  constructor(container, plot, runNames, summary) {
     this.charts = [];
     this.time = null;
     this.x = plot.x;
@@ -113,7 +151,7 @@ export class Plots {
         axes: [{ label: "time t [s]", size: 38 }, { size: 62, values: (uu, splits) => tickLabels(splits) }],
         cursor: { y: false, sync: { key: sync.key, setSeries: false }, drag: { x: true, y: false, setScale: true } },
         legend: { live: true },
-        plugins: [wheelPan(setRange), timeLine(() => this.time)],
+        plugins: [wheelPan(setRange), timeLine(() => this.time), phaseBands(summary)],
         hooks: {
           setScale: [(uu, key) => { if (key === "x" && !this.syncing) this.setRange(uu.scales.x.min, uu.scales.x.max, uu); }],
         },
