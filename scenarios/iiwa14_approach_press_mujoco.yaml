@@ -1,6 +1,6 @@
 # The whole contact task on MuJoCo's iiwa14 (issue 12, docs/contact-tasks.md): the arm starts at
 # rest 5 cm above the table, rises to 15 cm, identifies in free motion (a Fourier excitation),
-# comes back to 5 cm above the circle's start while the detector calibrates, approaches at 5 cm/s,
+# comes back to 5 cm above the circle's start while the detector calibrates, approaches at 3 cm/s,
 # detects the contact without a force sensor, ramps to 10 N, presses 9 s along the circle (from
 # rest over its first second), releases and retracts. A 2 kg payload 2 cm beyond the tool point is
 # known to MuJoCo only. The law in contact is scenarios/iiwa14_table_sensorless_mujoco.yaml's,
@@ -80,13 +80,13 @@ task:
   free: {Lambda: 10, Gamma_scale: 0.1}   # K_v: controller.K_v
   excitation: {amplitude: 0.3, period: 4.0, cycles: 3, clearance: 0.06}
   approach: {accel_time: 0.2}
-  retract: {accel_time: 0.02, stop_time: 0.3}
+  retract: {accel_time: 0.2, stop_time: 0.3}   # 0.02 s: the arm rings, 5 false detections
 phases:
   - {kind: move, name: move_up, height: 0.15, duration: 2.0}
   - {kind: excite, name: excite}
   - {kind: move, name: move_to_hover, height: 0.05, duration: 2.0, calibrate: true, settle: 0.2}
   - {kind: hold, name: hold_calibrate, duration: 1.0, calibrate: true}
-  - {kind: approach, name: approach, speed: 0.05, duration: 6.0}
+  - {kind: approach, name: approach, speed: 0.03, duration: 6.0}   # 0.05 m/s: impact 31 N
   - {kind: ramp, name: ramp, lambda_d: 10.0, duration: 0.5}
   - {kind: press, name: press, duration: 9.0}
   - {kind: release, name: release, lambda_d: 3.0, duration: 0.3}

@@ -202,7 +202,7 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   const nlohmann::json& press = *phase(s, "press");
   // what holds on this arm: the sequence runs through, the estimate improves in free motion,
   // contact is detected within 0..5 ms of MuJoCo's, no false detection before it (encoder model
-  // on), the release within 10 ms, pressing for at least 8 s
+  // on), the impact peak below 3 lambda_d, the release within 10 ms, pressing for at least 8 s
   EXPECT_TRUE(ev["done"].get<bool>());
   EXPECT_FALSE(ev["aborted"].get<bool>());
   EXPECT_LT((*phase(s, "excite"))["theta_hat_relative_error_at_end"].get<double>(),
@@ -219,9 +219,9 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   ASSERT_TRUE(ev["release_latency"].is_number());
   EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
   EXPECT_GE(press["end"].get<double>() - press["start"].get<double>(), 8.0);
+  EXPECT_LT(ev["impact_peak_lambda_mujoco"].get<double>(), 3.0 * 10.0);
   // what does not hold (docs/contact-tasks.md): printed, not asserted
-  std::cout << "[ goal missed? ] impact peak " << ev["impact_peak_lambda_mujoco"]
-            << " N (goal < 30 N); press max |lambda_mj - lambda_d| "
+  std::cout << "[ goal missed ] press max |lambda_mj - lambda_d| "
             << press["max_abs_lambda_minus_lambda_d"] << " N (goal < 0.5 N), mean "
             << press["mean_lambda_mujoco"] << " N for 10 N; false detections (all after the "
             << "release) " << ev["false_detections"] << " (goal 0)\n";
