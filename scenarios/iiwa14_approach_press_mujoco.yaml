@@ -3,10 +3,10 @@
 # comes back to 5 cm above the circle's start while the detector calibrates, approaches at 3 cm/s,
 # detects the contact without a force sensor, ramps to 10 N, presses 9 s along the circle (from
 # rest over its first second), releases and retracts. A 2 kg payload 2 cm beyond the tool point is
-# known to MuJoCo only. The law in contact is scenarios/iiwa14_table_sensorless_mujoco.yaml's,
-# started from the arm's nominal parameters. Encoders of 2^20 counts per turn, the velocity from
-# the counts through a 2 ms filter. The issue's force goals are not met on this arm (the payload's
-# weight is identified only in part): the numbers are in docs/contact-tasks.md.
+# known to MuJoCo only. The law in contact is scenarios/iiwa14_table_sensorless_mujoco.yaml's with
+# the momentum observer as its force estimate, started from the arm's nominal parameters and held
+# in contact. Encoders of 2^20 counts per turn, the velocity from the counts through a 2 ms filter.
+# The pressing goal (max error < 0.5 N) is not met on this arm: docs/contact-tasks.md.
 name: iiwa14_approach_press_mujoco
 description: "iiwa14: identify, approach, detect, press 10 N along the circle, release, retract; unknown 2 kg payload"
 plant: mujoco
@@ -62,7 +62,8 @@ controller:
   rho_f: 1.0
   theta_hat0_scale: 1.0     # the bare arm's nominal parameters: the payload is the unknown
   taylor: {p: 2, T: 0.4}   # unused by the model multiplier
-  estimator: model_multiplier
+  estimator: momentum_observer   # the residual at the theta_hat of free space: the model multiplier
+                                 # reads 7.2 N for MuJoCo's 13.6 N (press max error 5.0 N, 1.7 N here)
   adaptation: composite
   composite: {gain: 10, filter_bandwidth: 10}
   inertia_floor: 2.0e-4

@@ -220,6 +220,10 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
   EXPECT_GE(press["end"].get<double>() - press["start"].get<double>(), 8.0);
   EXPECT_LT(ev["impact_peak_lambda_mujoco"].get<double>(), 3.0 * 10.0);
+  // the run is deterministic
+  const RunOutput again = runScenario(*loadScenario(scenarioPath("iiwa14_approach_press_mujoco")));
+  EXPECT_EQ(again.summary["events"], s["events"]);
+  EXPECT_EQ(again.summary["phases"], s["phases"]);
   // what does not hold (docs/contact-tasks.md): printed, not asserted
   std::cout << "[ goal missed ] press max |lambda_mj - lambda_d| "
             << press["max_abs_lambda_minus_lambda_d"] << " N (goal < 0.5 N), mean "
