@@ -193,6 +193,34 @@ TEST(PhaseScenarios, TheLoaderRefusesBadPhases) {
 namespace apfc {
 namespace {
 
+TEST(PhaseScenarios, PayloadShiftsTheAnalyticPlantOnly) {
+  // payload: on the analytic plant the true parameters move (the plant's), the controller's do not
+  const auto sc = loadScenario(scenarioPath("paper_2link_sensorless"),
+                               {"robot.parameterization=base", "payload.mass=0.5",
+                                "controller.theta_hat0=[1.3333333333333333, 0.5, "
+                                "0.3333333333333333, 1.5, 0.5]"});
+  ASSERT_NE(sc->payload, nullptr);
+  const Vector theta_plant = sc->makeDynamics()->theta();
+  // m = 0.5 kg at the tip (l1 = l2 = 1, centre on the tip): theta gains m l1^2, m l1 l2, m l2^2,
+  // m l1, m l2
+  const Vector shift = theta_plant - sc->model->parameters();
+  for (int i = 0; i < 5; ++i) EXPECT_NEAR(shift[i], 0.5, 1e-12) << i;
+  const auto bare = loadScenario(scenarioPath("paper_2link_sensorless"),
+                                 {"robot.parameterization=base",
+                                  "controller.theta_hat0=[1.3333333333333333, 0.5, "
+                                  "0.3333333333333333, 1.5, 0.5]"});
+  EXPECT_EQ(sc->model->parameters(), bare->model->parameters());  // the controller's model
+  EXPECT_EQ(bare->makeDynamics()->theta(), bare->model->parameters());
+  // phases refuse the analytic plant; a payload alone on the masses parameterisation too
+  std::string what;
+  try {
+    loadScenario(scenarioPath("paper_2link_sensorless"), {"payload.mass=0.5"});
+  } catch (const ScenarioError& e) {
+    what = e.what();
+  }
+  EXPECT_NE(what.find(": payload: "), std::string::npos) << what;
+}
+
 TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   const RunOutput out = runScenario(*loadScenario(scenarioPath("iiwa14_approach_press_mujoco")));
   ASSERT_TRUE(out.result.ok()) << out.result.message;
