@@ -313,8 +313,24 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
       mj_release = c.lost_at;
       break;
     }
+  // a missed loss: MuJoCo loses the contact for 10 ms or more before the release phase, and the
+  // detector neither releases nor declares the loss within 10 ms of its start
+  int missed_losses = 0;
+  for (const auto& c : plant.contactLossEvents()) {
+    const double dur = c.regained_at >= 0.0 ? c.regained_at - c.lost_at : res.t_end - c.lost_at;
+    if (dur < 10e-3 || (release_start >= 0.0 && c.lost_at >= release_start)) continue;
+    bool seen = false;
+    for (int i = 0; i < std::min(task.eventCount(), TaskPhases::kMaxEvents); ++i) {
+      const TaskEvent& e = task.event(i);
+      seen |=
+          (e.kind == TaskEvent::Kind::ContactReleased || e.kind == TaskEvent::Kind::ContactLost) &&
+          e.t >= c.lost_at - 10e-3 && e.t <= c.lost_at + 10e-3;
+    }
+    missed_losses += !seen;
+  }
   const double first = plant.firstContactTime();
   nlohmann::json& ev = out.events;
+  ev["missed_losses"] = missed_losses;
   ev["first_contact_at"] = orNull(first);
   ev["contact_detected_at"] = orNull(detected);
   ev["detection_latency"] =

@@ -58,6 +58,7 @@ TEST(PhaseScenarios, TwoLinkMeetsTheGoals) {
   EXPECT_LE(latency, 5e-3 + 1e-9);
   EXPECT_EQ(ev["false_detections"].get<int>(), 0);
   EXPECT_EQ(ev["false_releases"].get<int>(), 0);
+  EXPECT_EQ(ev["missed_losses"].get<int>(), 0);
   EXPECT_LT(ev["impact_peak_lambda_mujoco"].get<double>(), 3.0 * 6.0);
   const nlohmann::json& press = *phase(s, "press");
   EXPECT_LT(press["max_abs_lambda_minus_lambda_d"].get<double>(), 0.5);
@@ -113,6 +114,7 @@ TEST(PhaseScenarios, ContactLostMidPressStopsSafely) {
   EXPECT_LE(lost - mj_lost, 10e-3);
   EXPECT_TRUE(ev["aborted"].get<bool>());
   EXPECT_TRUE(ev["done"].get<bool>());
+  EXPECT_EQ(ev["missed_losses"].get<int>(), 0);
   // the policy ran: no release, the retract did, from the loss on
   EXPECT_FALSE((*phase(s, "release"))["ran"].get<bool>());
   EXPECT_GE((*phase(s, "retract"))["start"].get<double>(), lost - 1e-9);
@@ -244,6 +246,7 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
     false_before += e["event"] == "contact_detected" && !e["mujoco_contact"].get<bool>() &&
                     e["t"].get<double>() < first;
   EXPECT_EQ(false_before, 0);
+  EXPECT_EQ(ev["missed_losses"].get<int>(), 0);
   ASSERT_TRUE(ev["release_latency"].is_number());
   EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
   EXPECT_GE(press["end"].get<double>() - press["start"].get<double>(), 8.0);
