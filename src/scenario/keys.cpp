@@ -4,6 +4,7 @@
 
 #include "apfc/control/paper_params.hpp"
 #include "apfc/core/default_text.hpp"
+#include "apfc/scenario/phase_keys.hpp"
 #include "apfc/sim/constrained_dynamics.hpp"
 #include "apfc/sim/simulation.hpp"
 
@@ -351,6 +352,7 @@ const std::vector<KeySpec>& scenarioKeys() {
     add(forceSensorKeys());
     add(simulationKeys());
     add(mujocoKeys());
+    add(phaseTaskKeys());
     add(sensorKeys());
     add(reportKeys());
     add(disturbanceKeys());
