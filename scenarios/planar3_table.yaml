@@ -34,6 +34,7 @@ controller:
   Gamma3: 10
   k_eps: 1.0
   eps0: 100.0
+  eps_min: 0.0        # the default before controller.tuning: auto (results unchanged)
   rho_f: 1.0
   theta_hat0_scale: 0.8
   taylor: {p: 2, T: 0.4}

@@ -4,28 +4,11 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apfc/scenario/tuning_problem.hpp"
+
 namespace apfc::cli {
 
-TuningProblem tuningProblem(const Scenario& s) {
-  TuningProblem p;
-  p.model = s.model.get();
-  p.constraint = s.constraint.get();
-  p.theta_hat0 = s.paper.theta_hat0;
-  p.q0 = s.q0;
-  p.Ts = s.sim.control_period;
-  p.rho = s.paper.rho_f;
-  const Vector& theta = s.model->parameters();
-  p.param_error = theta.norm() > 0.0 ? (s.paper.theta_hat0 - theta).norm() / theta.norm() : 0.0;
-  auto ref = s.makeMotionReference();
-  Reference r(s.model->nq(), s.constraint->dim(), 0);
-  for (double t = 0.0; t < s.sim.duration; t += 0.01) {
-    if (ref->evaluate(t, r) != Status::Ok) {
-      throw std::invalid_argument("the reference failed at t = " + std::to_string(t) + " s");
-    }
-    p.path.push_back({r.q, r.qd, r.qdd});
-  }
-  return p;
-}
+TuningProblem tuningProblem(const Scenario& s) { return scenarioTuningProblem(s); }
 
 std::string tuningYaml(const TuningResult& t) {
   std::ostringstream os;

@@ -12,6 +12,10 @@ const char* toString(AdaptationLaw a) noexcept {
       return "gradient";
     case AdaptationLaw::Composite:
       return "composite";
+    case AdaptationLaw::Natural:
+      return "natural";
+    case AdaptationLaw::NaturalComposite:
+      return "natural_composite";
   }
   return "unknown";
 }
@@ -19,7 +23,10 @@ const char* toString(AdaptationLaw a) noexcept {
 AdaptationLaw parseAdaptationLaw(const std::string& name) {
   if (name == "gradient") return AdaptationLaw::Gradient;
   if (name == "composite") return AdaptationLaw::Composite;
-  throw std::invalid_argument("adaptation: unknown value '" + name + "' (gradient, composite)");
+  if (name == "natural") return AdaptationLaw::Natural;
+  if (name == "natural_composite") return AdaptationLaw::NaturalComposite;
+  throw std::invalid_argument("adaptation: unknown value '" + name +
+                              "' (gradient, composite, natural, natural_composite)");
 }
 
 TangentPredictionFilter::TangentPredictionFilter(const RobotModel& model,

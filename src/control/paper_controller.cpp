@@ -5,6 +5,8 @@
 
 #include "apfc/control/composite_adaptation.hpp"
 #include "apfc/control/inertia_floor.hpp"
+#include "apfc/control/natural_adaptation_law.hpp"
+#include "apfc/control/paper_controller_failure.hpp"
 #include "apfc/estimation/blend_source.hpp"
 #include "apfc/estimation/filtered_source.hpp"
 #include "apfc/estimation/measured_source.hpp"
@@ -67,6 +69,17 @@ std::unique_ptr<ParameterAdaptation> makeParameterAdaptation(const RobotModel& m
   if (p.adaptation == AdaptationLaw::Composite)
     return std::make_unique<CompositeAdaptation>(model, constraint, p.theta_hat0, p.Gamma1,
                                                  p.composite);
+  if (p.adaptation == AdaptationLaw::Natural || p.adaptation == AdaptationLaw::NaturalComposite) {
+    // the log-det law on the pseudo-inertias; gamma from Gamma1 unless given
+    int links = 0, extra = 0;
+    naturalLayout(model, links, extra);
+    const Vector gamma = p.natural_gamma.size() > 0
+                             ? p.natural_gamma
+                             : naturalGammaFromGamma1(p.Gamma1, p.theta_hat0, links, extra);
+    const bool comp = p.adaptation == AdaptationLaw::NaturalComposite;
+    return std::make_unique<NaturalAdaptationLaw>(model, constraint, p.theta_hat0, gamma,
+                                                  comp ? &p.composite : nullptr);
+  }
   return std::make_unique<GradientAdaptation>(p.theta_hat0, p.Gamma1);
 }
 
@@ -94,7 +107,11 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
       source_(source ? std::move(source) : makeMultiplierSource(model, constraint, law_.params())),
       projectors_(makeParameterProjectors(model, law_.params())),
       q0_(Vector::Zero(model.nq())),
-      qd0_(Vector::Zero(model.nq())) {
+      qd0_(Vector::Zero(model.nq())),
+      model_(model),
+      constraint_(constraint),
+      last_q_(Vector::Zero(model.nq())),
+      last_theta_(Vector::Zero(model.numParameters())) {
   // z laid out by the parts' declared sizes
   auto place = [this](int size) {
     const Block b{nz_, size};
@@ -182,6 +199,9 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
   auto xa_dot = zdot.segment(adapt_blk_.offset, adapt_blk_.size);
   auto xs_dot = zdot.segment(source_blk_.offset, source_blk_.size);
   const double eps = z[eps_blk_.offset];
+  last_q_ = q;
+  last_theta_ = theta_hat;
+  last_eps_ = eps;
 
   // the multiplier estimate lambda_hat = a + B_tau tau, then the torque of eq. 30
   Status st = source_->estimate(t, q, qd, theta_hat, xs, data_.a, data_.B_tau);
@@ -201,6 +221,13 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
   st = source_->derivative(lp, xs, xs_dot);
   zdot[eps_blk_.offset] = law_.epsRate(eps);
   return st;
+}
+
+Status PaperController::explainFailure(double Ts, std::string& why) const {
+  const FailureCause c = explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_,
+                                             last_eps_, data_.rho, Ts);
+  why = c.what;
+  return c.status;
 }
 
 std::vector<std::string> PaperController::signalNames() const {

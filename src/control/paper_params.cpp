@@ -10,6 +10,11 @@ namespace apfc {
 
 const std::vector<ParamSpec>& paperControllerParamSpecs() {
   static const std::vector<ParamSpec> specs = {
+      {"tuning", "string", "auto", "", "auto, off",
+       "auto: the gains a file leaves out (K_v, P, eps_min, Gamma1, and composite.gain and "
+       "composite.filter_bandwidth for a composite law) are designed from the model "
+       "(docs/tuning.md) for the paper-law controllers, and explicit gains that violate the "
+       "sampled loop's margin are warned about; off: the defaults listed here."},
       {"K_v", "matrix", "30", "", "SPD",
        "Velocity-error gain K_v (n x n); eq. 46 wants its smallest eigenvalue > 1/2. Scalar, "
        "diagonal list or full rows."},
@@ -51,12 +56,17 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
       {"blend.source", "string", "model_multiplier", "", "",
        "blend: the observable estimate, model_multiplier or momentum_observer."},
       {"adaptation", "string", "(from controller.type)", "", "",
-       "Parameter law: gradient (eq. 31, the paper) or composite (tracking + tangent-space "
-       "prediction error, docs/sensorless.md). Overrides what a registry name sets."},
+       "Parameter law: gradient (eq. 31, the paper), composite (tracking + tangent-space "
+       "prediction error, docs/sensorless.md), natural or natural_composite (the log-det law on "
+       "the links' pseudo-inertias, physically consistent at every step; needs "
+       "robot.parameterization: full). Overrides what a registry name sets."},
       {"composite.gain", "number", "1000", "(rad/s)/(N m)", ">= 0",
        "composite: prediction-error weight k_e."},
       {"composite.filter_bandwidth", "number", "10", "1/s", "> 0",
        "composite: bandwidth of the torque/regressor filter."},
+      {"natural.gamma", "vector", "(from Gamma1)", "", "> 0",
+       "natural: weight of each link's divergence, then of each extra parameter (L + E; a "
+       "scalar: all); default Gamma1_mm theta_hat0_m^2 per link (its mass entry)."},
       {"theta_min", "vector", "", "", "", "Lower bounds of theta_hat (l), with theta_max."},
       {"theta_max", "vector", "", "", "", "Upper bounds of theta_hat (l), with theta_min."},
       {"inertia_floor", "number", "0", "kg m^2", ">= 0",

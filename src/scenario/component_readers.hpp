@@ -38,4 +38,8 @@ void readDisturbance(const Reader& rd, Scenario& sc, const LoadState& ls);  // d
 // mujoco_timestep: the MuJoCo step when the plant is MuJoCo (else <= 0).
 void checkRunSize(const Reader& rd, const Scenario& sc, double mujoco_timestep);
 
+// controller.tuning and the gains it designs (read_tuning.cpp); called by readController once
+// theta_hat0 and the laws are known.
+void readGains(const Reader& rd, Scenario& sc, const LoadState& ls);
+
 }  // namespace apfc::scenario

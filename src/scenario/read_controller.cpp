@@ -1,5 +1,6 @@
 // controller.*: the name (controller_names.hpp), the paper law's parameters (ranges from
 // paperControllerParamSpecs(), checked by PaperControllerParams::violations()) and the baselines'.
+#include "apfc/control/natural_adaptation_law.hpp"
 #include "apfc/core/matrix_checks.hpp"
 #include "apfc/scenario/controller_names.hpp"
 #include "component_readers.hpp"
@@ -22,8 +23,26 @@ Matrix spdMatrix(const Reader& rd, const char* key, int dim, bool semi = false) 
   return A;
 }
 
-void readPaperParams(const Reader& rd, Scenario& sc, const ControllerName& name, int n, int r,
-                     int l) {
+// natural.gamma (L + E, or a scalar for all), when given; the law's layout checked here
+void readNaturalGamma(const Reader& rd, const RobotModel& model, PaperControllerParams& p) {
+  int links = 0, extra = 0;
+  try {
+    naturalLayout(model, links, extra);
+  } catch (const std::exception& e) {
+    rd.fail("controller.adaptation", e.what());
+  }
+  if (!rd.has("controller.natural.gamma")) return;
+  const char* key = "controller.natural.gamma";
+  if (rd.node(key).IsScalar())
+    p.natural_gamma = Vector::Constant(links + extra, rd.toNumber(key, rd.node(key)));
+  else
+    p.natural_gamma = rd.vector(key, links + extra);
+  if (!(p.natural_gamma.array() > 0.0).all()) rd.fail(key, "expected entries > 0");
+}
+
+void readPaperParams(const Reader& rd, Scenario& sc, const ControllerName& name,
+                     const LoadState& ls) {
+  const int n = ls.n, r = ls.r, l = ls.l;
   PaperControllerParams& p = sc.paper;
   p.taylor.p = static_cast<int>(rd.integer("controller.taylor.p"));
   p.taylor.T = rd.number("controller.taylor.T");
@@ -37,10 +56,7 @@ void readPaperParams(const Reader& rd, Scenario& sc, const ControllerName& name,
     rd.fail("controller.taylor.T", "expected an interval >= the step " + fmt(step) +
                                        " s it is evaluated at, got " + fmt(p.taylor.T));
   // gains: shapes by the reader (before allocation), the rest by violations() below
-  p.K_v = rd.matrix("controller.K_v", n, n);
-  p.P = rd.matrix("controller.P", n, n);
   p.K_f = rd.matrix("controller.K_f", n, n);
-  p.Gamma1 = rd.matrix("controller.Gamma1", l, l);
   p.Gamma3 = rd.matrix("controller.Gamma3", r * p.taylor.p, r * p.taylor.p);
   p.B = rd.matrix("controller.B", n, n);
   p.rho_f = rd.unchecked("controller.rho_f");
@@ -55,7 +71,6 @@ void readPaperParams(const Reader& rd, Scenario& sc, const ControllerName& name,
   p.eta = rd.unchecked("controller.eta");
   p.k_eps = rd.unchecked("controller.k_eps");
   p.eps0 = rd.unchecked("controller.eps0");
-  p.eps_min = rd.unchecked("controller.eps_min");
   if (rd.has("controller.theta_hat0") == rd.has("controller.theta_hat0_scale"))
     rd.fail("controller", "expected exactly one of theta_hat0 or theta_hat0_scale");
   if (rd.has("controller.theta_hat0")) {
@@ -85,13 +100,17 @@ void readPaperParams(const Reader& rd, Scenario& sc, const ControllerName& name,
   p.blend.weight = rd.unchecked("controller.blend.weight");
   p.blend.source = parseMultiplierEstimator(
       rd.choice("controller.blend.source", {"model_multiplier", "momentum_observer"}));
-  const std::string adapt = rd.has("controller.adaptation")
-                                ? rd.choice("controller.adaptation", {"gradient", "composite"})
-                                : name.adaptation;
+  const std::string adapt =
+      rd.has("controller.adaptation")
+          ? rd.choice("controller.adaptation",
+                      {"gradient", "composite", "natural", "natural_composite"})
+          : name.adaptation;
   rd.record("controller.adaptation", adapt);
   p.adaptation = parseAdaptationLaw(adapt);
-  p.composite.gain = rd.unchecked("controller.composite.gain");
-  p.composite.filter_bandwidth = rd.unchecked("controller.composite.filter_bandwidth");
+  if (p.adaptation == AdaptationLaw::Natural || p.adaptation == AdaptationLaw::NaturalComposite)
+    readNaturalGamma(rd, *sc.model, p);
+  // K_v, P, eps_min, Gamma1, composite.*: the file's, else designed (controller.tuning)
+  readGains(rd, sc, ls);
   p.inertia_floor = rd.unchecked("controller.inertia_floor");
   if (rd.has("controller.theta_min") != rd.has("controller.theta_max"))
     rd.fail("controller", "expected both theta_min and theta_max, or neither");
@@ -125,7 +144,7 @@ void readController(const Reader& rd, Scenario& sc, const LoadState& ls) {
   const ControllerName& name = *findControllerName(type);
   sc.controller_type = name.law;
   rd.record("controller.law", name.law);
-  readPaperParams(rd, sc, name, n, r, l);
+  readPaperParams(rd, sc, name, ls);
 
   // the baselines (docs/baselines.md)
   ReducedStateParams& rs = sc.reduced_state;

@@ -9,6 +9,7 @@
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/scenario/arm_geometry.hpp"
 #include "apfc/scenario/csv_sink.hpp"
+#include "apfc/scenario/tuning_problem.hpp"
 #include "apfc/sim/analytic_plant.hpp"
 #ifdef APFC_HAVE_MUJOCO
 #include "apfc/mujoco/mujoco_plant.hpp"
@@ -162,6 +163,11 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   if (!out.result.ok()) s["error"] = out.result.message;
   s["metrics"] = metricsJson(out.metrics);
   s["metrics"]["final_theta_hat_names"] = sc.model->parameterNames();
+  // the gains' design and margins (controller.tuning), the observability floor (paper laws)
+  if (sc.values.contains("controller") && sc.values["controller"].contains("tuning_design"))
+    s["tuning"] = sc.values["controller"]["tuning_design"];
+  if (sc.controller_type == "paper" || sc.controller_type == "adaptive_sensor")
+    s["metrics"].update(forceErrorFloorJson(sc));
   // the tool point in Cartesian space against the desired one, after the transient
   if (out.result.ok()) s["cartesian"] = cartesian.metrics();
   // a law without a multiplier estimate has no estimation error

@@ -96,10 +96,18 @@ bool bounded(const VectorCRef& v, double bound) {
   return v.allFinite() && v.cwiseAbs().maxCoeff() < bound;
 }
 
-void fail(SimulationResult& res, Status s, double t, const std::string& what) {
+void fail(SimulationResult& res, Status s, double t, const std::string& what,
+          const Controller* ctrl = nullptr, double Ts = 0.0) {
   res.status = s;
   res.t_end = t;
   res.message = what + " at t = " + std::to_string(t) + " s: " + toString(s);
+  // the cause, named from the controller's last state, before the symptom
+  std::string why;
+  const Status cause = ctrl ? ctrl->explainFailure(Ts, why) : Status::Ok;
+  if (why.empty()) return;
+  if (cause != Status::Ok) res.status = cause;
+  res.message = what + " at t = " + std::to_string(t) + " s: " + why;
+  if (cause != s) res.message += std::string(" (then: ") + toString(s) + ")";
 }
 
 long numOutputs(const SimulationOptions& o) {
@@ -223,7 +231,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
       if (te < t_out - tol) t_stop = te;
       st = integ.integrate(x, t, t_stop, rhs, post);
       if (st != Status::Ok) {
-        fail(res, st, t, "integration");
+        fail(res, st, t, "integration", &ctrl);
         res.steps = integ.steps();
         return res;
       }
@@ -232,7 +240,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
     }
     st = record(t);
     if (st != Status::Ok) {
-      fail(res, st, t, "output");
+      fail(res, st, t, "output", &ctrl);
       res.steps = integ.steps();
       return res;
     }
@@ -306,7 +314,7 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
     if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
     res.faults = sampled.counters();
     if (st != Status::Ok) {
-      fail(res, st, t, "controller");
+      fail(res, st, t, "controller", &ctrl, opt.control_period);
       res.steps = plant.steps();
       return res;
     }
@@ -326,7 +334,7 @@ SimulationResult simulateSampled(Plant& plant, Controller& ctrl, ReferenceGenera
         (!bounded(plant.q(), opt.divergence_bound) || !bounded(plant.qd(), opt.divergence_bound)))
       st = Status::Diverged;
     if (st != Status::Ok) {
-      fail(res, st, t, "plant integration");
+      fail(res, st, t, "plant integration", &ctrl, opt.control_period);
       res.steps = plant.steps();
       return res;
     }

@@ -33,9 +33,10 @@
 
 namespace apfc {
 
-enum class AdaptationLaw { Gradient, Composite };
+// Natural, NaturalComposite: the physically consistent law (natural_adaptation_law.hpp).
+enum class AdaptationLaw { Gradient, Composite, Natural, NaturalComposite };
 
-// "gradient", "composite".
+// "gradient", "composite", "natural", "natural_composite".
 const char* toString(AdaptationLaw a) noexcept;
 // Inverse of toString; throws std::invalid_argument listing the valid names.
 AdaptationLaw parseAdaptationLaw(const std::string& name);

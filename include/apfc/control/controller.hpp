@@ -62,6 +62,10 @@ class Controller {
   virtual const Vector& actuatorTorque() const = 0;
   virtual std::vector<std::string> signalNames() const { return {}; }
   virtual void signals(VectorRef /*out*/) const noexcept {}
+  // After a failed evaluation or a diverged step: its cause named from the last evaluated state
+  // (why: one line with the numbers), and the status that names it; Ok and why empty when no
+  // cause is found. Ts: the control period (0: continuous). Not for the loop (allocates).
+  virtual Status explainFailure(double /*Ts*/, std::string& /*why*/) const { return Status::Ok; }
 };
 
 // Runs a Controller at a fixed sample period: the adaptive laws are integrated over each sample

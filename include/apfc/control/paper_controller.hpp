@@ -76,6 +76,9 @@ class PaperController final : public Controller {
   const Vector& actuatorTorque() const override { return data_.Gamma; }
   std::vector<std::string> signalNames() const override;
   void signals(VectorRef out) const noexcept override;
+  // M_hat indefinite, the sampled margin exceeded, J M_hat^-1 J^T singular
+  // (paper_controller_failure.hpp), at the last evaluated q and theta_hat.
+  Status explainFailure(double Ts, std::string& why) const override;
 
   const PaperControllerParams& params() const { return law_.params(); }
   // Identifiability of theta on the constrained motion so far (composite law's record; rank 0
@@ -102,7 +105,11 @@ class PaperController final : public Controller {
   std::vector<int> n_proj_signals_;
   bool have_q0_ = false;
   Vector q0_, qd0_;
-  Status pending_ = Status::Ok;  // trouble to report on the next evaluate (a bad force reading)
+  Status pending_ = Status::Ok;
+  const RobotModel& model_;
+  const HolonomicConstraint& constraint_;
+  Vector last_q_, last_theta_;  // the last evaluated state, for explainFailure()
+  double last_eps_ = 0.0;       // trouble to report on the next evaluate (a bad force reading)
 };
 
 // The parts PaperController composes, from its parameters (configuration time; may throw).

@@ -45,10 +45,13 @@ struct PaperControllerParams {
     // The observable estimate: model_multiplier or momentum_observer (blend.source).
     MultiplierEstimator source = MultiplierEstimator::ModelMultiplier;
   } blend;
-  // Parameter adaptation: gradient (eq. 31) | composite.
+  // Parameter adaptation: gradient (eq. 31) | composite | natural | natural_composite.
   AdaptationLaw adaptation = AdaptationLaw::Gradient;
   // Composite law: prediction-error weight k_e [(rad/s)/(N m)], >= 0; filter bandwidth [1/s], > 0.
   CompositeAdaptationParams composite;
+  // Natural law: weight gamma of each link's log-det divergence, then of each extra parameter
+  // (L + E, > 0), or empty: from Gamma1 (naturalGammaFromGamma1, natural_adaptation_law.hpp).
+  Vector natural_gamma;
   // Box for theta_hat (l each, theta_min <= theta_hat0 <= theta_max), or both empty: no bounds.
   // Bounds need a diagonal Gamma1 (the projection is coordinate-wise).
   Vector theta_min, theta_max;

@@ -1,0 +1,76 @@
+// The physically consistent parameter law of the paper's controller: the log-det natural-gradient
+// law of natural_adaptation.hpp (Lee, Kwon, Park and Wensing, "Natural adaptive control for robot
+// manipulators with physically consistent parameter adaptation") behind the ParameterAdaptation
+// interface, in its tracking form and with the composite prediction-error term.
+//
+// Parameters theta (l = 10 L + E): the 10 inertial parameters of each of the L links of a full
+// parameterisation (chain.hpp's order), then E positive scalars (friction, armature). With the
+// Euclidean gradient
+//   g = Y^T xb2                                       tracking form (eq. 31 with Y = -Y1)
+//   g = Y^T xb2 + k_e Y_f^T (Y_f theta_hat - tau_f)   composite form (composite_adaptation.hpp)
+// the rate is the natural gradient of the log-det metric, per link and per scalar
+//   J_hat_i_dot = -gamma_i^-1 J_hat_i G_i J_hat_i,   tr(G_i J) = g_i . pi,    x_j_dot = -x_j^2 g_j /
+//   gamma_j,
+// which keeps the Lyapunov argument of eq. 47 with the divergence in place of theta_tilde^T Gamma1
+// theta_tilde. Sampled step (advance()): the exponential map along the held rate,
+//   J+ = L exp(h L^-1 J_dot L^-T) L^T,  J = L L^T,      x+ = x exp(h x_dot / x),
+// equal to natural_adaptation.hpp's step for J_dot of the law (L^-1 J G J L^-T = L^T G L) and
+// positive definite at any step h (exponent clipped to +-10, eigenvalue ratio kept >= 1e-10):
+// each pseudo-inertia stays consistent, so M(theta_hat) stays positive definite without an
+// inertia floor. Works on the rate it is given, so a projector's change is followed too.
+//
+// Block x = [theta_hat (l)] (tracking) or [theta_hat (l); Psi (n l); tau_f (n)] (composite).
+// Real-time safe after construction.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <memory>
+
+#include "apfc/control/parameter_adaptation.hpp"
+
+namespace apfc {
+
+// L and E of a model's parameters: L = nq when the first 10 nq names are chain.hpp's full
+// inertial parameters (m1, mcx1, ..., Izz_n), E = l - 10 L. Throws std::invalid_argument
+// otherwise (the law needs robot.parameterization: full).
+void naturalLayout(const RobotModel& model, int& links, int& extra);
+
+// gamma (L + E) from a diagonal gradient gain: the natural law's initial rate along each link's
+// mass (and each scalar) equals the gradient law's, gamma_i = Gamma1_mm theta_hat0_m^2 (m the
+// link's mass entry), gamma_j = Gamma1_jj theta_hat0_j^2.
+Vector naturalGammaFromGamma1(const Matrix& Gamma1, const Vector& theta_hat0, int links, int extra);
+
+class NaturalAdaptationLaw final : public ParameterAdaptation {
+ public:
+  // gamma (L + E), > 0. composite: nullptr for the tracking form. model and constraint must
+  // outlive the law. Throws std::invalid_argument on a layout that is not full, a gamma of the
+  // wrong size or sign, or a theta_hat0 that is not physically consistent.
+  NaturalAdaptationLaw(const RobotModel& model, const HolonomicConstraint& constraint,
+                       const Vector& theta_hat0, const Vector& gamma,
+                       const CompositeAdaptationParams* composite);
+
+  int numParameters() const override { return l_; }
+  int stateSize() const override { return l_ + (tpf_ ? tpf_->stateSize() : 0); }
+  void initialState(double t0, const JointStart& start, VectorRef x) override;
+  Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
+  void advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept override;
+  // pi_lambda_min (smallest eigenvalue of the links' pseudo-inertias after the last step), and
+  // pe_norm for the composite form.
+  std::vector<std::string> signalNames() const override;
+  void signals(VectorRef out) const noexcept override;
+
+ private:
+  int n_, l_, links_, extra_;
+  Vector theta_hat0_, gamma_;
+  double k_e_ = 0.0, lf_ = 0.0;
+  std::unique_ptr<TangentPredictionFilter> tpf_;
+  Matrix Yf_;       // filtered regressor (n x l)
+  Vector tf_, pe_;  // tau_f, prediction error (n)
+  Vector g_;        // Euclidean gradient (l)
+  mutable Eigen::LLT<Eigen::Matrix4d> llt_;
+  mutable Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig_;
+  mutable double pi_min_ = 0.0;
+};
+
+}  // namespace apfc

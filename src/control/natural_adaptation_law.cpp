@@ -1,0 +1,188 @@
+#include "apfc/control/natural_adaptation_law.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "apfc/model/rbd/pseudo_inertia.hpp"
+
+namespace apfc {
+
+namespace {
+
+// largest |log| of an eigenvalue of a step's exponential (natural_adaptation.hpp's trust region)
+constexpr double kMaxLog = 10.0;
+// smallest ratio of a pseudo-inertia's eigenvalues kept
+constexpr double kMinRatio = 1e-10;
+
+}  // namespace
+
+void naturalLayout(const RobotModel& model, int& links, int& extra) {
+  static const char* const kBody[10] = {"m",   "mcx", "mcy", "mcz", "Ixx",
+                                        "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
+  const int n = model.nq(), l = model.numParameters();
+  const std::vector<std::string> names = model.parameterNames();
+  bool full = l >= 10 * n && static_cast<int>(names.size()) == l;
+  for (int i = 0; full && i < n; ++i)
+    for (int k = 0; full && k < 10; ++k)
+      full = names[10 * i + k] == std::string(kBody[k]) + std::to_string(i + 1);
+  if (!full)
+    throw std::invalid_argument(
+        "adaptation: the natural law needs the 10 inertial parameters of every link first "
+        "(robot.parameterization: full)");
+  links = n;
+  extra = l - 10 * n;
+}
+
+Vector naturalGammaFromGamma1(const Matrix& Gamma1, const Vector& theta_hat0, int links,
+                              int extra) {
+  Vector gamma(links + extra);
+  for (int i = 0; i < links; ++i) {
+    const double m = theta_hat0(10 * i);
+    gamma(i) = Gamma1(10 * i, 10 * i) * m * m;
+  }
+  for (int j = 0; j < extra; ++j) {
+    const int k = 10 * links + j;
+    gamma(links + j) = Gamma1(k, k) * theta_hat0(k) * theta_hat0(k);
+  }
+  return gamma;
+}
+
+NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
+                                           const HolonomicConstraint& constraint,
+                                           const Vector& theta_hat0, const Vector& gamma,
+                                           const CompositeAdaptationParams* composite)
+    : n_(model.nq()), l_(model.numParameters()), theta_hat0_(theta_hat0), gamma_(gamma) {
+  naturalLayout(model, links_, extra_);
+  if (gamma_.size() != links_ + extra_)
+    throw std::invalid_argument("natural.gamma: expected " + std::to_string(links_ + extra_) +
+                                " entries (one per link, then one per extra parameter), got " +
+                                std::to_string(gamma_.size()));
+  if (!(gamma_.array() > 0.0).all() || !gamma_.allFinite())
+    throw std::invalid_argument("natural.gamma: expected finite entries > 0");
+  if (theta_hat0_.size() != l_)
+    throw std::invalid_argument("theta_hat0: expected " + std::to_string(l_) + " entries");
+  pi_min_ = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < links_; ++i) {
+    const rbd::Vector10 pi = theta_hat0_.segment<10>(10 * i);
+    const double ev = rbd::pseudoInertiaMinEigenvalue(pi);
+    if (!(ev > 0.0))
+      throw std::invalid_argument("theta_hat0: link " + std::to_string(i + 1) +
+                                  ": not physically consistent (pseudo-inertia lambda_min " +
+                                  std::to_string(ev) + "), which the natural law needs");
+    pi_min_ = std::min(pi_min_, ev);
+  }
+  for (int j = 0; j < extra_; ++j)
+    if (!(theta_hat0_(10 * links_ + j) > 0.0))
+      throw std::invalid_argument("theta_hat0: parameter " + std::to_string(10 * links_ + j + 1) +
+                                  ": the natural law needs a value > 0");
+  if (composite) {
+    k_e_ = composite->gain;
+    lf_ = composite->filter_bandwidth;
+    tpf_ = std::make_unique<TangentPredictionFilter>(model, constraint, lf_);
+  }
+  Yf_ = Matrix::Zero(n_, l_);
+  tf_ = Vector::Zero(n_);
+  pe_ = Vector::Zero(n_);
+  g_ = Vector::Zero(l_);
+}
+
+void NaturalAdaptationLaw::initialState(double, const JointStart& start, VectorRef x) {
+  x.head(l_) = theta_hat0_;
+  if (tpf_) {
+    auto xf = x.tail(tpf_->stateSize());
+    if (!start.known || tpf_->initialState(start.q0, start.qd0, xf) != Status::Ok) xf.setZero();
+  }
+  pe_.setZero();
+}
+
+Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
+                                  VectorRef xdot) noexcept {
+  // the Euclidean gradient: tracking term Y^T xb2 (eq. 31), + k_e Y_f^T e (composite)
+  g_.noalias() = p.Y.transpose() * p.xb2;
+  if (tpf_) {
+    const int nx = tpf_->stateSize();
+    const Status st = tpf_->evaluate(p.q, p.qd, p.tau, x.tail(nx), Yf_, tf_, xdot.tail(nx));
+    if (st != Status::Ok) return st;
+    pe_.noalias() = Yf_ * x.head(l_);
+    pe_ -= tf_;
+    g_.noalias() += k_e_ * (Yf_.transpose() * pe_);
+  }
+  if (!g_.allFinite()) return Status::NonFinite;
+  // the natural gradient: J_dot = -gamma^-1 J G J per link, x_dot = -x^2 g / gamma per scalar
+  for (int i = 0; i < links_; ++i) {
+    const Eigen::Matrix4d J = rbd::pseudoInertia(x.segment<10>(10 * i));
+    const Eigen::Matrix4d G = rbd::pseudoInertiaDual(g_.segment<10>(10 * i));
+    const Eigen::Matrix4d Jd = -(J * G * J) / gamma_(i);
+    xdot.segment<10>(10 * i) = rbd::parametersFromPseudoInertia(Jd);
+  }
+  for (int j = 0; j < extra_; ++j) {
+    const int k = 10 * links_ + j;
+    xdot(k) = -x(k) * x(k) * g_(k) / gamma_(links_ + j);
+  }
+  return Status::Ok;
+}
+
+void NaturalAdaptationLaw::advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept {
+  // each link by the exponential map of the log-det metric along the held rate
+  double pi_min = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < links_; ++i) {
+    const Eigen::Matrix4d J = rbd::pseudoInertia(x.segment<10>(10 * i));
+    const Eigen::Matrix4d Jd = rbd::pseudoInertia(xdot.segment<10>(10 * i));
+    llt_.compute(J);
+    if (llt_.info() != Eigen::Success || !Jd.allFinite()) {
+      // an estimate that is not consistent (only reachable from outside the law): Euler
+      x.segment<10>(10 * i) += h * xdot.segment<10>(10 * i);
+      continue;
+    }
+    const Eigen::Matrix4d L = llt_.matrixL();
+    // A = h L^-1 J_dot L^-T (symmetric)
+    Eigen::Matrix4d A = llt_.matrixL().solve(Jd);
+    A = llt_.matrixL().solve(A.transpose().eval()).eval();
+    A = (0.5 * h) * (A + A.transpose()).eval();
+    eig_.compute(A);
+    const Eigen::Vector4d ex = eig_.eigenvalues().array().max(-kMaxLog).min(kMaxLog).exp();
+    const Eigen::Matrix4d LV = L * eig_.eigenvectors();
+    Eigen::Matrix4d Jp = LV * ex.asDiagonal() * LV.transpose();
+    Jp = (0.5 * (Jp + Jp.transpose())).eval();
+    // keep the condition number below 1 / kMinRatio against round-off
+    eig_.compute(Jp);
+    const double floor = kMinRatio * eig_.eigenvalues()(3);
+    if (eig_.eigenvalues()(0) < floor) {
+      const Eigen::Matrix4d W = eig_.eigenvectors();
+      Jp = W * eig_.eigenvalues().cwiseMax(floor).asDiagonal() * W.transpose();
+    }
+    pi_min = std::min(pi_min, std::max(eig_.eigenvalues()(0), floor));
+    if (Jp.allFinite()) x.segment<10>(10 * i) = rbd::parametersFromPseudoInertia(Jp);
+  }
+  pi_min_ = pi_min;
+  // each scalar multiplicatively: x+ = x exp(h x_dot / x)
+  for (int j = 0; j < extra_; ++j) {
+    const int k = 10 * links_ + j;
+    if (x(k) > 0.0) {
+      const double mu = std::max(-kMaxLog, std::min(kMaxLog, h * xdot(k) / x(k)));
+      x(k) *= std::exp(mu);
+    } else {
+      x(k) += h * xdot(k);
+    }
+  }
+  // the first-order filters exactly for a held input
+  if (tpf_) {
+    const int nx = tpf_->stateSize();
+    x.tail(nx).noalias() += (-std::expm1(-lf_ * h) / lf_) * xdot.tail(nx);
+  }
+}
+
+std::vector<std::string> NaturalAdaptationLaw::signalNames() const {
+  if (tpf_) return {"pi_lambda_min", "pe_norm"};
+  return {"pi_lambda_min"};
+}
+
+void NaturalAdaptationLaw::signals(VectorRef out) const noexcept {
+  out[0] = pi_min_;
+  if (tpf_) out[1] = pe_.norm();
+}
+
+}  // namespace apfc

@@ -1,0 +1,92 @@
+// controller.tuning: auto in the loader (src/scenario/read_tuning.cpp): the gains a file leaves out
+// are the design's (control/tuning.hpp), explicit gains win, explicit gains that violate the
+// sampled loop's margin are warned about with the number, tuning: off keeps the table's defaults,
+// and summary.json carries the tuning block and the observability floor.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "apfc/model/rbd/random_chain.hpp"
+#include "apfc/scenario/run.hpp"
+#include "apfc/scenario/tuning_problem.hpp"
+
+namespace apfc {
+namespace {
+
+// The scenario file of random arm seed (its URDF beside it), sampled at 1 kHz, 20 % low.
+std::string writeArm(std::uint64_t seed) {
+  const rbd::RandomArm arm = rbd::randomArm(seed);
+  const auto dir = std::filesystem::temp_directory_path() / "apfc_tuning_auto";
+  std::filesystem::create_directories(dir);
+  const std::string stem = "arm_" + std::to_string(seed);
+  std::ofstream(dir / (stem + ".urdf")) << arm.urdf;
+  std::ofstream(dir / (stem + ".yaml"))
+      << arm.scenarioYaml(stem + ".urdf")
+      << "  theta_hat0_scale: 0.8\ninitial:\n  from_reference: true\nsimulation:\n  mode: "
+         "sampled\n  control_rate: 1000\n"
+         "  duration: 1.0\n  output_dt: 0.01\n";
+  return (dir / (stem + ".yaml")).string();
+}
+
+TEST(TuningAuto, FillsTheGainsTheFileLeavesOut) {
+  const std::string file = writeArm(1);
+  const auto sc = loadScenario(file);
+  const TuningResult g = designGains(scenarioTuningProblem(*sc));
+  const int n = sc->model->nq();
+  EXPECT_LT((Vector(sc->paper.K_v.diagonal()) - g.K_v).norm(), 1e-12 * g.K_v.norm());
+  EXPECT_LT((sc->paper.K_v - Matrix(g.K_v.asDiagonal())).norm(), 1e-12 * g.K_v.norm());
+  EXPECT_LT((Vector(sc->paper.P.diagonal()) - g.P).norm(), 1e-12 * g.P.norm());
+  EXPECT_EQ(sc->paper.eps_min, g.eps_min);
+  EXPECT_LT((Vector(sc->paper.Gamma1.diagonal()) - g.Gamma1).norm(), 1e-12 * g.Gamma1.norm());
+  EXPECT_EQ(sc->paper.composite.gain, g.composite_gain);
+  EXPECT_EQ(sc->paper.composite.filter_bandwidth, g.filter_bandwidth);
+  const auto& block = sc->values["controller"]["tuning_design"];
+  EXPECT_EQ(block["designed"].size(), 6u);
+  EXPECT_TRUE(block["margins"]["stable"].get<bool>());
+  EXPECT_LT(block["margins"]["sampled_loop_bound"].get<double>(), 2.0);
+  EXPECT_TRUE(sc->warnings.empty()) << sc->warnings.front();
+  EXPECT_GT(n, 2);
+}
+
+TEST(TuningAuto, ExplicitGainsWinAndAViolationIsWarnedWithItsNumber) {
+  const std::string file = writeArm(1);
+  const auto sc = loadScenario(file, {"controller.K_v=2000", "controller.eps_min=0.01"});
+  EXPECT_EQ(sc->paper.K_v(0, 0), 2000.0);
+  EXPECT_EQ(sc->paper.eps_min, 0.01);
+  // the rest designed
+  const TuningResult g = designGains(scenarioTuningProblem(*sc));
+  EXPECT_LT((Vector(sc->paper.P.diagonal()) - g.P).norm(), 1e-12 * g.P.norm());
+  ASSERT_EQ(sc->warnings.size(), 1u);
+  const std::string& w = sc->warnings[0];
+  EXPECT_NE(w.find("K_v, eps_min"), std::string::npos) << w;
+  EXPECT_NE(w.find("sampled loop"), std::string::npos) << w;
+  const double bound =
+      sc->values["controller"]["tuning_design"]["margins"]["sampled_loop_bound"].get<double>();
+  EXPECT_GT(bound, 2.0);
+  std::printf("warning: %s\n", w.c_str());
+}
+
+TEST(TuningAuto, OffKeepsTheTablesDefaults) {
+  const auto sc = loadScenario(writeArm(1), {"controller.tuning=off"});
+  EXPECT_EQ(sc->paper.K_v(0, 0), 30.0);
+  EXPECT_EQ(sc->paper.P(0, 0), 3.0);
+  EXPECT_EQ(sc->paper.eps_min, 0.0);
+  EXPECT_EQ(sc->paper.Gamma1(0, 0), 10.0);
+  EXPECT_EQ(sc->paper.composite.gain, 1000.0);
+  EXPECT_FALSE(sc->values["controller"].contains("tuning_design"));
+}
+
+TEST(TuningAuto, SummaryHasTheTuningBlockAndTheFloor) {
+  const auto sc = loadScenario(writeArm(2), {"simulation.duration=0.2"});
+  const RunOutput out = runScenario(*sc);
+  ASSERT_TRUE(out.summary.contains("tuning"));
+  EXPECT_TRUE(out.summary["tuning"]["margins"].contains("sampled_loop_bound"));
+  const auto& m = out.summary["metrics"];
+  ASSERT_TRUE(m.contains("force_error_floor"));
+  EXPECT_GE(m["force_error_floor"].get<double>(), 0.0);
+  EXPECT_GT(m["force_error_floor_cutoff"].get<double>(), 0.0);
+}
+
+}  // namespace
+}  // namespace apfc
