@@ -32,7 +32,7 @@ FailureCause explainPaperFailure(const RobotModel& model, const HolonomicConstra
   if (!M.allFinite()) return out;
   const Eigen::SelfAdjointEigenSolver<Matrix> eig(0.5 * (M + M.transpose()));
   const double lmin = eig.eigenvalues()(0), lmax = eig.eigenvalues()(n - 1);
-  if (!(lmin > 1e-12 * std::max(1.0, std::abs(lmax)))) {
+  if (!(lmin > 0.0)) {
     out.status = Status::IndefiniteInertia;
     out.what = format(
         "the estimated inertia M(theta_hat, q) is not positive definite: lambda_min = %.4g kg m^2 "
