@@ -44,6 +44,15 @@ const std::vector<KeySpec>& robotKeys() {
        "urdf: tool point in the tip link's frame (3)."},
       {"robot.friction", "bool", "false", "", "",
        "urdf: add viscous and Coulomb friction parameters per joint to theta."},
+      {"robot.joint_dynamics", "bool", "false", "", "",
+       "urdf: joint friction and armature in the plant and the controller's model "
+       "(model/joint_friction_model.hpp): viscous and tanh-smoothed Coulomb friction from the "
+       "URDF's <dynamics damping friction>, armature from robot.armature; each joint's fv, fc, "
+       "ia appended to theta. Needs robot.friction false."},
+      {"robot.armature", "vector", "[0, ...]", "kg m^2", ">= 0",
+       "urdf, joint_dynamics: armature (reflected rotor inertia) per joint (n; a scalar: all)."},
+      {"robot.coulomb_velocity", "number", "0.01", "rad/s", "> 0",
+       "urdf, joint_dynamics: smoothing velocity v_s of fc tanh(qd / v_s)."},
   };
   return keys;
 }

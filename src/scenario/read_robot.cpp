@@ -4,6 +4,7 @@
 #include "apfc/model/two_link.hpp"
 #include "component_readers.hpp"
 #ifdef APFC_HAVE_URDF
+#include "apfc/model/joint_friction_model.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/urdf/urdf_loader.hpp"
 #endif
@@ -80,7 +81,26 @@ void readRobot(const Reader& rd, Scenario& sc, LoadState& ls) {
     rd.record("robot.parameterization", par);
     mo.parameterisation = par == "full" ? rbd::Parameterisation::Full : rbd::Parameterisation::Base;
     mo.friction = rd.boolean("robot.friction");
-    sc.model = std::make_unique<rbd::ChainRobotModel>(ls.chain, g, mo);
+    if (rd.boolean("robot.joint_dynamics")) {
+      // friction and armature per joint, in the plant and the controller's model
+      if (mo.friction)
+        rd.fail("robot.joint_dynamics", "expected robot.friction false (the terms come once)");
+      const int n = ls.chain->nq();
+      Vector armature = Vector::Zero(n);
+      if (rd.has("robot.armature")) {
+        const YAML::Node a = rd.node("robot.armature");
+        armature = a.IsScalar() ? Vector::Constant(n, rd.toNumber("robot.armature", a))
+                                : rd.vector("robot.armature", n);
+        if (!(armature.array() >= 0.0).all()) rd.fail("robot.armature", "expected entries >= 0");
+        rd.recordVector("robot.armature", armature);
+      }
+      const double vs = rd.number("robot.coulomb_velocity");
+      auto inner = std::make_shared<const rbd::ChainRobotModel>(ls.chain, g, mo);
+      sc.model = std::make_unique<JointFrictionModel>(
+          inner, jointFrictionFromChain(*ls.chain, armature, vs));
+    } else {
+      sc.model = std::make_unique<rbd::ChainRobotModel>(ls.chain, g, mo);
+    }
 #else
     rd.fail("robot.type", "this build has no URDF support (APFC_WITH_URDF=OFF)");
 #endif

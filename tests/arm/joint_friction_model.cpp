@@ -11,6 +11,7 @@
 #include <random>
 
 #include "apfc/model/rbd/chain_robot_model.hpp"
+#include "apfc/scenario/scenario.hpp"
 #include "apfc/urdf/joint_dynamics.hpp"
 #include "apfc/urdf/urdf_loader.hpp"
 
@@ -139,6 +140,35 @@ TEST(JointFrictionParams, Validation) {
   EXPECT_THROW(p.validate(2), std::invalid_argument);
   p.coulomb_velocity = 0.01;
   EXPECT_NO_THROW(p.validate(2));
+}
+
+TEST(JointFrictionScenario, RobotJointDynamicsPutsTheUrdfTermsInTheModel) {
+  // robot.joint_dynamics: the URDF's damping (0.5 N m s on the iiwa), armature from the key
+  const std::string file = std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table.yaml";
+  const auto plain = loadScenario(file);
+  const auto sc = loadScenario(file, {"robot.joint_dynamics=true", "robot.armature=0.01",
+                                      "controller.theta_hat0_scale=1", "controller.Gamma1=10"});
+  const int n = sc->model->nq(), l0 = plain->model->numParameters();
+  ASSERT_EQ(sc->model->numParameters(), l0 + 3 * n);
+  const Vector& th = sc->model->parameters();
+  for (int k = 0; k < n; ++k) {
+    EXPECT_EQ(th(l0 + 3 * k), 0.5);       // fv from <dynamics damping>
+    EXPECT_EQ(th(l0 + 3 * k + 1), 0.0);   // fc (no friction in the URDF)
+    EXPECT_EQ(th(l0 + 3 * k + 2), 0.01);  // ia from robot.armature
+  }
+  EXPECT_EQ(sc->model->parameterNames()[static_cast<std::size_t>(l0)], "fv1");
+  // the armature on M's diagonal, the damping in the bias at qd
+  auto d0 = plain->model->createData();
+  auto d1 = sc->model->createData();
+  Matrix M0(n, n), M1(n, n);
+  const Vector q = sc->q0, qd = Vector::Constant(n, 0.3);
+  plain->model->mass(plain->model->parameters(), q, *d0, M0);
+  sc->model->mass(th, q, *d1, M1);
+  EXPECT_LT((M1 - M0 - 0.01 * Matrix::Identity(n, n)).norm(), 1e-12 * M0.norm());
+  Vector b0(n), b1(n);
+  plain->model->bias(plain->model->parameters(), q, qd, *d0, b0);
+  sc->model->bias(th, q, qd, *d1, b1);
+  EXPECT_LT((b1 - b0 - 0.5 * qd).norm(), 1e-9 * b0.norm());
 }
 
 }  // namespace
