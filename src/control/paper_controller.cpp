@@ -225,7 +225,7 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
 
 Status PaperController::explainFailure(double Ts, std::string& why) const {
   const FailureCause c = explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_,
-                                             last_eps_, data_.rho, Ts);
+                                             last_eps_, data_.rho, data_.xb2.norm(), Ts);
   why = c.what;
   return c.status;
 }

@@ -19,7 +19,8 @@ std::string format(const char* f, double a, double b = 0.0, double c = 0.0) {
 
 FailureCause explainPaperFailure(const RobotModel& model, const HolonomicConstraint& constraint,
                                  const PaperControllerParams& params, const VectorCRef& q,
-                                 const VectorCRef& theta_hat, double eps, double rho, double Ts) {
+                                 const VectorCRef& theta_hat, double eps, double rho,
+                                 double xb2_norm, double Ts) {
   FailureCause out;
   const int n = model.nq();
   if (q.size() != n || theta_hat.size() != model.numParameters() || !q.allFinite() ||
@@ -43,7 +44,10 @@ FailureCause explainPaperFailure(const RobotModel& model, const HolonomicConstra
   // 2. the sampled loop's margin, T_s lambda_max(M_hat^-1 K_eff) < 2
   if (Ts > 0.0 && params.K_v.rows() == n) {
     Matrix K = params.K_v;
-    if (eps > 0.0 && std::isfinite(rho)) K.diagonal().array() += rho * rho / (eps * eps);
+    // eq. 32's robust term as a damping at the failing xb2
+    const double den = rho * xb2_norm + eps * eps;
+    if (den > 0.0 && std::isfinite(rho) && std::isfinite(den))
+      K.diagonal().array() += rho * rho / den;
     // the symmetric pencil: M_hat^-1/2 K M_hat^-1/2
     const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> ge(0.5 * (K + K.transpose()), M);
     if (ge.info() == Eigen::Success) {
