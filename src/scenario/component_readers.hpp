@@ -44,4 +44,8 @@ void checkRunSize(const Reader& rd, const Scenario& sc, double mujoco_timestep);
 // the total).
 void checkIkGridSize(const Reader& rd, const Scenario& sc);
 
+// controller.tuning and the gains it designs (read_tuning.cpp); called by readController once
+// theta_hat0 and the laws are known.
+void readGains(const Reader& rd, Scenario& sc, const LoadState& ls);
+
 }  // namespace apfc::scenario
