@@ -90,26 +90,35 @@ void BM_ConstrainedReference_TwoLink(benchmark::State& st) {
 }
 BENCHMARK(BM_ConstrainedReference_TwoLink);
 
-// The plant's KKT solve (one right-hand-side evaluation): r = 1 in closed form (Arg 0) and the
-// general path through S's Cholesky factor (Arg 1, the baseline), on the same state.
+// The plant's KKT solve (one right-hand-side evaluation) on the same state: r = 1 in closed form
+// (Arg 0) and the general path through S's Cholesky factor (Arg 1, the baseline), each with the
+// fixed-maximum-size workspace (second Arg 1) and the dynamic-size one (0, the baseline). The time
+// moves by 1e-12 s per call, so that the kept last solve is never reused.
 void BM_ConstrainedDynamicsSolve_TwoLink(benchmark::State& st) {
   auto sc = paper();
-  auto dyn = sc->makeDynamics();
+  DynamicsOptions o;
+  o.fixed_size = st.range(1) == 1;
+  ConstrainedDynamics dyn(*sc->model, sc->model->parameters(), *sc->constraint, nullptr, o);
   Eigen::VectorXd q = sc->q0, qd(2), tau(2), qdd(2), lambda(1);
   qd << 0.3, -0.6;
   tau << 1.0, -2.0;
   const bool general = st.range(0) == 1;
+  double t = 0.0;
   for (auto _ : st) {
     if (general) {
-      dyn->solveGeneral(0.0, q, qd, tau, qdd, lambda);
+      dyn.solveGeneral(t, q, qd, tau, qdd, lambda);
     } else {
-      dyn->solve(0.0, q, qd, tau, qdd, lambda);
+      dyn.solve(t, q, qd, tau, qdd, lambda);
     }
     benchmark::DoNotOptimize(qdd.data());
+    t += 1e-12;
   }
-  st.SetLabel(general ? "general (baseline)" : "r = 1 closed form");
+  st.SetLabel(std::string(general ? "general (baseline)" : "r = 1 closed form") +
+              (dyn.fixedSize() ? ", fixed-size" : ", dynamic-size (baseline)"));
 }
-BENCHMARK(BM_ConstrainedDynamicsSolve_TwoLink)->Arg(0)->Arg(1)->ArgName("general");
+BENCHMARK(BM_ConstrainedDynamicsSolve_TwoLink)
+    ->ArgsProduct({{0, 1}, {1, 0}})
+    ->ArgNames({"general", "fixed"});
 
 // The whole 20 s paper run, sampled at 1 kHz, the plant by RK4 at `dt` (1 ms: one step a sample).
 void BM_PaperRun_Sampled1kHz(benchmark::State& st) {

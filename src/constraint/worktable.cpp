@@ -23,8 +23,13 @@ Eigen::Vector2d PlanarWorktable::tip(const VectorCRef& q) const {
 }
 
 void PlanarWorktable::phi(const VectorCRef& q, ConstraintData&, VectorRef phi) const {
-  // eq. 61: tip height minus table height
-  phi[0] = tip(q)[1] - y0_;
+  // eq. 61: tip height minus table height (the sines of tip() alone)
+  double th = 0.0, y = 0.0;
+  for (int i = 0; i < nq(); ++i) {
+    th += q[i];
+    y += l_[i] * std::sin(th);
+  }
+  phi[0] = y - y0_;
 }
 
 void PlanarWorktable::jacobian(const VectorCRef& q, ConstraintData&, MatrixRef J) const {

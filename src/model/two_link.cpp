@@ -81,18 +81,23 @@ void TwoLinkModel::bias(const VectorCRef& theta, const VectorCRef& q, const Vect
   // C qd + G in closed form
   const auto pi = baseParameters(theta);
   const double s2 = std::sin(q[1]);
-  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
   const double hh = pi[1] * s2;
-  h[0] = -hh * (2.0 * qd[0] + qd[1]) * qd[1] + p_.g * (pi[3] * c1 + pi[4] * c12);
-  h[1] = hh * qd[0] * qd[0] + p_.g * pi[4] * c12;
+  h[0] = -hh * (2.0 * qd[0] + qd[1]) * qd[1];
+  h[1] = hh * qd[0] * qd[0];
+  // out of gravity (the paper's horizontal table) the gravity terms and their cosines vanish
+  if (p_.g == 0.0) return;
+  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
+  h[0] += p_.g * (pi[3] * c1 + pi[4] * c12);
+  h[1] += p_.g * pi[4] * c12;
 }
 
 void TwoLinkModel::regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& v,
                              const VectorCRef& a, RobotData&, MatrixRef Y) const {
   // columns of the base regressor: M a + C(q, qd) v + G = Yb pi
   const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
-  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
+  // out of gravity the gravity columns vanish without their cosines
   const double g = p_.g;
+  const double c1 = g == 0.0 ? 0.0 : std::cos(q[0]), c12 = g == 0.0 ? 0.0 : std::cos(q[0] + q[1]);
   Eigen::Matrix<double, 2, 5> Yb;
   Yb(0, 0) = a[0];
   Yb(1, 0) = 0.0;

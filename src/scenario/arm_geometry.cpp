@@ -17,6 +17,13 @@ namespace apfc {
 struct ArmGeometry::Impl {
   std::unique_ptr<ConstraintData> cd;
   Vector p;  // tool point scratch (2 or 3)
+  // force(): the least-squares map of the last q, kept while q does not change (a log row asks
+  // for the force of several multipliers at one state)
+  bool have_map = false;
+  Vector map_q;  // (n)
+  Matrix J;      // (r x n)
+  Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>
+      JpT;  // of (n x 3)
 #ifdef APFC_HAVE_URDF
   const rbd::ChainRobotModel* chain = nullptr;
   std::unique_ptr<rbd::ChainData> chain_data;
@@ -66,21 +73,28 @@ std::vector<Eigen::Vector3d> ArmGeometry::points(const VectorCRef& q) {
 
 Eigen::Vector3d ArmGeometry::force(const VectorCRef& q, const VectorCRef& lambda) {
   const int n = sc_.model->nq(), r = sc_.constraint->dim();
-  Matrix J(r, n), Jp(3, n);
-  sc_.constraint->jacobian(q, *impl_->cd, J);
-  Vector qq = q;
-  for (int i = 0; i < n; ++i) {
-    const double h = 1e-6;
-    qq[i] = q[i] + h;
-    const Eigen::Vector3d a = tool(qq);
-    qq[i] = q[i] - h;
-    const Eigen::Vector3d b = tool(qq);
-    qq[i] = q[i];
-    Jp.col(i) = (a - b) / (2 * h);
+  Impl& m = *impl_;
+  if (!m.have_map || m.map_q.size() != n || m.map_q != q) {
+    m.J.resize(r, n);
+    sc_.constraint->jacobian(q, *m.cd, m.J);
+    Matrix Jp(3, n);
+    Vector qq = q;
+    for (int i = 0; i < n; ++i) {
+      const double h = 1e-6;
+      qq[i] = q[i] + h;
+      const Eigen::Vector3d a = tool(qq);
+      qq[i] = q[i] - h;
+      const Eigen::Vector3d b = tool(qq);
+      qq[i] = q[i];
+      Jp.col(i) = (a - b) / (2 * h);
+    }
+    m.JpT.compute(Jp.transpose());
+    m.map_q = q;
+    m.have_map = true;
   }
   // eq. 19: the joint-space constraint force f = J^T lambda, mapped to the tool point
-  const Vector f = J.transpose() * lambda;
-  return Jp.transpose().completeOrthogonalDecomposition().solve(f);
+  const Vector f = m.J.transpose() * lambda;
+  return m.JpT.solve(f);
 }
 
 struct CartesianSink::State {
@@ -143,6 +157,8 @@ void CartesianSink::begin(const std::vector<std::string>& columns) {
 void CartesianSink::row(const double* v) {
   State& s = *st_;
   if (!s.active) return;
+  // without a file, a row before t_from is not needed
+  if (s.file == nullptr && v[0] < s.t_from) return;
   for (int i = 0; i < s.n; ++i) s.q[i] = v[s.cq[i]], s.qd[i] = v[s.cqd[i]];
   for (int j = 0; j < s.r; ++j) s.lam[j] = v[s.cl[j]], s.lamd[j] = v[s.cld[j]];
   const Eigen::Vector3d p = s.geo.tool(s.q), pd = s.geo.tool(s.qd), e = p - pd;

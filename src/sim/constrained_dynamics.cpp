@@ -2,6 +2,173 @@
 
 namespace apfc {
 
+// The solve's interface; one implementation, SizedKernel, for two workspace types.
+struct ConstrainedDynamics::Kernel {
+  virtual ~Kernel() = default;
+  virtual Status solve(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                       VectorRef qdd, VectorRef lambda) noexcept = 0;
+  virtual Status solveGeneral(double t, const VectorCRef& q, const VectorCRef& qd,
+                              const VectorCRef& tau, VectorRef qdd, VectorRef lambda) noexcept = 0;
+};
+
+// The workspace with matrices of at most MaxN x MaxN (M), MaxR x MaxN (J) (Eigen::Dynamic: any).
+template <int MaxN, int MaxR>
+struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
+  using MatN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxN, MaxN>;
+  using MatRN = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxR, MaxN>;
+  using MatNR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxN, MaxR>;
+  using MatR = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, MaxR, MaxR>;
+  using VecN = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxN, 1>;
+  using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxR, 1>;
+
+  const ConstrainedDynamics& d;
+  std::unique_ptr<RobotData> rdata;
+  std::unique_ptr<ConstraintData> cdata;
+  MatN M;                   // mass matrix (n x n)
+  MatRN J;                  // constraint Jacobian (r x n)
+  MatNR MinvJt;             // M^-1 J^T (n x r)
+  MatR S;                   // Schur complement J M^-1 J^T (r x r)
+  VecN h, Td, rhs, a_free;  // C qd + G, disturbance, tau - h - T_d, M^-1 rhs (n)
+  VecR b, phi, jdqd;        // constraint right-hand side, Phi(q), Jdot qd (r)
+  Eigen::LLT<MatN> Mllt;
+  Eigen::LLT<MatR> Sllt;
+  // the last solve(): its inputs and outputs
+  bool memo = false;
+  double memo_t = 0.0;
+  VecN memo_q, memo_qd, memo_tau, memo_qdd;
+  VecR memo_lambda;
+  Status memo_status = Status::Ok;
+
+  explicit SizedKernel(const ConstrainedDynamics& dyn)
+      : d(dyn),
+        rdata(dyn.model_.createData()),
+        cdata(dyn.constraint_.createData()),
+        M(dyn.n_, dyn.n_),
+        J(dyn.r_, dyn.n_),
+        MinvJt(dyn.n_, dyn.r_),
+        S(dyn.r_, dyn.r_),
+        h(dyn.n_),
+        Td(VecN::Zero(dyn.n_)),
+        rhs(dyn.n_),
+        a_free(dyn.n_),
+        b(dyn.r_),
+        phi(dyn.r_),
+        jdqd(dyn.r_),
+        Mllt(dyn.n_),
+        Sllt(dyn.r_),
+        memo_q(dyn.n_),
+        memo_qd(dyn.n_),
+        memo_tau(dyn.n_),
+        memo_qdd(dyn.n_),
+        memo_lambda(dyn.r_) {}
+
+  Status solve(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+               VectorRef qdd, VectorRef lambda) noexcept override {
+    // the same inputs as the last call: its outputs
+    if (memo && t == memo_t && q == memo_q && qd == memo_qd && tau == memo_tau) {
+      qdd = memo_qdd;
+      lambda = memo_lambda;
+      return memo_status;
+    }
+    const Status s =
+        d.r_ == 1 ? solveOne(t, q, qd, tau, qdd, lambda) : solveGeneral(t, q, qd, tau, qdd, lambda);
+    memo = true;
+    memo_t = t;
+    memo_q = q;
+    memo_qd = qd;
+    memo_tau = tau;
+    memo_qdd = qdd;
+    memo_lambda = lambda;
+    memo_status = s;
+    return s;
+  }
+
+  Status solveOne(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                  VectorRef qdd, VectorRef lambda) noexcept {
+    Status s = unconstrained(t, q, qd, tau);
+    if (s != Status::Ok) return s;
+
+    // r = 1: S = J M^-1 J^T is a scalar, its Cholesky factor sqrt(S) and its only pivot S; the
+    // pivot-ratio test of the general path reduces to S > min_rcond S
+    const double Ss = J.row(0).dot(MinvJt.col(0));
+    if (!(Ss > 0.0) || !(Ss > d.opt_.min_rcond * Ss)) return Status::SingularConstraint;
+    if (!(Ss * M.trace() > d.opt_.min_sigma * d.opt_.min_sigma)) return Status::SingularConstraint;
+
+    // lambda = (J a_free + Jdot qd + Baumgarte terms) / S, qdd = a_free - M^-1 J^T lambda
+    const double bb = constraintRhs(q, qd);
+    lambda(0) = bb / Ss;
+    qdd = a_free;
+    qdd.noalias() -= lambda(0) * MinvJt.col(0);
+    if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
+    return Status::Ok;
+  }
+
+  Status solveGeneral(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                      VectorRef qdd, VectorRef lambda) noexcept override {
+    Status s = unconstrained(t, q, qd, tau);
+    if (s != Status::Ok) return s;
+
+    // Schur complement S = J M^-1 J^T
+    S.noalias() = J * MinvJt;
+    Sllt.compute(S);
+    if (Sllt.info() != Eigen::Success) return Status::SingularConstraint;
+    // conditioning from the factor's pivots (LLT::rcond() allocates for r >= 2)
+    const auto piv = Sllt.matrixLLT().diagonal().cwiseAbs2();
+    const double pivot = piv.minCoeff();
+    if (!(pivot > d.opt_.min_rcond * piv.maxCoeff())) return Status::SingularConstraint;
+    if (!(pivot * M.trace() > d.opt_.min_sigma * d.opt_.min_sigma))
+      return Status::SingularConstraint;
+
+    // lambda = S^-1 (J a_free + Jdot qd + Baumgarte terms)
+    constraintRhs(q, qd);
+    lambda = b;
+    Sllt.solveInPlace(lambda);
+
+    // qdd = a_free - M^-1 J^T lambda
+    qdd = a_free;
+    qdd.noalias() -= MinvJt * lambda;
+    if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
+    return Status::Ok;
+  }
+
+  // M, its factor, a_free = M^-1 (tau - h - T_d), J and M^-1 J^T at (t, q, qd)
+  Status unconstrained(double t, const VectorCRef& q, const VectorCRef& qd,
+                       const VectorCRef& tau) noexcept {
+    // M a_free = tau - C qd - G - T_d
+    d.model_.mass(d.theta_, q, *rdata, M);
+    d.model_.bias(d.theta_, q, qd, *rdata, h);
+    rhs = tau - h;
+    if (d.dist_ != nullptr && d.dist_->active()) {
+      d.dist_->torque(t, q, qd, Td);
+      rhs -= Td;
+    }
+    Mllt.compute(M);
+    if (Mllt.info() != Eigen::Success) return Status::NonFinite;
+    a_free = rhs;
+    Mllt.solveInPlace(a_free);
+
+    // J and M^-1 J^T
+    d.constraint_.jacobian(q, *cdata, J);
+    MinvJt = J.transpose();
+    Mllt.solveInPlace(MinvJt);
+    return Status::Ok;
+  }
+
+  // b = J a_free + Jdot qd + 2 alpha J qd + beta^2 Phi (r); returns b(0)
+  double constraintRhs(const VectorCRef& q, const VectorCRef& qd) noexcept {
+    d.constraint_.jdotQd(q, qd, *cdata, jdqd);
+    b.noalias() = J * a_free;
+    b += jdqd;
+    const DynamicsOptions& o = d.opt_;
+    if (o.baumgarte_alpha > 0.0) b.noalias() += (2.0 * o.baumgarte_alpha) * (J * qd);
+    if (o.baumgarte_beta > 0.0) {
+      d.constraint_.phi(q, *cdata, phi);
+      b += (o.baumgarte_beta * o.baumgarte_beta) * phi;
+    }
+    return b(0);
+  }
+};
+
 ConstrainedDynamics::ConstrainedDynamics(const RobotModel& model, const Vector& theta,
                                          const HolonomicConstraint& constraint,
                                          const Disturbance* disturbance,
@@ -13,104 +180,24 @@ ConstrainedDynamics::ConstrainedDynamics(const RobotModel& model, const Vector& 
       opt_(options),
       n_(model.nq()),
       r_(constraint.dim()),
-      rdata_(model.createData()),
-      cdata_(constraint.createData()),
-      M_(n_, n_),
-      J_(r_, n_),
-      MinvJt_(n_, r_),
-      S_(r_, r_),
-      h_(n_),
-      Td_(Vector::Zero(n_)),
-      rhs_(n_),
-      a_free_(n_),
-      b_(r_),
-      phi_(r_),
-      jdqd_(r_),
-      Mllt_(n_),
-      Sllt_(r_) {}
+      fixed_(options.fixed_size && n_ <= 7 && r_ <= 3) {
+  if (fixed_)
+    kernel_ = std::make_unique<SizedKernel<7, 3>>(*this);
+  else
+    kernel_ = std::make_unique<SizedKernel<Eigen::Dynamic, Eigen::Dynamic>>(*this);
+}
+
+ConstrainedDynamics::~ConstrainedDynamics() = default;
 
 Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRef& qd,
                                   const VectorCRef& tau, VectorRef qdd, VectorRef lambda) noexcept {
-  if (r_ != 1) return solveGeneral(t, q, qd, tau, qdd, lambda);
-  Status s = unconstrained(t, q, qd, tau);
-  if (s != Status::Ok) return s;
-
-  // r = 1: S = J M^-1 J^T is a scalar, its Cholesky factor sqrt(S) and its only pivot S; the
-  // pivot-ratio test of the general path reduces to S > min_rcond S
-  const double S = J_.row(0).dot(MinvJt_.col(0));
-  if (!(S > 0.0) || !(S > opt_.min_rcond * S)) return Status::SingularConstraint;
-  if (!(S * M_.trace() > opt_.min_sigma * opt_.min_sigma)) return Status::SingularConstraint;
-
-  // lambda = (J a_free + Jdot qd + Baumgarte terms) / S, qdd = a_free - M^-1 J^T lambda
-  const double b = constraintRhs(q, qd);
-  lambda(0) = b / S;
-  qdd = a_free_;
-  qdd.noalias() -= lambda(0) * MinvJt_.col(0);
-  if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
-  return Status::Ok;
+  return kernel_->solve(t, q, qd, tau, qdd, lambda);
 }
 
 Status ConstrainedDynamics::solveGeneral(double t, const VectorCRef& q, const VectorCRef& qd,
                                          const VectorCRef& tau, VectorRef qdd,
                                          VectorRef lambda) noexcept {
-  Status s = unconstrained(t, q, qd, tau);
-  if (s != Status::Ok) return s;
-
-  // Schur complement S = J M^-1 J^T
-  S_.noalias() = J_ * MinvJt_;
-  Sllt_.compute(S_);
-  if (Sllt_.info() != Eigen::Success) return Status::SingularConstraint;
-  // conditioning from the factor's pivots (LLT::rcond() allocates for r >= 2)
-  const auto piv = Sllt_.matrixLLT().diagonal().cwiseAbs2();
-  const double pivot = piv.minCoeff();
-  if (!(pivot > opt_.min_rcond * piv.maxCoeff())) return Status::SingularConstraint;
-  if (!(pivot * M_.trace() > opt_.min_sigma * opt_.min_sigma)) return Status::SingularConstraint;
-
-  // lambda = S^-1 (J a_free + Jdot qd + Baumgarte terms)
-  constraintRhs(q, qd);
-  lambda = b_;
-  Sllt_.solveInPlace(lambda);
-
-  // qdd = a_free - M^-1 J^T lambda
-  qdd = a_free_;
-  qdd.noalias() -= MinvJt_ * lambda;
-  if (!qdd.allFinite() || !lambda.allFinite()) return Status::NonFinite;
-  return Status::Ok;
-}
-
-Status ConstrainedDynamics::unconstrained(double t, const VectorCRef& q, const VectorCRef& qd,
-                                          const VectorCRef& tau) noexcept {
-  // M a_free = tau - C qd - G - T_d
-  model_.mass(theta_, q, *rdata_, M_);
-  model_.bias(theta_, q, qd, *rdata_, h_);
-  rhs_ = tau - h_;
-  if (dist_ != nullptr && dist_->active()) {
-    dist_->torque(t, q, qd, Td_);
-    rhs_ -= Td_;
-  }
-  Mllt_.compute(M_);
-  if (Mllt_.info() != Eigen::Success) return Status::NonFinite;
-  a_free_ = rhs_;
-  Mllt_.solveInPlace(a_free_);
-
-  // J and M^-1 J^T
-  constraint_.jacobian(q, *cdata_, J_);
-  MinvJt_ = J_.transpose();
-  Mllt_.solveInPlace(MinvJt_);
-  return Status::Ok;
-}
-
-double ConstrainedDynamics::constraintRhs(const VectorCRef& q, const VectorCRef& qd) noexcept {
-  // b = J a_free + Jdot qd + 2 alpha J qd + beta^2 Phi
-  constraint_.jdotQd(q, qd, *cdata_, jdqd_);
-  b_.noalias() = J_ * a_free_;
-  b_ += jdqd_;
-  if (opt_.baumgarte_alpha > 0.0) b_.noalias() += (2.0 * opt_.baumgarte_alpha) * (J_ * qd);
-  if (opt_.baumgarte_beta > 0.0) {
-    constraint_.phi(q, *cdata_, phi_);
-    b_ += (opt_.baumgarte_beta * opt_.baumgarte_beta) * phi_;
-  }
-  return b_(0);
+  return kernel_->solveGeneral(t, q, qd, tau, qdd, lambda);
 }
 
 }  // namespace apfc

@@ -10,6 +10,13 @@
 // is below min_rcond times the largest, or a pivot is below min_sigma^2 / trace(M) (which
 // sigma_min(J) >= min_sigma rules out, since lambda_min(S) >= sigma_min(J)^2 / lambda_max(M)).
 // Real-time safe after construction.
+//
+// Workspace: for n <= 7 joints and r <= 3 constraints every matrix and factor is an Eigen matrix
+// of fixed maximum size (no heap, no dynamic-size dispatch); larger arms use dynamic sizes. Both
+// are the same code (one template, SizedKernel in the .cpp); DynamicsOptions::fixed_size = false
+// forces the dynamic one (bench_core's baseline). The last solve's inputs and outputs are kept: a
+// call with the same (t, q, qd, tau), as the first RK4 stage after the multipliers of the same
+// state, returns them without solving again.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -26,6 +33,7 @@ struct DynamicsOptions {
   double baumgarte_beta = 0.0;   // position stabilisation [1/s], >= 0
   double min_rcond = 1e-12;      // pivot ratio of S's Cholesky factor below which S is singular
   double min_sigma = 1e-9;       // smallest singular value of J accepted (units of J), > 0
+  bool fixed_size = true;        // fixed-maximum-size workspace when n <= 7 and r <= 3
 };
 
 class ConstrainedDynamics {
@@ -34,6 +42,9 @@ class ConstrainedDynamics {
   ConstrainedDynamics(const RobotModel& model, const Vector& theta,
                       const HolonomicConstraint& constraint, const Disturbance* disturbance,
                       const DynamicsOptions& options);
+  ~ConstrainedDynamics();
+  ConstrainedDynamics(const ConstrainedDynamics&) = delete;
+  ConstrainedDynamics& operator=(const ConstrainedDynamics&) = delete;
 
   int nq() const { return n_; }
   int dim() const { return r_; }
@@ -50,13 +61,13 @@ class ConstrainedDynamics {
   const RobotModel& model() const { return model_; }
   const HolonomicConstraint& constraint() const { return constraint_; }
   const Vector& theta() const { return theta_; }
+  // The workspace has fixed maximum sizes (see above).
+  bool fixedSize() const { return fixed_; }
 
  private:
-  // M, its factor, a_free = M^-1 (tau - h - T_d), J and M^-1 J^T at (t, q, qd)
-  Status unconstrained(double t, const VectorCRef& q, const VectorCRef& qd,
-                       const VectorCRef& tau) noexcept;
-  // b_ = J a_free + Jdot qd + Baumgarte terms (r); returns b_(0)
-  double constraintRhs(const VectorCRef& q, const VectorCRef& qd) noexcept;
+  struct Kernel;  // the workspace and the solve (.cpp)
+  template <int MaxN, int MaxR>
+  struct SizedKernel;
 
   const RobotModel& model_;
   Vector theta_;
@@ -64,11 +75,8 @@ class ConstrainedDynamics {
   const Disturbance* dist_;
   DynamicsOptions opt_;
   int n_, r_;
-  std::unique_ptr<RobotData> rdata_;
-  std::unique_ptr<ConstraintData> cdata_;
-  Matrix M_, J_, MinvJt_, S_;
-  Vector h_, Td_, rhs_, a_free_, b_, phi_, jdqd_;
-  Eigen::LLT<Matrix> Mllt_, Sllt_;
+  bool fixed_;
+  std::unique_ptr<Kernel> kernel_;
 };
 
 }  // namespace apfc
