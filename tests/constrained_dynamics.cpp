@@ -159,3 +159,59 @@ TEST(ConstrainedDynamics, ClosedFormForOneConstraintEqualsGeneralPathToRounding)
   EXPECT_EQ(sing.solve(0.0, q, qd, tau, qdd, lambda), Status::SingularConstraint);
   EXPECT_EQ(sing.solveGeneral(0.0, q, qd, tau, qdd, lambda), Status::SingularConstraint);
 }
+
+TEST(ConstrainedDynamics, FixedSizeWorkspaceAndTwoJointFactorGiveTheDynamicSizeBits) {
+  // the fixed-maximum-size workspace (with the written-out 2 x 2 factor) against Eigen's LLT on
+  // dynamic sizes: the same operations in the same order, so the same bits; both paths, r = 1
+  const TwoLinkParams p = gravityArm();
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({p.l1, p.l2}, 0.2);
+  DynamicsOptions fixed, dynamic;
+  fixed.baumgarte_alpha = dynamic.baumgarte_alpha = 5.0;
+  fixed.baumgarte_beta = dynamic.baumgarte_beta = 3.0;
+  dynamic.fixed_size = false;
+  ConstrainedDynamics a(model, model.parameters(), table, nullptr, fixed);
+  ConstrainedDynamics b(model, model.parameters(), table, nullptr, dynamic);
+  ASSERT_TRUE(a.fixedSize());
+  ASSERT_FALSE(b.fixedSize());
+  test::Rng rng(5);
+  for (int k = 0; k < 200; ++k) {
+    const Eigen::VectorXd q = rng.vec(2, 1.5), qd = rng.vec(2, 2.0), tau = rng.vec(2, 20.0);
+    Eigen::VectorXd qdd_a(2), lambda_a(1), qdd_b(2), lambda_b(1);
+    const Status s = a.solve(0.0, q, qd, tau, qdd_a, lambda_a);
+    ASSERT_EQ(s, b.solve(0.0, q, qd, tau, qdd_b, lambda_b));
+    if (s == Status::Ok) {
+      EXPECT_EQ(qdd_a, qdd_b);
+      EXPECT_EQ(lambda_a, lambda_b);
+    }
+    ASSERT_EQ(a.solveGeneral(0.0, q, qd, tau, qdd_a, lambda_a),
+              b.solveGeneral(0.0, q, qd, tau, qdd_b, lambda_b));
+    if (s == Status::Ok) {
+      EXPECT_EQ(qdd_a, qdd_b);
+      EXPECT_EQ(lambda_a, lambda_b);
+    }
+  }
+}
+
+TEST(ConstrainedDynamics, LastSolveIsReusedOnlyForTheSameInputs) {
+  const TwoLinkParams p = gravityArm();
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({p.l1, p.l2}, 0.2);
+  ConstrainedDynamics dyn(model, model.parameters(), table, nullptr, DynamicsOptions{});
+  ConstrainedDynamics fresh(model, model.parameters(), table, nullptr, DynamicsOptions{});
+  Eigen::VectorXd q(2), qd(2), tau(2), qdd(2), lambda(1), qdd2(2), lambda2(1);
+  q << 0.3, -0.6;
+  qd << 0.2, 0.1;
+  tau << 1.0, -2.0;
+  ASSERT_EQ(dyn.solve(0.0, q, qd, tau, qdd, lambda), Status::Ok);
+  // the same inputs: the same outputs; one input changed: a new solve, as from a fresh object
+  ASSERT_EQ(dyn.solve(0.0, q, qd, tau, qdd2, lambda2), Status::Ok);
+  EXPECT_EQ(qdd2, qdd);
+  EXPECT_EQ(lambda2, lambda);
+  tau[1] = -2.5;
+  ASSERT_EQ(dyn.solve(0.0, q, qd, tau, qdd2, lambda2), Status::Ok);
+  EXPECT_NE(lambda2, lambda);
+  ASSERT_EQ(fresh.solve(0.0, q, qd, tau, qdd, lambda), Status::Ok);
+  EXPECT_EQ(qdd2, qdd);
+  EXPECT_EQ(lambda2, lambda);
+}

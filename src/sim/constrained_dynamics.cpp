@@ -1,5 +1,7 @@
 #include "apfc/sim/constrained_dynamics.hpp"
 
+#include <cmath>
+
 namespace apfc {
 
 // The solve's interface; one implementation, SizedKernel, for two workspace types.
@@ -142,6 +144,7 @@ struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
       d.dist_->torque(t, q, qd, Td);
       rhs -= Td;
     }
+    if (d.n_ == 2) return factorTwo(q);
     Mllt.compute(M);
     if (Mllt.info() != Eigen::Success) return Status::NonFinite;
     a_free = rhs;
@@ -151,6 +154,43 @@ struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
     d.constraint_.jacobian(q, *cdata, J);
     MinvJt = J.transpose();
     Mllt.solveInPlace(MinvJt);
+    return Status::Ok;
+  }
+
+  // n = 2: M = L L^T, a_free and M^-1 J^T written out, with the operations of Eigen's LLT in the
+  // same order (its unblocked factor, its vector substitution dividing by the pivots and its
+  // matrix substitution multiplying by their reciprocals), so the results are the same bits
+  Status factorTwo(const VectorCRef& q) noexcept {
+    const double x0 = M(0, 0);
+    if (x0 <= 0.0) return Status::NonFinite;
+    const double L00 = std::sqrt(x0), L10 = M(1, 0) / L00;
+    const double x1 = M(1, 1) - L10 * L10;
+    if (x1 <= 0.0) return Status::NonFinite;
+    const double L11 = std::sqrt(x1);
+    // a_free: L y = rhs (forward), then L^T a_free = y (backward, from the last row)
+    double y0 = rhs(0), y1 = rhs(1);
+    if (y0 != 0.0) {
+      y0 /= L00;
+      y1 -= y0 * L10;
+    }
+    if (y1 != 0.0) y1 /= L11;  // forward, row 1
+    if (y1 != 0.0) y1 /= L11;  // backward, row 1
+    y0 -= L10 * y1;
+    if (y0 != 0.0) y0 /= L00;
+    a_free(0) = y0;
+    a_free(1) = y1;
+    // M^-1 J^T, column by column: forward, then backward
+    d.constraint_.jacobian(q, *cdata, J);
+    MinvJt = J.transpose();
+    const double i00 = 1.0 / L00, i11 = 1.0 / L11;
+    for (int j = 0; j < d.r_; ++j) {
+      double u0 = MinvJt(0, j) * i00;
+      double u1 = (MinvJt(1, j) - u0 * L10) * i11;
+      u1 *= i11;
+      u0 = (u0 - L10 * u1) * i00;
+      MinvJt(0, j) = u0;
+      MinvJt(1, j) = u1;
+    }
     return Status::Ok;
   }
 
