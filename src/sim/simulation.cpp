@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -146,6 +147,18 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   Vector tau(n), zdot(nz), qdd(n), lambda(r);
   CallTimer timed(res);
 
+  // the reference once per distinct instant (RK4's two middle stages share theirs, a step's last
+  // stage is often the next one's first): a generator fills the same ref for the same t
+  double ref_t = std::numeric_limits<double>::quiet_NaN();
+  Status ref_status = Status::Ok;
+  auto referenceAt = [&](double t) {
+    if (!(t == ref_t)) {
+      ref_status = reference.evaluate(t, ref);
+      ref_t = t;
+    }
+    return ref_status;
+  };
+
   // force measurement: the multiplier of the last accepted step (see simulation.hpp)
   const bool sensing = ctrl.usesForceMeasurement();
   std::unique_ptr<ForceSensor> sensor;
@@ -162,7 +175,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
     ctrl.setForceMeasurement(sensor->last());
   }
   auto readForce = [&](const VectorCRef& q, const VectorCRef& qd, const VectorCRef& z, double t) {
-    Status st = reference.evaluate(t, ref);
+    Status st = referenceAt(t);
     if (st == Status::Ok) st = ctrl.evaluate(t, q, qd, ref, z, tau, zdot);
     if (st == Status::Ok) st = dyn.solve(t, q, qd, tau, qdd, lambda);
     if (st != Status::Ok) return st;
@@ -174,7 +187,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   auto rhs = [&](const OdeIntegrator::State& s, OdeIntegrator::State& ds, double t) {
     Eigen::Map<const Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
     Eigen::Map<Vector> dq(ds.data(), n), dqd(ds.data() + n, n), dz(ds.data() + 2 * n, nz);
-    Status st = reference.evaluate(t, ref);
+    Status st = referenceAt(t);
     if (st != Status::Ok) return st;
     st = timed([&] { return ctrl.evaluate(t, q, qd, ref, z, tau, dz); });
     if (st != Status::Ok) return st;
@@ -195,7 +208,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   };
   // the row at time t: the law re-evaluated at the state (it is a function of the state)
   auto record = [&](double t) {
-    Status st = reference.evaluate(t, ref);
+    Status st = referenceAt(t);
     if (st == Status::Ok) st = timed([&] { return ctrl.evaluate(t, xq, xqd, ref, xz, tau, zdot); });
     if (st == Status::Ok) st = dyn.solve(t, xq, xqd, tau, qdd, lambda);
     if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
