@@ -120,10 +120,12 @@ BENCHMARK(BM_ConstrainedDynamicsSolve_TwoLink)
     ->ArgsProduct({{0, 1}, {1, 0}})
     ->ArgNames({"general", "fixed"});
 
-// The whole 20 s paper run, sampled at 1 kHz, the plant by RK4 at `dt` (1 ms: one step a sample).
+// The whole 20 s paper run, sampled at 1 kHz, the plant by RK4 at `dt` (1 ms: one step a sample),
+// with the plant's fixed-size workspace (second Arg 1) or the dynamic-size one (0, the baseline).
 void BM_PaperRun_Sampled1kHz(benchmark::State& st) {
   const double dt = st.range(0) == 0 ? 1e-3 : 1e-4;
   auto sc = paper({"simulation.mode=sampled", "simulation.dt=" + std::to_string(dt)});
+  sc->dynamics.fixed_size = st.range(1) == 1;
   for (auto _ : st) {
     RunOutput out = runScenario(*sc);
     if (!out.result.ok()) st.SkipWithError(out.result.message.c_str());
@@ -131,22 +133,33 @@ void BM_PaperRun_Sampled1kHz(benchmark::State& st) {
   }
   st.counters["real_time_factor"] =
       benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
-  st.SetLabel(st.range(0) == 0 ? "plant dt 1 ms" : "plant dt 0.1 ms");
+  st.SetLabel(std::string(st.range(0) == 0 ? "plant dt 1 ms" : "plant dt 0.1 ms") +
+              (st.range(1) == 1 ? ", fixed-size plant" : ", dynamic-size plant (baseline)"));
 }
-BENCHMARK(BM_PaperRun_Sampled1kHz)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperRun_Sampled1kHz)
+    ->ArgsProduct({{0, 1}, {1, 0}})
+    ->ArgNames({"dt", "fixed"})
+    ->Unit(benchmark::kMillisecond);
 
-// The whole 20 s paper run in continuous mode (RK4, dt = 0.1 ms: the scenario default).
+// The whole 20 s paper run in continuous mode (RK4, dt = 0.1 ms: the scenario default), with the
+// fixed-size plant workspace (Arg 1) or the dynamic-size one (0, the baseline); Arg 2: the
+// reproducible regime controller.eps_min = 0.1 over [0, 8] s (the integrator comparison's).
 void BM_PaperRun_Continuous(benchmark::State& st) {
-  auto sc = paper();
+  const bool reproducible = st.range(0) == 2;
+  auto sc = reproducible ? paper({"controller.eps_min=0.1", "simulation.duration=8"}) : paper();
+  sc->dynamics.fixed_size = st.range(0) >= 1;
   for (auto _ : st) {
     RunOutput out = runScenario(*sc);
     if (!out.result.ok()) st.SkipWithError(out.result.message.c_str());
     benchmark::DoNotOptimize(out.result.log.numRows());
   }
   st.counters["real_time_factor"] =
-      benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
+      benchmark::Counter(reproducible ? 8.0 : 20.0, benchmark::Counter::kIsIterationInvariantRate);
+  st.SetLabel(reproducible       ? "eps_min 0.1, 8 s"
+              : st.range(0) == 1 ? "fixed-size plant"
+                                 : "dynamic-size plant (baseline)");
 }
-BENCHMARK(BM_PaperRun_Continuous)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PaperRun_Continuous)->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
 
 // The Taylor estimator's per-update work (eq. 10 and 33) at t = 1 s and t = 1000 s: O(p r), the
 // same at any time because only the active interval's coefficients exist.

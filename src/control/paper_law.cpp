@@ -26,6 +26,14 @@ PaperLaw::PaperLaw(const RobotModel& model, const HolonomicConstraint& constrain
   prm_.validate(n_, r_, l_);
   IpKf_ = Matrix::Identity(n_, n_) + prm_.K_f;
   B_identity_ = prm_.B.isIdentity(0.0);
+  auto diagonal = [](const Matrix& A) {
+    return (A - Matrix(A.diagonal().asDiagonal())).isZero(0.0);
+  };
+  diagonal_gains_ = diagonal(prm_.P) && diagonal(prm_.K_v) && diagonal(prm_.K_f);
+  P_d_ = prm_.P.diagonal();
+  Kv_d_ = prm_.K_v.diagonal();
+  Kf_d_ = prm_.K_f.diagonal();
+  IpKf_d_ = IpKf_.diagonal();
   B_lu_.compute(prm_.B);
 }
 
@@ -65,12 +73,18 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   // tracking errors (eq. 24) and the reference velocity/acceleration of eq. 26
   d.xb1 = q - ref.q;
   d.xb2 = qd - ref.qd;
-  d.xb2.noalias() += prm_.P * d.xb1;
-  d.qr_d = ref.qd;
-  d.qr_d.noalias() -= prm_.P * d.xb1;
   d.tmp_n = qd - ref.qd;
+  d.qr_d = ref.qd;
   d.qr_dd = ref.qdd;
-  d.qr_dd.noalias() -= prm_.P * d.tmp_n;
+  if (diagonal_gains_) {
+    d.xb2.array() += P_d_.array() * d.xb1.array();
+    d.qr_d.array() -= P_d_.array() * d.xb1.array();
+    d.qr_dd.array() -= P_d_.array() * d.tmp_n.array();
+  } else {
+    d.xb2.noalias() += prm_.P * d.xb1;
+    d.qr_d.noalias() -= prm_.P * d.xb1;
+    d.qr_dd.noalias() -= prm_.P * d.tmp_n;
+  }
 
   // -Y1 theta_hat = Y(q, qd, qr_d, qr_dd) theta_hat (eq. 26)
   model_.regressor(q, qd, d.qr_d, d.qr_dd, *d.rdata, d.Y);
@@ -78,14 +92,22 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
 
   // Y2 = K_f J^T (eq. 27); -Y2 lambda_hat at the torque-free part a of the estimate (eq. 30)
   constraint_.jacobian(q, *d.cdata, d.J);
-  d.Y2.noalias() = prm_.K_f * d.J.transpose();
+  if (diagonal_gains_)
+    d.Y2 = Kf_d_.asDiagonal() * d.J.transpose();
+  else
+    d.Y2.noalias() = prm_.K_f * d.J.transpose();
   d.tmp_n.noalias() -= d.Y2 * d.a;
 
   // desired force f_d (eq. 37): + (I + K_f) f_d; - K_v xb2 (eq. 30)
   if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, d.J, ref); s != Status::Ok)
     return s;
-  d.tmp_n.noalias() += IpKf_ * d.desired.fD();
-  d.tmp_n.noalias() -= prm_.K_v * d.xb2;
+  if (diagonal_gains_) {
+    d.tmp_n.array() += IpKf_d_.array() * d.desired.fD().array();
+    d.tmp_n.array() -= Kv_d_.array() * d.xb2.array();
+  } else {
+    d.tmp_n.noalias() += IpKf_ * d.desired.fD();
+    d.tmp_n.noalias() -= prm_.K_v * d.xb2;
+  }
 
   // robust term (eq. 32, 34): rho = rho_lambda |Y2| + rho_f + eta
   double y2norm;

@@ -15,21 +15,31 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Accumulates the time of the timed calls (the controller's), a cheap clock read either side.
+// Accumulates the time of the controller's calls: one call in kEvery timed, a cheap clock read
+// either side, the others counted at the mean of the timed ones (two clock reads cost about one
+// two-link controller update, so timing every call would double what it measures).
 class CallTimer {
  public:
+  static constexpr long kEvery = 16;
   explicit CallTimer(SimulationResult& res) : res_(res) {}
   template <typename F>
   Status operator()(F&& call) {
+    if (res_.controller_calls++ % kEvery != 0) {
+      res_.controller_time_s += mean_;
+      return call();
+    }
     const auto c0 = Clock::now();
     const Status st = call();
-    res_.controller_time_s += std::chrono::duration<double>(Clock::now() - c0).count();
-    ++res_.controller_calls;
+    const double dt = std::chrono::duration<double>(Clock::now() - c0).count();
+    res_.controller_time_s += dt;
+    mean_ += (dt - mean_) / static_cast<double>(++timed_);
     return st;
   }
 
  private:
   SimulationResult& res_;
+  double mean_ = 0.0;
+  long timed_ = 0;
 };
 
 std::vector<std::string> logColumns(int n, int r, int l, const Controller& c) {

@@ -94,6 +94,10 @@ class PaperLaw {
   PaperControllerParams prm_;
   int n_, r_, l_;
   Matrix IpKf_;  // I + K_f
+  // the gains P, K_v, K_f all diagonal (the paper's): their products as elementwise ones, which
+  // give the same values as the dense products (the off-diagonal terms add exact zeros)
+  bool diagonal_gains_;
+  Vector P_d_, Kv_d_, Kf_d_, IpKf_d_;  // the diagonals (n)
   Eigen::PartialPivLU<Matrix> B_lu_;
   bool B_identity_;
 };

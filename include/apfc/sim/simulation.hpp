@@ -71,9 +71,9 @@ struct SimulationResult {
   double min_step = 0.0;   // smallest integrator step taken [s]
   double wall_time = 0.0;  // [s]
   long controller_updates = 0;
-  // Time spent inside the controller alone, measured in the loop with steady_clock around each
-  // SampledController::update (sampled) or Controller::evaluate (continuous) [s], and the number
-  // of those calls.
+  // Time spent inside the controller alone, measured in the loop with steady_clock around one in
+  // 16 SampledController::update (sampled) or Controller::evaluate (continuous) calls, the others
+  // counted at the mean of the timed ones [s], and the number of those calls.
   double controller_time_s = 0.0;
   long controller_calls = 0;
   // Sampled mode: the run-time faults the SampledController met (saturated samples, ...).

@@ -34,7 +34,7 @@ Eigen::Matrix<double, 3, 6> crossInertiaProductMap(const Eigen::Vector3d& w,
 struct BodyForceBlocks {
   BodyForceBlocks(const Motion& a, const Motion& v, const Motion& w) {
     f_m = a.v + 0.5 * (v.w.cross(w.v) + w.w.cross(v.v));
-    n_h = skew(0.5 * (v.v.cross(w.w) + w.v.cross(v.w)) - a.v);
+    n_h = 0.5 * (v.v.cross(w.w) + w.v.cross(v.w)) - a.v;
     // ([omega]x [omega_w]x + [omega_w]x [omega]x) / 2 = (omega_w omega^T + omega omega_w^T) / 2
     //   - (omega . omega_w) 1, plus [alpha]x
     f_h.noalias() = 0.5 * (w.w * v.w.transpose() + v.w * w.w.transpose());
@@ -45,7 +45,7 @@ struct BodyForceBlocks {
           0.5 * (crossInertiaProductMap(v.w, w.w) + crossInertiaProductMap(w.w, v.w));
   }
   Eigen::Vector3d f_m;              // force per unit mass (3)
-  Eigen::Matrix3d n_h;              // moment per first mass moment h (3 x 3)
+  Eigen::Vector3d n_h;              // moment per first mass moment h: the 3 x 3 [n_h]x (3)
   Eigen::Matrix3d f_h;              // force per first mass moment h (3 x 3)
   Eigen::Matrix<double, 3, 6> n_I;  // moment per rotational-inertia entry (3 x 6)
 };
@@ -121,13 +121,17 @@ void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef&
     }
     data.Sx[row + ui] = S;
 
-    // Y(k, body i) = S_k^T A_i, with A_i's zero blocks left out; zero for the joints after i
-    for (int k = i + 1; k < n; ++k) Y.block<1, 10>(k, 10 * i).setZero();
+    // Y(k, body i) = S_k^T A_i, with A_i's zero blocks left out (s_w^T [n_h]x = (s_w x n_h)^T);
+    // zero for the joints after i
+    for (int c = 0; c < 10; ++c) {
+      double* col = &Y(0, 10 * i + c);
+      for (int k = i + 1; k < n; ++k) col[k] = 0.0;
+    }
     for (int k = 0; k <= i; ++k) {
       const Motion& s = data.Sx[row + static_cast<std::size_t>(k)];
       auto y = Y.block<1, 10>(k, 10 * i);
       y(0) = s.v.dot(A.f_m);
-      y.segment<3>(1).noalias() = s.w.transpose() * A.n_h;
+      y.segment<3>(1) = s.w.cross(A.n_h).transpose();
       y.segment<3>(1).noalias() += s.v.transpose() * A.f_h;
       y.segment<6>(4).noalias() = s.w.transpose() * A.n_I;
     }
