@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -14,21 +15,31 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Accumulates the time of the timed calls (the controller's), a cheap clock read either side.
+// Accumulates the time of the controller's calls: one call in kEvery timed, a cheap clock read
+// either side, the others counted at the mean of the timed ones (two clock reads cost about one
+// two-link controller update, so timing every call would double what it measures).
 class CallTimer {
  public:
+  static constexpr long kEvery = 16;
   explicit CallTimer(SimulationResult& res) : res_(res) {}
   template <typename F>
   Status operator()(F&& call) {
+    if (res_.controller_calls++ % kEvery != 0) {
+      res_.controller_time_s += mean_;
+      return call();
+    }
     const auto c0 = Clock::now();
     const Status st = call();
-    res_.controller_time_s += std::chrono::duration<double>(Clock::now() - c0).count();
-    ++res_.controller_calls;
+    const double dt = std::chrono::duration<double>(Clock::now() - c0).count();
+    res_.controller_time_s += dt;
+    mean_ += (dt - mean_) / static_cast<double>(++timed_);
     return st;
   }
 
  private:
   SimulationResult& res_;
+  double mean_ = 0.0;
+  long timed_ = 0;
 };
 
 std::vector<std::string> logColumns(int n, int r, int l, const Controller& c) {
@@ -154,6 +165,18 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   Vector tau(n), zdot(nz), qdd(n), lambda(r);
   CallTimer timed(res);
 
+  // the reference once per distinct instant (RK4's two middle stages share theirs, a step's last
+  // stage is often the next one's first): a generator fills the same ref for the same t
+  double ref_t = std::numeric_limits<double>::quiet_NaN();
+  Status ref_status = Status::Ok;
+  auto referenceAt = [&](double t) {
+    if (!(t == ref_t)) {
+      ref_status = reference.evaluate(t, ref);
+      ref_t = t;
+    }
+    return ref_status;
+  };
+
   // force measurement: the multiplier of the last accepted step (see simulation.hpp)
   const bool sensing = ctrl.usesForceMeasurement();
   std::unique_ptr<ForceSensor> sensor;
@@ -170,7 +193,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
     ctrl.setForceMeasurement(sensor->last());
   }
   auto readForce = [&](const VectorCRef& q, const VectorCRef& qd, const VectorCRef& z, double t) {
-    Status st = reference.evaluate(t, ref);
+    Status st = referenceAt(t);
     if (st == Status::Ok) st = ctrl.evaluate(t, q, qd, ref, z, tau, zdot);
     if (st == Status::Ok) st = dyn.solve(t, q, qd, tau, qdd, lambda);
     if (st != Status::Ok) return st;
@@ -182,7 +205,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   auto rhs = [&](const OdeIntegrator::State& s, OdeIntegrator::State& ds, double t) {
     Eigen::Map<const Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
     Eigen::Map<Vector> dq(ds.data(), n), dqd(ds.data() + n, n), dz(ds.data() + 2 * n, nz);
-    Status st = reference.evaluate(t, ref);
+    Status st = referenceAt(t);
     if (st != Status::Ok) return st;
     st = timed([&] { return ctrl.evaluate(t, q, qd, ref, z, tau, dz); });
     if (st != Status::Ok) return st;
@@ -203,7 +226,7 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   };
   // the row at time t: the law re-evaluated at the state (it is a function of the state)
   auto record = [&](double t) {
-    Status st = reference.evaluate(t, ref);
+    Status st = referenceAt(t);
     if (st == Status::Ok) st = timed([&] { return ctrl.evaluate(t, xq, xqd, ref, xz, tau, zdot); });
     if (st == Status::Ok) st = dyn.solve(t, xq, xqd, tau, qdd, lambda);
     if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
