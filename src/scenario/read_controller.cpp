@@ -139,7 +139,7 @@ void readPaperParams(const Reader& rd, Scenario& sc, const ControllerName& name,
 }  // namespace
 
 void readController(const Reader& rd, Scenario& sc, const LoadState& ls) {
-  const int n = ls.n, r = ls.r, l = ls.l;
+  const int n = ls.n, r = ls.r;
   const std::string type = rd.choice("controller.type", registryNames());
   const ControllerName& name = *findControllerName(type);
   sc.controller_type = name.law;
