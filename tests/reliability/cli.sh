@@ -169,13 +169,14 @@ stale_partial)
   [ -d "$work/o/.partial-x" ] || fail "a directory not named like a stage removed"
   ;;
 progress)
-  # stderr not a terminal: a line at least every 2 s of wall time once past 1 s
+  # stderr not a terminal: a line at least every 2 s of wall time once past 1 s (16 s of the
+  # iiwa task take about 4 s of wall time)
   start=$(date +%s.%N)
-  expect 0 "$apfc" run "$src/scenarios/iiwa14_table.yaml" --set simulation.duration=4 \
+  expect 0 "$apfc" run "$src/scenarios/iiwa14_table.yaml" --set simulation.duration=16 \
     --no-figures --out "$work/o"
   wall=$(awk -v a="$start" -v b="$(date +%s.%N)" 'BEGIN { print b - a }')
   lines=$(grep -c "s simulated" "$work/err")
-  grep -q "of 4 s simulated" "$work/err" || fail "no progress line: $(cat "$work/err")"
+  grep -q "of 16 s simulated" "$work/err" || fail "no progress line: $(cat "$work/err")"
   grep -q "s left" "$work/err" || fail "no time left: $(cat "$work/err")"
   need=$(awk -v w="$wall" 'BEGIN { n = int((w - 3) / 2); print n < 0 ? 0 : n }')
   [ "$lines" -ge "$need" ] || fail "$lines progress lines in $wall s"
