@@ -62,6 +62,7 @@ MujocoPlant::MujocoPlant(const MujocoPlantOptions& options, const HolonomicConst
   if (opt_.solver_iterations) m->opt.iterations = *opt_.solver_iterations;
 
   configureJoints();
+  configureJointDynamics();
   configureActuation();
   configureConstraint();
 
@@ -128,6 +129,53 @@ void MujocoPlant::configureJoints() {
     vadr_.push_back(m->jnt_dofadr[j]);
   }
   n_ = static_cast<int>(jnt_.size());
+}
+
+void MujocoPlant::configureJointDynamics() {
+  mjModel* m = m_.get();
+  const auto controlled = [&](const std::string& s) {
+    for (int i = 0; i < n_; ++i)
+      if (objName(m, mjOBJ_JOINT, jnt_[static_cast<size_t>(i)]) == s) return i;
+    return -1;
+  };
+  const auto list = [&] {
+    std::string all;
+    for (int i = 0; i < n_; ++i)
+      all += (i ? ", " : "") + objName(m, mjOBJ_JOINT, jnt_[static_cast<size_t>(i)]);
+    return all;
+  };
+  if (!opt_.joint_dynamics.empty()) {
+    // matched by name, both ways: a renamed joint must not leave its MJCF values in place
+    std::vector<bool> given(static_cast<size_t>(n_), false);
+    for (const auto& jd : opt_.joint_dynamics) {
+      const int i = controlled(jd.joint);
+      if (i < 0)
+        configError(opt_, "joint_dynamics: '" + jd.joint +
+                              "' is not a controlled joint of the model (those are: " + list() +
+                              ")");
+      given[static_cast<size_t>(i)] = true;
+      m->dof_damping[vadr_[static_cast<size_t>(i)]] = jd.damping;
+      m->dof_frictionloss[vadr_[static_cast<size_t>(i)]] = jd.frictionloss;
+    }
+    for (int i = 0; i < n_; ++i)
+      if (!given[static_cast<size_t>(i)])
+        configError(opt_, "joint_dynamics: the controlled joint '" +
+                              objName(m, mjOBJ_JOINT, jnt_[static_cast<size_t>(i)]) +
+                              "' has no entry (no joint of that name in the robot's URDF chain)");
+  }
+  if (!opt_.armature.empty()) {
+    if (static_cast<int>(opt_.armature.size()) != n_)
+      configError(opt_, "armature: expected " + std::to_string(n_) +
+                            " entries (one per controlled joint), got " +
+                            std::to_string(opt_.armature.size()));
+    for (int i = 0; i < n_; ++i)
+      m->dof_armature[vadr_[static_cast<size_t>(i)]] = opt_.armature[static_cast<size_t>(i)];
+    // the armature enters M(qpos0) and so the constraints' regularisation weights
+    // (dof_invweight0, body_invweight0): recomputed as the compiler does
+    std::unique_ptr<mjData_, DataDeleter> tmp(mj_makeData(m));
+    if (!tmp) configError(opt_, "mj_makeData failed");
+    mj_setConst(m, tmp.get());
+  }
 }
 
 void MujocoPlant::configureActuation() {

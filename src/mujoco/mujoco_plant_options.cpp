@@ -18,6 +18,24 @@ std::vector<std::string> MujocoPlantOptions::violations() const {
     v.push_back(key + ": " + what);
   };
   if (model.empty()) bad("model", "expected the path of an MJCF or URDF file");
+  for (size_t i = 0; i < joint_dynamics.size(); ++i) {
+    const JointDynamics& jd = joint_dynamics[i];
+    if (jd.joint.empty()) bad("joint_dynamics", "expected a joint name in entry " + fmt(i + 1.0));
+    if (!(jd.damping >= 0.0 && std::isfinite(jd.damping)))
+      bad("joint_dynamics", "expected damping >= 0 for '" + jd.joint + "', got " + fmt(jd.damping));
+    if (!(jd.frictionloss >= 0.0 && std::isfinite(jd.frictionloss)))
+      bad("joint_dynamics",
+          "expected frictionloss >= 0 for '" + jd.joint + "', got " + fmt(jd.frictionloss));
+    for (size_t k = 0; k < i; ++k)
+      if (joint_dynamics[k].joint == jd.joint)
+        bad("joint_dynamics", "joint '" + jd.joint + "' is given twice");
+  }
+  for (size_t i = 0; i < armature.size(); ++i)
+    if (!(armature[i] >= 0.0 && std::isfinite(armature[i]))) {
+      bad("armature", "expected entries >= 0, got " + fmt(armature[i]) + " (joint " +
+                          std::to_string(i + 1) + ")");
+      break;
+    }
   if (timestep && !(*timestep > 0.0 && std::isfinite(*timestep)))
     bad("timestep", "expected a number > 0, got " + fmt(*timestep));
   if (solver_tolerance && !(*solver_tolerance > 0.0))

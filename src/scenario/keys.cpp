@@ -250,6 +250,12 @@ const std::vector<KeySpec>& mujocoKeys() {
        "mujoco: the controlled joints, in the order of q (n names)."},
       {"mujoco.actuation", "string", "motors", "", "",
        "mujoco: motors (ctrl of the MJCF motors) or applied (qfrc_applied); the same tau."},
+      {"mujoco.joint_dynamics", "string", "model", "", "",
+       "mujoco: the controlled joints' damping and frictionloss (MuJoCo's dry friction): model "
+       "(the MJCF's own) or urdf (each joint's <dynamics damping friction> of robot.urdf, matched "
+       "by joint name; robot.type urdf)."},
+      {"mujoco.armature", "vector", "(the model's)", "kg m^2", ">= 0",
+       "mujoco: armature (reflected rotor inertia) of the controlled joints (n; a scalar: all)."},
       {"mujoco.timestep", "number", "(the model's)", "s", "> 0",
        "mujoco: MuJoCo's step, dividing 1 / simulation.control_rate."},
       {"mujoco.integrator", "string", "(the model's)", "", "", "mujoco: euler, rk4 or implicit."},

@@ -12,7 +12,30 @@ namespace apfc::scenario {
 #ifdef APFC_HAVE_MUJOCO
 namespace {
 
-std::shared_ptr<MujocoPlantOptions> readOptions(const Reader& rd, int n) {
+// mujoco.joint_dynamics and mujoco.armature: the controlled joints' damping and frictionloss
+// from the robot's URDF <dynamics damping friction> (by joint name), armature per joint
+void readJointDynamics(const Reader& rd, const LoadState& ls, MujocoPlantOptions& o) {
+  if (rd.choice("mujoco.joint_dynamics", {"model", "urdf"}) == "urdf") {
+#ifdef APFC_HAVE_URDF
+    if (!ls.chain)
+      rd.fail("mujoco.joint_dynamics", "urdf needs robot.type urdf (the URDF's <dynamics>)");
+    for (const rbd::Joint& j : ls.chain->joints())
+      o.joint_dynamics.push_back({j.name, j.damping, j.friction});
+#else
+    rd.fail("mujoco.joint_dynamics", "this build has no URDF support (APFC_WITH_URDF=OFF)");
+#endif
+  }
+  if (rd.has("mujoco.armature")) {
+    const YAML::Node a = rd.node("mujoco.armature");
+    const Vector v = a.IsScalar() ? Vector::Constant(ls.n, rd.toNumber("mujoco.armature", a))
+                                  : rd.vector("mujoco.armature", ls.n);
+    o.armature.assign(v.data(), v.data() + v.size());
+    rd.recordVector("mujoco.armature", v);
+  }
+}
+
+std::shared_ptr<MujocoPlantOptions> readOptions(const Reader& rd, const LoadState& ls) {
+  const int n = ls.n;
   auto o = std::make_shared<MujocoPlantOptions>();
   std::string model = rd.string("mujoco.model", "");
   if (model.empty()) rd.fail("mujoco.model", "missing required key (the MJCF file)");
@@ -32,6 +55,7 @@ std::shared_ptr<MujocoPlantOptions> readOptions(const Reader& rd, int n) {
   o->actuation = rd.choice("mujoco.actuation", {"motors", "applied"}) == "motors"
                      ? MujocoPlantOptions::Actuation::Motors
                      : MujocoPlantOptions::Actuation::Applied;
+  readJointDynamics(rd, ls, *o);
   // unset keys keep the model's own <option>
   if (rd.has("mujoco.timestep")) o->timestep = rd.unchecked("mujoco.timestep");
   if (rd.has("mujoco.integrator")) {
@@ -97,7 +121,7 @@ void readMujoco(const Reader& rd, Scenario& sc, const LoadState& ls) {
     rd.fail("simulation.mode",
             "plant: mujoco runs in sampled mode only (simulation.mode: sampled): MuJoCo steps "
             "with the torque held over each sample");
-  auto o = readOptions(rd, ls.n);
+  auto o = readOptions(rd, ls);
   // every bound at once, then the model itself: loading it here turns a bad file, a missing geom
   // or joint, an unreachable table or a timestep that does not divide the control period into an
   // input error before anything runs
@@ -123,7 +147,11 @@ void readMujoco(const Reader& rd, Scenario& sc, const LoadState& ls) {
     throw;
   } catch (const std::exception& e) {
     const std::string what = e.what();
-    rd.fail(what.find("reach") != std::string::npos ? "mujoco.table_shift" : "mujoco.model", what);
+    const char* key = what.find("reach") != std::string::npos             ? "mujoco.table_shift"
+                      : what.find("joint_dynamics:") != std::string::npos ? "mujoco.joint_dynamics"
+                      : what.find("armature:") != std::string::npos       ? "mujoco.armature"
+                                                                          : "mujoco.model";
+    rd.fail(key, what);
   }
   sc.mujoco = std::move(o);
   checkRunSize(rd, sc, timestep);

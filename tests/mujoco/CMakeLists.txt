@@ -23,7 +23,8 @@ apfc_mujoco_test(test_mujoco
   mujoco_plant.cpp
   closed_loop.cpp
   bilateral.cpp
-  iiwa.cpp)
+  iiwa.cpp
+  joint_dynamics.cpp)
 apfc_mujoco_test(test_mujoco_no_alloc no_alloc.cpp)
 
 # the MuJoCo scenarios end to end (scenario files, runScenario, the command-line tool)

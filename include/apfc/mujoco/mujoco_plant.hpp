@@ -59,6 +59,19 @@ struct MujocoPlantOptions {
                                     // motor, in model order
   Actuation actuation = Actuation::Motors;  // motors (MJCF <motor>) or qfrc_applied
 
+  // -- joint dynamics (unset: the model's own <joint damping frictionloss armature>)
+  struct JointDynamics {
+    std::string joint;          // the controlled joint, by name (a URDF joint of the same name)
+    double damping = 0.0;       // dof_damping [N m s/rad or N s/m], >= 0
+    double frictionloss = 0.0;  // dof_frictionloss: MuJoCo's dry friction [N m or N], >= 0
+  };
+  // one entry per controlled joint, in any order (each name a controlled joint, each controlled
+  // joint named once); empty: the model's damping and frictionloss
+  std::vector<JointDynamics> joint_dynamics;
+  // dof_armature of the controlled joints, in their order (n) [kg m^2 or kg], >= 0; empty: the
+  // model's. MuJoCo's constants of qpos0 (mj_setConst) are recomputed with it.
+  std::vector<double> armature;
+
   // -- integration (unset: the model's <option>)
   std::optional<double> timestep;          // MuJoCo step [s], > 0; must divide the control period
   std::optional<Integrator> integrator;    // euler (semi-implicit), rk4 or implicit
@@ -179,6 +192,7 @@ class MujocoPlant final : public Plant {
   };
 
   void configureJoints();
+  void configureJointDynamics();
   void configureActuation();
   void configureConstraint();
   void checkReachable();
