@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "apfc/model/joint_friction_model.hpp"
+
 namespace apfc {
 
 const char* toString(AdaptationLaw a) noexcept {
@@ -108,6 +110,11 @@ Status TangentPredictionFilter::kinematics(const VectorCRef& q, const VectorCRef
     Ytmp_ -= Yg_;
     Xi_.row(i).noalias() -= qd.transpose() * Ytmp_;
   }
+  // Joint friction (model/joint_friction_model.hpp) is not part of C: the probes above read its
+  // columns tau_f(e_i) as C e_i. The momentum balance p_dot = tau + J^T lambda + C^T qd - G -
+  // tau_f(qd) needs +tau_f(qd): its columns at qd replace them (the armature column stays 0).
+  if (const auto* fm = dynamic_cast<const JointFrictionModel*>(&model_))
+    fm->frictionColumns(qd, zero_n_, Xi_.rightCols(3 * n_));
   return Status::Ok;
 }
 

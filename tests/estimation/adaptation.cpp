@@ -8,6 +8,7 @@
 
 #include <random>
 
+#include "apfc/model/joint_friction_model.hpp"
 #include "apfc/sim/integrator.hpp"
 #include "paper_scenario.hpp"
 #include "toy_chain.hpp"
@@ -276,5 +277,42 @@ TEST(CompositeAdaptation, IdentifiabilityRecord) {
       EXPECT_EQ(id.rank, 0);
       EXPECT_LT(id.sigma_max, 1e-12);
     }
+  }
+}
+
+TEST(TangentPredictionFilter, JointFrictionEntersTheBiasRegressorAtQd) {
+  // JointFrictionModel's friction is not part of C: Xi theta = G - C^T qd + tau_f(qd), Phi theta
+  // = M qd with the armature in M (a probe of C with unit velocities would read tau_f(e_i) instead)
+  Vector q_c(4);
+  q_c << 0.4, -0.3, 0.2, 0.5;
+  const int n = 4;
+  JointFrictionParams fp;
+  fp.damping = Vector::LinSpaced(n, 0.5, 0.2);
+  fp.friction = Vector::LinSpaced(n, 0.1, 0.02);
+  fp.armature = Vector::LinSpaced(n, 0.01, 0.002);
+  fp.coulomb_velocity = 0.05;
+  JointFrictionModel model(std::make_shared<ToyChainModel>(), fp);
+  ToyChainConstraint constraint(q_c);
+  TangentPredictionFilter f(model, constraint, 10.0);
+  auto rd = model.createData();
+  std::mt19937 rng(8);
+  const int l = model.numParameters();
+  const Vector& th = model.parameters();
+  for (int trial = 0; trial < 20; ++trial) {
+    Vector q, qd;
+    randomConstrainedState(constraint, q_c, 0.3, 2.0, rng, q, qd);
+    Vector x = Vector::Zero(f.stateSize()), xdot(f.stateSize()), tau = Vector::Zero(n), tf(n);
+    Matrix Yf(n, l);
+    ASSERT_EQ(f.evaluate(q, qd, tau, x, Yf, tf, xdot), Status::Ok);
+    Matrix M(n, n), C(n, n);
+    Vector G(n), tau_f(n);
+    model.mass(th, q, *rd, M);
+    model.coriolis(th, q, qd, *rd, C);
+    model.gravity(th, q, *rd, G);
+    model.frictionTorque(th, qd, tau_f);
+    EXPECT_LT((f.momentumRegressor() * th - M * qd).norm(), 1e-12 * (1.0 + (M * qd).norm()));
+    const Vector xi = G - C.transpose() * qd + tau_f;
+    EXPECT_LT((f.biasRegressor() * th - xi).norm(), 1e-12 * (1.0 + xi.norm()));
+    EXPECT_GT(tau_f.norm(), 0.05);  // the friction is there to be got right
   }
 }
