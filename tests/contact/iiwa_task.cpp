@@ -24,11 +24,25 @@ Vector liftedPose(PointKinematics& kin, Vector q, const Vector& p_target) {
   return q;
 }
 
+const char* const kOldGamma1 =
+    "[895.1, 8.611e+05, 0.09467, 0.6447, 2e+06, 2e+06, 1.262e+04, 0.6384, 2e+06, 1.594e+04, 5083, "
+    "2e+06, 2e+06, 2.172e+04, 3211, 2e+06, 0.5677, 5.668, 2e+06, 2e+06, 4.916e+04, 5.586, 2e+06, "
+    "590, 5.491e+04, 2e+06, 2e+06, 1.06e+05, 2.712e+04, 2e+06, 209, 1.73e+04, 2e+06, 2e+06, 2e+06, "
+    "1.102e+04, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06]";
+
 TaskRun runIiwaTask(const TaskOptions& o) {
   TaskRun run;
+  // the file's law before it got joint dynamics and the natural law (issue 11, item 7): composite
+  // adaptation of the 43 base parameters with its per-parameter Gamma1, MuJoCo's MJCF joints
   auto sc = loadScenario(
       std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless_mujoco.yaml",
-      {"controller.theta_hat0_scale=1.0", "trajectory.path=line",
+      {"robot.urdf=../models/iiwa14.urdf", "robot.parameterization=base",
+       "robot.joint_dynamics=null", "robot.armature=null", "mujoco.joint_dynamics=null",
+       "mujoco.armature=null", "mujoco.solref=null", "controller.adaptation=composite",
+       "controller.natural.gamma=null", "controller.theta_hat0=null",
+       "controller.K_v=[40, 40, 20, 20, 4, 3, 0.2]", "controller.P=3", "controller.eps_min=1.0",
+       "controller.inertia_floor=2.0e-4", "controller.Gamma1=" + std::string(kOldGamma1),
+       "controller.theta_hat0_scale=1.0", "trajectory.path=line",
        "trajectory.end=[0.65, 0.0, 0.30]", "simulation.duration=" + std::to_string(o.press_time)});
   const RobotModel& model = *sc->model;
   const HolonomicConstraint& table = *sc->constraint;

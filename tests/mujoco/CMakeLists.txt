@@ -28,7 +28,7 @@ apfc_mujoco_test(test_mujoco
 apfc_mujoco_test(test_mujoco_no_alloc no_alloc.cpp)
 
 # the MuJoCo scenarios end to end (scenario files, runScenario, the command-line tool)
-apfc_mujoco_test(test_mujoco_scenarios scenarios.cpp)
+apfc_mujoco_test(test_mujoco_scenarios scenarios.cpp joint_dynamics_task.cpp)
 if(TARGET apfc_cli)
   target_compile_definitions(test_mujoco_scenarios PRIVATE APFC_CLI="$<TARGET_FILE:apfc_cli>")
   add_dependencies(test_mujoco_scenarios apfc_cli)
