@@ -6,7 +6,10 @@
      each URDF joint origin (xyz, rpy) is the child body's pos and euler (eulerseq="XYZ": URDF's
      roll-pitch-yaw about the fixed axes), each URDF <inertial> (origin rpy 0, diagonal tensor) an
      <inertial> with pos, mass and diaginertia, the joint limits are the range and
-     <dynamics damping> the joint damping. Armature 0. The fixed joint iiwa_joint_ee is the site
+     <dynamics damping> the joint damping. Armature 0 and frictionloss 0: a scenario replaces the
+     joints' damping and frictionloss by the URDF's <dynamics damping friction> with
+     mujoco.joint_dynamics: urdf, and the armature with mujoco.armature (docs/joint-dynamics.md;
+     scenarios/iiwa14_table_sensorless_mujoco.yaml). The fixed joint iiwa_joint_ee is the site
      "flange" on link 7. tests/mujoco/iiwa.cpp checks this file against MuJoCo's own import of the
      URDF (mass matrix, bias forces and body poses at 100 random states).
 
