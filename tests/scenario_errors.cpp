@@ -2,6 +2,7 @@
 // status 2 from the CLI, and no result files. Numerical trouble during a run gives exit status 3.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -222,4 +223,22 @@ TEST(ScenarioErrors, SingularConstraintDuringRunIsReported) {
   EXPECT_TRUE(rc == 2 || rc == 3) << rc << " " << err;
   EXPECT_NE(err.find("singular"), std::string::npos) << err;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
+}
+
+TEST(ScenarioErrors, NaturalLawOnAZeroJointTermIsBadInputNotACrash) {
+  // the natural law moves each joint term on a log scale, and iiwa14.urdf has no Coulomb friction
+  // and no armature, so fc = 0 and ia = 0 cannot start it; this used to abort the CLI (an
+  // exception thrown from the law's constructor inside the run)
+  const std::string file = test::sourcePath("scenarios/iiwa14_table_sensorless.yaml");
+  const std::string sets =
+      " --set robot.parameterization=full --set robot.joint_dynamics=true"
+      " --set controller.adaptation=natural_composite --set controller.inertia_floor=0";
+  const fs::path out = tmpDir() / "out";
+  std::string err;
+  EXPECT_EQ(runCli("run " + file + " --out " + out.string() + sets, &err), 2) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_NE(err.find(file + ":"), std::string::npos) << err;
+  EXPECT_NE(err.find("controller.theta_hat0_scale: parameter "), std::string::npos) << err;
+  EXPECT_NE(err.find("needs values > 0"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(out));
 }

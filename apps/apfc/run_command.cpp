@@ -110,8 +110,17 @@ int runCommand(const RunRequest& req) {
 
   if (!quiet) std::fprintf(stderr, "apfc: running %s (%s)\n", sc->name.c_str(), file.c_str());
   Progress progress(quiet, sc->sim.duration);
-  RunOutput run = runScenario(
-      *sc, [&](double f) { progress(f); }, csv ? static_cast<LogSink*>(&rows) : &discard);
+  RunOutput run;
+  try {
+    run = runScenario(
+        *sc, [&](double f) { progress(f); }, csv ? static_cast<LogSink*>(&rows) : &discard);
+  } catch (const std::exception& e) {
+    // a part the loader let through refused to start: nothing is written
+    progress.done();
+    std::fprintf(stderr, "apfc: %s: run failed: %s; no results written, %s left as it was\n",
+                 file.c_str(), e.what(), req.out.c_str());
+    return kExitRunFailed;
+  }
   progress.done();
   if (!run.result.ok()) {
     csv.reset();  // the partial CSV is dropped

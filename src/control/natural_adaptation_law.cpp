@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -50,6 +51,27 @@ Vector naturalGammaFromGamma1(const Matrix& Gamma1, const Vector& theta_hat0, in
   return gamma;
 }
 
+std::string naturalStartProblem(const Vector& theta_hat0, int links, int extra) {
+  if (theta_hat0.size() != 10 * links + extra)
+    return "expected " + std::to_string(10 * links + extra) + " entries";
+  for (int i = 0; i < links; ++i) {
+    const double ev = rbd::pseudoInertiaMinEigenvalue(theta_hat0.segment<10>(10 * i));
+    if (!(ev > 0.0))
+      return "link " + std::to_string(i + 1) +
+             ": not physically consistent (pseudo-inertia lambda_min " + std::to_string(ev) +
+             "), which the natural law needs";
+  }
+  for (int j = 0; j < extra; ++j)
+    if (!(theta_hat0(10 * links + j) > 0.0)) {
+      char value[32];
+      std::snprintf(value, sizeof value, "%g", theta_hat0(10 * links + j));
+      return "parameter " + std::to_string(10 * links + j + 1) + " is " + value +
+             ": the natural law moves friction and armature on a log scale and needs values > 0 "
+             "(a joint without friction or armature: give it a small positive start)";
+    }
+  return {};
+}
+
 NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
                                            const HolonomicConstraint& constraint,
                                            const Vector& theta_hat0, const Vector& gamma,
@@ -64,20 +86,11 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
     throw std::invalid_argument("natural.gamma: expected finite entries > 0");
   if (theta_hat0_.size() != l_)
     throw std::invalid_argument("theta_hat0: expected " + std::to_string(l_) + " entries");
+  const std::string bad = naturalStartProblem(theta_hat0_, links_, extra_);
+  if (!bad.empty()) throw std::invalid_argument("theta_hat0: " + bad);
   pi_min_ = std::numeric_limits<double>::infinity();
-  for (int i = 0; i < links_; ++i) {
-    const rbd::Vector10 pi = theta_hat0_.segment<10>(10 * i);
-    const double ev = rbd::pseudoInertiaMinEigenvalue(pi);
-    if (!(ev > 0.0))
-      throw std::invalid_argument("theta_hat0: link " + std::to_string(i + 1) +
-                                  ": not physically consistent (pseudo-inertia lambda_min " +
-                                  std::to_string(ev) + "), which the natural law needs");
-    pi_min_ = std::min(pi_min_, ev);
-  }
-  for (int j = 0; j < extra_; ++j)
-    if (!(theta_hat0_(10 * links_ + j) > 0.0))
-      throw std::invalid_argument("theta_hat0: parameter " + std::to_string(10 * links_ + j + 1) +
-                                  ": the natural law needs a value > 0");
+  for (int i = 0; i < links_; ++i)
+    pi_min_ = std::min(pi_min_, rbd::pseudoInertiaMinEigenvalue(theta_hat0_.segment<10>(10 * i)));
   if (composite) {
     k_e_ = composite->gain;
     lf_ = composite->filter_bandwidth;

@@ -31,6 +31,11 @@ void readNaturalGamma(const Reader& rd, const RobotModel& model, PaperController
   } catch (const std::exception& e) {
     rd.fail("controller.adaptation", e.what());
   }
+  const std::string bad = naturalStartProblem(p.theta_hat0, links, extra);
+  if (!bad.empty())
+    rd.fail(rd.has("controller.theta_hat0_scale") ? "controller.theta_hat0_scale"
+                                                  : "controller.theta_hat0",
+            bad);
   if (!rd.has("controller.natural.gamma")) return;
   const char* key = "controller.natural.gamma";
   if (rd.node(key).IsScalar())

@@ -41,6 +41,11 @@ void naturalLayout(const RobotModel& model, int& links, int& extra);
 // link's mass entry), gamma_j = Gamma1_jj theta_hat0_j^2.
 Vector naturalGammaFromGamma1(const Matrix& Gamma1, const Vector& theta_hat0, int links, int extra);
 
+// Why theta_hat0 cannot start the natural law, or "" when it can: every link's pseudo-inertia
+// positive definite and every extra parameter (friction, armature) > 0, since the law moves each
+// on its cone (a scalar on a log scale). The message names the entry (1-based).
+std::string naturalStartProblem(const Vector& theta_hat0, int links, int extra);
+
 class NaturalAdaptationLaw final : public ParameterAdaptation {
  public:
   // gamma (L + E), > 0. composite: nullptr for the tracking form. model and constraint must
