@@ -24,8 +24,12 @@ std::string tuningYaml(const TuningResult& t) {
      << t.margins.joint + 1 << "), joint radii up to " << t.margins.joint_radius.maxCoeff()
      << " (< 1), condition (46) " << t.margins.condition46 << " (> 0), composite step "
      << t.margins.composite_bound << " (< 2)\n";
-  os << "K_v: ";
-  list(t.K_v);
+  os << "K_v: [";  // rows of the symmetric matrix omega_v M_hat(q0)
+  for (Eigen::Index i = 0; i < t.K_v.rows(); ++i) {
+    os << (i ? ",\n      " : "");
+    list(t.K_v.row(i).transpose());
+  }
+  os << "]";
   os << "\nP: ";
   list(t.P);
   os << "\neps_min: " << t.eps_min << "\nGamma1: ";

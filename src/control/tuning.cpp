@@ -18,6 +18,7 @@ namespace {
 // M_hat, the regressor at the reference and the tangent projector at every path sample
 struct PathData {
   std::vector<Matrix> M, Y, N;
+  std::vector<Matrix> Yg;  // the state-only (gravity) part Y(q, 0, 0, 0)
   Matrix M0;
 };
 
@@ -44,11 +45,15 @@ PathData evaluatePath(const TuningProblem& p) {
       fail("M_hat(theta_hat0) is not positive definite at path sample " + std::to_string(k));
     }
     p.model->regressor(s.q, s.qd, s.qd, s.qdd, *rd, Y);
+    Matrix Yg(n, l);
+    const Vector zero = Vector::Zero(n);
+    p.model->regressor(s.q, zero, zero, zero, *rd, Yg);
     p.constraint->jacobian(s.q, *cd, J);
     // N = I - J^T (J J^T)^-1 J
     const Matrix N = Matrix::Identity(n, n) - J.transpose() * (J * J.transpose()).ldlt().solve(J);
     d.M.push_back(M);
     d.Y.push_back(Y);
+    d.Yg.push_back(Yg);
     d.N.push_back(N);
   }
   return d;
@@ -88,6 +93,17 @@ std::string groupOf(const std::string& name) {
   if (letters.rfind("mc", 0) == 0) kind = "mc";
   if (!letters.empty() && letters[0] == 'I') kind = "I";
   return kind + "/" + digits;
+}
+
+// 0-based joint of a friction or armature parameter "fv3", "fc3", "ia3"; -1 for any other name
+int frictionJoint(const std::string& name, int n) {
+  if (name.size() < 3 ||
+      !(name.rfind("fv", 0) == 0 || name.rfind("fc", 0) == 0 || name.rfind("ia", 0) == 0))
+    return -1;
+  for (std::size_t i = 2; i < name.size(); ++i)
+    if (!std::isdigit(static_cast<unsigned char>(name[i]))) return -1;
+  const int k = std::stoi(name.substr(2)) - 1;
+  return k >= 0 && k < n ? k : -1;
 }
 
 }  // namespace
@@ -165,25 +181,26 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
   const double grow = 1.0 + p.param_error;
   TuningResult t;
 
-  // K_v = omega_v D, D = diag(M_hat(q0)); half the budget to K_v along the path
-  const Matrix D = d.M0.diagonal().asDiagonal();
+  // K_v = omega_v M_hat(q0): the velocity loop's poles at omega_v on every joint at the start;
+  // half the budget to K_v along the path
   double c_path = 0.0, minv_path = 0.0;
   for (const Matrix& M : d.M) {
-    c_path = std::max(c_path, largestGeneralised(D, M));
+    c_path = std::max(c_path, largestGeneralised(d.M0, M));
     minv_path = std::max(minv_path, largestGeneralised(Matrix::Identity(n, n), M));
   }
   t.omega_v = std::min(o.bandwidth_max, 0.5 * o.loop_budget / (grow * p.Ts * c_path));
-  t.K_v = t.omega_v * d.M0.diagonal();
+  t.K_v = t.omega_v * 0.5 * (d.M0 + d.M0.transpose());
 
-  // P = p I, raised if needed to satisfy (46) with a factor 2: p k_min >= 1/2
+  // P = p I, raised if needed to satisfy (46) with a factor 2: p lambda_min(K_v) >= 1/2
+  const double kv_min =
+      Eigen::SelfAdjointEigenSolver<Matrix>(t.K_v, Eigen::EigenvaluesOnly).eigenvalues()(0);
   double pgain = o.p_ratio * t.omega_v;
-  pgain = std::max(pgain, 0.5 / t.K_v.minCoeff());
+  pgain = std::max(pgain, 0.5 / kv_min);
   t.P = Vector::Constant(n, pgain);
 
   // eps_min: the rest of the budget to rho^2/eps^2 by Weyl's inequality
   double kv_path = 0.0;
-  for (const Matrix& M : d.M)
-    kv_path = std::max(kv_path, largestGeneralised(Matrix(t.K_v.asDiagonal()), M));
+  for (const Matrix& M : d.M) kv_path = std::max(kv_path, largestGeneralised(t.K_v, M));
   const double kappa = (o.loop_budget / (grow * p.Ts) - kv_path) / minv_path;
   if (!(kappa > 0.0)) fail("no room for the robust term's damping: lower bandwidth_max");
   t.eps_min = p.rho / std::sqrt(kappa);
@@ -202,24 +219,52 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
     ycol += Y.colwise().squaredNorm().transpose();
   }
   ycol = (ycol / static_cast<double>(d.Y.size())).cwiseSqrt();
+  // the joint friction and armature (zero nominal values, joint_friction_model.hpp) from a
+  // physical rule instead: ia_k from the inertia its joint moves, M_hat_kk(q0); fc_k from the
+  // joint's torque along the path (its weight with gravity), tau_k = max_path max(|G_k|, |tau_k|);
+  // fv_k = that torque over the joint's speed, at least 1 rad/s; each times floor_fraction
+  Vector tau_joint = Vector::Zero(n), speed = Vector::Constant(n, 1.0);
+  for (std::size_t k = 0; k < d.Y.size(); ++k) {
+    tau_joint = tau_joint.cwiseMax((d.Y[k] * p.theta_hat0).cwiseAbs())
+                    .cwiseMax((d.Yg[k] * p.theta_hat0).cwiseAbs());
+    speed = speed.cwiseMax(p.path[k].qd.cwiseAbs());
+  }
   t.scale.resize(l);
   for (int j = 0; j < l; ++j) {
-    const double floor_kind =
-        o.floor_fraction * group_max[groupOf(names[static_cast<std::size_t>(j)])];
-    const double floor_torque = ycol(j) > 0.0 ? o.torque_floor * tau_max / ycol(j) : 0.0;
-    t.scale(j) = std::max({std::abs(p.theta_hat0(j)), floor_kind, floor_torque, 1e-12});
+    const std::string& name = names[static_cast<std::size_t>(j)];
+    const int joint = frictionJoint(name, n);
+    double rule = 0.0;
+    if (joint >= 0) {
+      const char kind = name[1];  // fv, fc, ia
+      rule = o.floor_fraction * (kind == 'a'   ? d.M0(joint, joint)
+                                 : kind == 'c' ? tau_joint(joint)
+                                               : tau_joint(joint) / speed(joint));
+    } else {
+      const double floor_kind = o.floor_fraction * group_max[groupOf(name)];
+      const double floor_torque = ycol(j) > 0.0 ? o.torque_floor * tau_max / ycol(j) : 0.0;
+      rule = std::max(floor_kind, floor_torque);
+    }
+    t.scale(j) = std::max({std::abs(p.theta_hat0(j)), rule, 1e-12});
   }
 
   // Gamma1_j = Lambda / (omega_a^2 s_j^2), Lambda = max_path lambda_max(M^-1 Y S^2 Y^T): the
-  // adaptation's coupling with xb2 oscillates at omega_a
-  t.omega_a = o.adaptation_ratio * t.omega_v;
-  double Lambda = 0.0, Lambda_t = 0.0;
+  // adaptation's coupling with xb2 oscillates at omega_a. Its pace: the gravity share g of Lambda
+  // (the state-only part Y(q, 0, 0, 0), which the tracking transient does not change) sets
+  // omega_a = (r0 + (r1 - r0) g) omega_v, from r1 = 1/2 (the coupled pair critically damped,
+  // its slow pole at omega_v / 4) when the weight dominates to r0 = 1/10 when the velocity terms
+  // do (they grow with the transient's velocities, which the design at the reference cannot bound)
+  double Lambda = 0.0, Lambda_t = 0.0, Lambda_g = 0.0;
   for (std::size_t k = 0; k < d.M.size(); ++k) {
     const Matrix YS = d.Y[k] * t.scale.asDiagonal();
     Lambda = std::max(Lambda, largestGeneralised(YS * YS.transpose(), d.M[k]));
+    const Matrix YgS = d.Yg[k] * t.scale.asDiagonal();
+    Lambda_g = std::max(Lambda_g, largestGeneralised(YgS * YgS.transpose(), d.M[k]));
     const Matrix YtS = d.N[k] * YS;
     Lambda_t = std::max(Lambda_t, largestEigenvalue(YtS.transpose() * YtS));
   }
+  const double share = Lambda > 0.0 ? std::min(1.0, Lambda_g / Lambda) : 0.0;
+  t.omega_a =
+      (o.adaptation_ratio + (o.adaptation_ratio_gravity - o.adaptation_ratio) * share) * t.omega_v;
   if (!(Lambda > 0.0)) fail("the regressor vanishes along the path");
   t.Gamma1 = (Lambda / (t.omega_a * t.omega_a)) * t.scale.cwiseAbs2().cwiseInverse();
 
@@ -227,7 +272,7 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
   t.filter_bandwidth = t.omega_a;
   t.composite_gain = Lambda_t > 0.0 ? Lambda / (t.omega_a * Lambda_t) : 0.0;
 
-  t.margins = margins(p, d, Matrix(t.K_v.asDiagonal()), Matrix(t.P.asDiagonal()), t.eps_min,
+  t.margins = margins(p, d, t.K_v, Matrix(t.P.asDiagonal()), t.eps_min,
                       Matrix(t.Gamma1.asDiagonal()), t.composite_gain);
   return t;
 }

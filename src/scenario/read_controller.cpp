@@ -125,11 +125,12 @@ void readPaperParams(const Reader& rd, Scenario& sc, const ControllerName& name,
     bad.emplace_back("controller." + v.substr(0, colon), v.substr(colon + 2));
   }
   if (!bad.empty()) rd.failAll(bad);
-  // Theorem 1's gain condition (46)
-  if (!(minEigenvalue(p.K_v) > 0.5))
+  // Theorem 1's gain condition (46), [[P, -I/2], [-I/2, K_v]] > 0: K_v - P^-1 / 4 > 0 (a
+  // designed K_v = omega_v M_hat(q0) has eigenvalues below 1/2 on a light wrist and meets it)
+  if (minEigenvalue(p.P) > 0.0 && !(minEigenvalue(p.K_v - 0.25 * p.P.inverse()) > 0.0))
     sc.warnings.push_back(rd.file() +
-                          ": controller.K_v: smallest eigenvalue <= 1/2 violates "
-                          "Theorem 1's condition (46) K_vm > 1/2");
+                          ": controller.K_v: K_v - P^-1/4 is not positive definite, which "
+                          "violates Theorem 1's condition (46)");
   if (!(minEigenvalue(p.P) > 0.5))
     sc.warnings.push_back(rd.file() +
                           ": controller.P: smallest eigenvalue <= 1/2 violates "

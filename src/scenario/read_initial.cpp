@@ -19,9 +19,11 @@ void readInitial(const Reader& rd, Scenario& sc, const LoadState& ls) {
   o.complete = rd.boolean("initial.complete");
   o.project = rd.boolean("initial.project");
   o.tolerance = rd.number("initial.tolerance");
-  sc.q_guess = rd.has("trajectory.q_guess") ? rd.vector("trajectory.q_guess", n) : sc.q0;
-  if (sc.trajectory_type == "task")
-    sc.posture = rd.has("trajectory.posture") ? rd.vector("trajectory.posture", n) : sc.q0;
+  const bool task = sc.trajectory_type == "task";
+  if (task) sc.posture = rd.has("trajectory.posture") ? rd.vector("trajectory.posture", n) : sc.q0;
+  // without initial.q a task's inverse kinematics starts from its posture, not from q = 0
+  const Vector seed = task && !rd.has("initial.q") ? sc.posture : sc.q0;
+  sc.q_guess = rd.has("trajectory.q_guess") ? rd.vector("trajectory.q_guess", n) : seed;
   checkIkGridSize(rd, sc);
   if (from_ref) {
     // at rest at q_d(t0)

@@ -120,7 +120,7 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
   }
   // each gain: the file's, the design's, or the table's default
   if (is_filled("K_v")) {
-    p.K_v = g.K_v.asDiagonal();
+    p.K_v = g.K_v;
     recordMatrix(rd, "controller.K_v", p.K_v);
   } else {
     p.K_v = rd.matrix("controller.K_v", n, n);

@@ -36,13 +36,11 @@ if(TARGET apfc_estimation_nomalloc)
 endif()
 
 # the closed loop on fifty random arms (random_arm_suite.cpp), in four ctest shards of the
-# parameterised test so that ctest -j2 runs two at a time. DISABLED: the sensorless law with
-# designed gains does not meet the issue's criteria on these arms yet (docs/tuning.md has the
-# table); ctest lists them as disabled, run build/tests/arm/test_arm_suite itself.
+# parameterised test so that ctest -j2 runs two at a time (about 90 s of CPU each)
 add_executable(test_arm_suite random_arm_suite.cpp)
 target_link_libraries(test_arm_suite PRIVATE apfc apfc_urdf apfc_scenario GTest::gtest_main)
 foreach(shard RANGE 0 3)
   add_test(NAME arm_random_suite_${shard} COMMAND test_arm_suite)
-  set_tests_properties(arm_random_suite_${shard} PROPERTIES TIMEOUT 900 DISABLED TRUE
+  set_tests_properties(arm_random_suite_${shard} PROPERTIES TIMEOUT 900
     ENVIRONMENT "GTEST_TOTAL_SHARDS=4;GTEST_SHARD_INDEX=${shard}")
 endforeach()

@@ -70,10 +70,11 @@ TEST(Tuning, DesignedGainsKeepTheSampledLoopStableOnRandomArms) {
           "arm %d (n = %d, %s): omega_v %.3g rad/s, K_v [%.3g .. %.3g], P %.3g, eps_min "
           "%.3g, Gamma1 [%.3g .. %.3g], k_e %.3g, lambda_f %.3g; bound %.3f (joint %d), "
           "max joint radius %.4f, (46) %.3g, composite %.3g\n",
-          static_cast<int>(seed), n, t->arm.sphere ? "bowl" : "plane", g.omega_v, g.K_v.minCoeff(),
-          g.K_v.maxCoeff(), g.P(0), g.eps_min, g.Gamma1.minCoeff(), g.Gamma1.maxCoeff(),
-          g.composite_gain, g.filter_bandwidth, g.margins.bound, g.margins.joint + 1,
-          g.margins.joint_radius.maxCoeff(), g.margins.condition46, g.margins.composite_bound);
+          static_cast<int>(seed), n, t->arm.sphere ? "bowl" : "plane", g.omega_v,
+          g.K_v.diagonal().minCoeff(), g.K_v.diagonal().maxCoeff(), g.P(0), g.eps_min,
+          g.Gamma1.minCoeff(), g.Gamma1.maxCoeff(), g.composite_gain, g.filter_bandwidth,
+          g.margins.bound, g.margins.joint + 1, g.margins.joint_radius.maxCoeff(),
+          g.margins.condition46, g.margins.composite_bound);
     }
     EXPECT_TRUE(g.margins.stable()) << seed << ": " << g.margins.violation();
     // the design's budget (half the limit) is met, not just the limit
@@ -85,9 +86,8 @@ TEST(Tuning, DesignedGainsKeepTheSampledLoopStableOnRandomArms) {
     EXPECT_TRUE(g.K_v.allFinite() && g.Gamma1.allFinite() && (g.Gamma1.array() > 0).all());
     EXPECT_TRUE(g.margins.violation().empty());
     // the checker agrees with the design's own margins
-    const TuningMargins c =
-        checkGains(t->problem, Matrix(g.K_v.asDiagonal()), Matrix(g.P.asDiagonal()), g.eps_min,
-                   Matrix(g.Gamma1.asDiagonal()), g.composite_gain);
+    const TuningMargins c = checkGains(t->problem, g.K_v, Matrix(g.P.asDiagonal()), g.eps_min,
+                                       Matrix(g.Gamma1.asDiagonal()), g.composite_gain);
     EXPECT_NEAR(c.bound, g.margins.bound, 1e-12);
   }
 }
@@ -97,9 +97,8 @@ TEST(Tuning, ExplicitGainsThatViolateTheMarginAreDetected) {
   const int n = t->model->nq(), l = t->model->numParameters();
   const TuningResult g = designGains(t->problem);
   // the robust term's damping at eps_min = 0.01 (rho^2 / eps^2 = 1e4) on the lightest joint
-  const TuningMargins m =
-      checkGains(t->problem, Matrix(g.K_v.asDiagonal()), Matrix(g.P.asDiagonal()), 0.01,
-                 Matrix(g.Gamma1.asDiagonal()), g.composite_gain);
+  const TuningMargins m = checkGains(t->problem, g.K_v, Matrix(g.P.asDiagonal()), 0.01,
+                                     Matrix(g.Gamma1.asDiagonal()), g.composite_gain);
   EXPECT_FALSE(m.stable());
   EXPECT_GT(m.bound, 2.0);
   EXPECT_NE(m.violation().find("sampled loop"), std::string::npos);
@@ -110,15 +109,14 @@ TEST(Tuning, ExplicitGainsThatViolateTheMarginAreDetected) {
   // and the per-joint model agrees that some joint's loop is unstable
   EXPECT_GT(m.joint_radius.maxCoeff(), 1.0);
   // a composite gain 10x beyond the design's bound of 2
-  const TuningMargins c = checkGains(
-      t->problem, Matrix(g.K_v.asDiagonal()), Matrix(g.P.asDiagonal()), g.eps_min,
-      Matrix(g.Gamma1.asDiagonal()), g.composite_gain * 2.0 / g.margins.composite_bound * 10.0);
+  const TuningMargins c = checkGains(t->problem, g.K_v, Matrix(g.P.asDiagonal()), g.eps_min,
+                                     Matrix(g.Gamma1.asDiagonal()),
+                                     g.composite_gain * 2.0 / g.margins.composite_bound * 10.0);
   EXPECT_NEAR(c.composite_bound, 20.0, 1e-9);
   EXPECT_NE(c.violation().find("composite"), std::string::npos);
   // (46) violated by a tiny P
-  const TuningMargins p46 =
-      checkGains(t->problem, Matrix(g.K_v.asDiagonal()), 1e-6 * Matrix::Identity(n, n), g.eps_min,
-                 Matrix::Identity(l, l), 0.0);
+  const TuningMargins p46 = checkGains(t->problem, g.K_v, 1e-6 * Matrix::Identity(n, n), g.eps_min,
+                                       Matrix::Identity(l, l), 0.0);
   EXPECT_LT(p46.condition46, 0.0);
   EXPECT_NE(p46.violation().find("(46)"), std::string::npos);
 }

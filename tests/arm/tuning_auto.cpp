@@ -34,8 +34,7 @@ TEST(TuningAuto, FillsTheGainsTheFileLeavesOut) {
   const auto sc = loadScenario(file);
   const TuningResult g = designGains(scenarioTuningProblem(*sc));
   const int n = sc->model->nq();
-  EXPECT_LT((Vector(sc->paper.K_v.diagonal()) - g.K_v).norm(), 1e-12 * g.K_v.norm());
-  EXPECT_LT((sc->paper.K_v - Matrix(g.K_v.asDiagonal())).norm(), 1e-12 * g.K_v.norm());
+  EXPECT_LT((sc->paper.K_v - g.K_v).norm(), 1e-12 * g.K_v.norm());
   EXPECT_LT((Vector(sc->paper.P.diagonal()) - g.P).norm(), 1e-12 * g.P.norm());
   EXPECT_EQ(sc->paper.eps_min, g.eps_min);
   EXPECT_LT((Vector(sc->paper.Gamma1.diagonal()) - g.Gamma1).norm(), 1e-12 * g.Gamma1.norm());

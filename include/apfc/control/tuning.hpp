@@ -47,9 +47,10 @@ struct TuningOptions {
   double bandwidth_max = 60.0;    // cap of the velocity loop's bandwidth omega_v [rad/s], > 0
   double loop_budget = 1.0;       // target bound (of the limit 2) for K_eff, in (0, 2)
   double p_ratio = 0.25;          // P = p_ratio omega_v (xb1 pole 4x slower), > 0
-  double adaptation_ratio = 0.1;  // omega_a = adaptation_ratio omega_v, > 0
-  double floor_fraction = 0.1;    // parameter scale floor within its kind and link, in (0, 1]
-  double torque_floor = 1e-3;     // relative torque resolution for the scale floor, > 0
+  double adaptation_ratio = 0.1;  // omega_a / omega_v without weight (docs/tuning.md), > 0
+  double adaptation_ratio_gravity = 0.5;  // omega_a / omega_v when the weight dominates, > 0
+  double floor_fraction = 0.1;  // parameter scale floor within its kind and link, in (0, 1]
+  double torque_floor = 1e-3;   // relative torque resolution for the scale floor, > 0
 };
 
 // The sampled loop's margins of a set of gains.
@@ -68,7 +69,7 @@ struct TuningMargins {
 struct TuningResult {
   double omega_v = 0.0;           // velocity-loop bandwidth [rad/s]
   double omega_a = 0.0;           // adaptation frequency [rad/s]
-  Vector K_v;                     // diagonal of K_v (n) [N m s/rad]
+  Matrix K_v;                     // K_v (n x n, symmetric) [N m s/rad]
   Vector P;                       // diagonal of P (n) [1/s]
   double eps_min = 0.0;           // floor of eps (eq. 35)
   Vector Gamma1;                  // diagonal of Gamma1 (l)

@@ -51,16 +51,23 @@ Draw drawArm(std::mt19937_64& rng) {
   return d;
 }
 
-// Damped least squares for the tool point; true when it converges to 1e-9 m.
-bool solvePoint(const Chain& c, ChainData& data, const Eigen::Vector3d& target, Vector& q) {
-  Matrix J(6, c.nq());
+// Damped least squares for the tool point with the null-space pull to the posture that the
+// loader's task inverse kinematics uses (trajectory/task_space_reference.cpp: k_null 0.5, damping
+// 1e-6 m); true when it converges to 1e-10 m.
+bool solvePoint(const Chain& c, ChainData& data, const Eigen::Vector3d& target,
+                const Vector& posture, Vector& q) {
+  const int n = c.nq();
+  Matrix J(6, n);
   for (int it = 0; it < 200; ++it) {
     const Eigen::Vector3d e = target - forwardKinematics(c, data, q).p;
-    if (e.norm() < 1e-9) return true;
     tipJacobian(c, data, q, J);
     const Matrix Jp = J.topRows(3);
-    const Matrix A = Jp * Jp.transpose() + 1e-6 * Matrix::Identity(3, 3);
-    q += Jp.transpose() * A.ldlt().solve(e);
+    const Matrix A = Jp * Jp.transpose() + 1e-12 * Matrix::Identity(3, 3);
+    const Matrix Jpinv = Jp.transpose() * A.ldlt().solve(Matrix::Identity(3, 3));
+    const Vector pull = 0.5 * (posture - q);
+    const Vector dq = Jpinv * e + pull - Jpinv * (Jp * pull);
+    if (e.norm() < 1e-10 && dq.norm() < 1e-9) return true;
+    q += dq;
   }
   return false;
 }
@@ -101,16 +108,18 @@ RandomArm randomArm(std::uint64_t seed) {
     } else {
       arm.plane_offset = -p0.z();
     }
-    // reachability: 16 points of the circle by continuation from q0
+    // reachability: 256 points of the circle by continuation from q0, solved as the loader
+    // solves the task (null-space pull to q0), every one away from a singularity; every 16th
+    // posture is kept
     Vector qk = q;
     bool ok = true;
     arm.lap.clear();
-    for (int s = 1; s <= 16 && ok; ++s) {
-      const double a = 2.0 * kPi * s / 16.0;
+    for (int s = 1; s <= 256 && ok; ++s) {
+      const double a = 2.0 * kPi * s / 256.0;
       const Eigen::Vector3d target =
           arm.centre + arm.radius * Eigen::Vector3d(std::cos(a), std::sin(a), 0.0);
-      ok = solvePoint(chain, data, target, qk);
-      arm.lap.push_back(qk);
+      ok = solvePoint(chain, data, target, q, qk);
+      if (s % 16 == 0) arm.lap.push_back(qk);
       if (ok) {
         tipJacobian(chain, data, qk, J);
         ok = Eigen::JacobiSVD<Matrix>(J.topRows(3)).singularValues()(2) > 0.02;

@@ -4,9 +4,11 @@
 // physically consistent: pseudo-inertia positive definite); joint 1 turns about z, joint 2 about
 // y, the others about an axis drawn from {x, y, z} of their frame. The task: the tool point (the
 // end of the last link) presses down on a horizontal plane (normal -z) or into a spherical bowl
-// (a circle of latitude 45 degrees below the sphere's centre), tracing a circle on it, lambda > 0; the circle's radius is 5 % of the reach, and the start posture is checked to
-// reach 16 points of the circle by damped least squares with the Jacobian's smallest singular
-// value above 0.02 m (otherwise the draw is repeated with the next random numbers).
+// (a circle of latitude 45 degrees below the sphere's centre), tracing a circle on it, lambda > 0;
+// the circle's radius is 5 % of the reach. The start posture is checked to reach 256 points of
+// the circle by continuation, solved as the scenario loader solves a task (damped least squares
+// with the null-space pull to the start posture), with the Jacobian's smallest singular value
+// above 0.02 m at each (otherwise the draw is repeated with the next random numbers).
 #pragma once
 
 #include <cstdint>
