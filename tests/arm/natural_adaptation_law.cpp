@@ -1,7 +1,7 @@
 // The natural law behind the ParameterAdaptation interface (natural_adaptation_law.hpp): its rate
 // and sampled step are the kernel's (natural_adaptation.hpp) for the same gradient, the step keeps
 // M(theta_hat) positive definite at any step size, and in the loop it replaces the inertia floor
-// on the iiwa case that reached NaN without it (scenarios/iiwa14_table_sensorless.yaml).
+// on the iiwa case that reached NaN without it (scenarios/iiwa14_table_sensorless_hand.yaml).
 #include "apfc/control/natural_adaptation_law.hpp"
 
 #include <gtest/gtest.h>
@@ -99,8 +99,8 @@ TEST(NaturalAdaptationLaw, EveryStepKeepsTheInertiaPositiveDefinite) {
 // the shipped iiwa sensorless task (1 s of it) with the given overrides
 RunOutput runIiwa(std::vector<std::string> sets, double duration = 1.0) {
   sets.push_back("simulation.duration=" + std::to_string(duration));
-  const auto sc =
-      loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml", sets);
+  const auto sc = loadScenario(
+      std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless_hand.yaml", sets);
   return runScenario(*sc);
 }
 

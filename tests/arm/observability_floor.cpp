@@ -49,7 +49,7 @@ TEST(ObservabilityFloor, TwoLinkIdentifiesEverything) {
 }
 
 TEST(ObservabilityFloor, IiwaOnTheTable) {
-  const Loaded L = load("iiwa14_table_sensorless.yaml");
+  const Loaded L = load("iiwa14_table_sensorless_hand.yaml");
   const ObservabilityFloor f = floorOf(L);
   std::printf(
       "iiwa14: floor %.3g N (whole error %.3g N; achieved today 1.28 N), %d of %d "

@@ -124,7 +124,7 @@ TEST(Tuning, ExplicitGainsThatViolateTheMarginAreDetected) {
 TEST(Tuning, IiwaTableScenario) {
   // the shipped sensorless iiwa task, its hand gains against the designed ones
   const auto s =
-      loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+      loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless_hand.yaml");
   const TuningProblem p = cli::tuningProblem(*s);
   const TuningResult g = designGains(p);
   std::printf("iiwa14 designed:\n%s", cli::tuningYaml(g).c_str());

@@ -1,9 +1,11 @@
 // controller.tuning: auto in the loader (src/scenario/read_tuning.cpp): the gains a file leaves out
 // are the design's (control/tuning.hpp), explicit gains win, explicit gains that violate the
 // sampled loop's margin are warned about with the number, tuning: off keeps the table's defaults,
-// and summary.json carries the tuning block and the observability floor.
+// and summary.json carries the tuning block and the observability floor. The shipped iiwa
+// sensorless file, which names no gain, does better than the hand-tuned file it replaced.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 
@@ -85,6 +87,24 @@ TEST(TuningAuto, SummaryHasTheTuningBlockAndTheFloor) {
   ASSERT_TRUE(m.contains("force_error_floor"));
   EXPECT_GE(m["force_error_floor"].get<double>(), 0.0);
   EXPECT_GT(m["force_error_floor_cutoff"].get<double>(), 0.0);
+}
+
+TEST(TuningAuto, TheIiwaFileWithoutGainsBeatsTheHandTunedOne) {
+  // scenarios/iiwa14_table_sensorless.yaml: every gain designed, natural composite law, 8 s. The
+  // hand-tuned file (iiwa14_table_sensorless_hand.yaml) reaches 1.275 N and 6.6e-4 rad
+  const auto sc =
+      loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  const auto& block = sc->values["controller"]["tuning_design"];
+  EXPECT_EQ(block["designed"].size(), 6u);
+  EXPECT_TRUE(block["explicit"].empty());
+  const RunOutput out = runScenario(*sc);
+  ASSERT_TRUE(out.result.ok()) << out.result.message;
+  std::printf("iiwa14 designed: force %.4g N (floor %.3g N), tracking %.3g rad\n",
+              out.metrics.max_force_err_second_half,
+              out.summary["metrics"]["force_error_floor"].get<double>(),
+              out.metrics.max_pos_err_last_quarter);
+  EXPECT_LT(out.metrics.max_force_err_second_half, 1.275);
+  EXPECT_LT(out.metrics.max_pos_err_last_quarter, 6.6e-4);
 }
 
 }  // namespace

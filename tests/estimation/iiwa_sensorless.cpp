@@ -1,5 +1,5 @@
 // The sensorless configuration on the 7-DoF iiwa14 with gravity (scenarios/
-// iiwa14_table_sensorless.yaml, docs/sensorless.md section 9): model multiplier, composite law,
+// iiwa14_table_sensorless_hand.yaml, docs/sensorless.md section 9): model multiplier, composite law,
 // parameter-scaled Gamma1 and the inertia floor. Runs cover the transient and one lap (6 s); the
 // statistics are over t >= 2 s. The force goal of 0.5 N is NOT reached: the bounds below are the
 // measured values with a margin of ~1.25 (what the configuration does reach). Also pinned: the
@@ -17,7 +17,7 @@ using namespace apfc;
 
 namespace {
 
-const char* kSensorless = "scenarios/iiwa14_table_sensorless.yaml";
+const char* kSensorless = "scenarios/iiwa14_table_sensorless_hand.yaml";
 const char* kPaper = "scenarios/iiwa14_table.yaml";
 constexpr double kAfter = 2.0;  // end of the transient [s]
 
