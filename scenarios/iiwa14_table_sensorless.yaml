@@ -7,7 +7,7 @@
 #  - Full parameters (10 per link) and the natural (log-det) law: every link's pseudo-inertia,
 #    and with them M(theta_hat), stay positive definite at any step, so no inertia floor.
 #  - The wrist: M_77 = 0.001 kg m^2, so the 1 kHz loop holds at most T_s k / M_77 < 2 on it. The
-#    design's K_v = omega_v M_hat(q0) (omega_v = 60 rad/s) gives the wrist its own 0.06 share, and
+#    design's K_v = omega_v M_hat(q0) (omega_v = 60 rad/s) gives the wrist K_v,77 = 0.048, and
 #    eps_min = rho / sqrt(kappa) leaves the robust term's damping rho^2 / eps^2 the rest of the
 #    budget: (1 + delta) T_s lambda_max(M_hat^-1 (K_v + rho^2/eps^2 I)) <= 1 along the path
 #    (reported 0.92, worst on joint 7). A uniform K_v = 30 breaks it there (46.8 of the limit 2,
