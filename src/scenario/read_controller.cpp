@@ -130,11 +130,14 @@ void readPaperParams(const Reader& rd, Scenario& sc, const ControllerName& name,
     bad.emplace_back("controller." + v.substr(0, colon), v.substr(colon + 2));
   }
   if (!bad.empty()) rd.failAll(bad);
-  // Theorem 1's gain condition (46)
-  if (!(minEigenvalue(p.K_v) > 0.5))
+  // Theorem 1's gain condition: (46) asks K_vm > 1/2 and P_m > 1/2, which is Young's bound on the
+  // cross term x1^T x2 of eq. 48; what eq. 48 needs is the quadratic form [[P, -I/2], [-I/2,
+  // K_v]] > 0, i.e. K_v - P^-1 / 4 > 0. The check is the latter (a designed K_v = omega_v M_hat(q0)
+  // has eigenvalues below 1/2 on a light wrist: it breaks (46) as written and meets eq. 48).
+  if (minEigenvalue(p.P) > 0.0 && !(minEigenvalue(p.K_v - 0.25 * p.P.inverse()) > 0.0))
     sc.warnings.push_back(rd.file() +
-                          ": controller.K_v: smallest eigenvalue <= 1/2 violates "
-                          "Theorem 1's condition (46) K_vm > 1/2");
+                          ": controller.K_v: K_v - P^-1/4 is not positive definite, so eq. 48's "
+                          "quadratic form is indefinite and Theorem 1's condition (46) fails too");
   if (!(minEigenvalue(p.P) > 0.5))
     sc.warnings.push_back(rd.file() +
                           ": controller.P: smallest eigenvalue <= 1/2 violates "
