@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "apfc/constraint/projection.hpp"
 #include "test_support.hpp"
 
@@ -32,6 +34,34 @@ TEST(Worktable, MatchesEquation63ForTwoLinks) {
     // J = D J_e with D = [0 1]
     EXPECT_EQ(J(0, 0), Js(1, 0));
     EXPECT_EQ(J(0, 1), Js(1, 1));
+  }
+}
+
+TEST(Worktable, KeptAnglesGiveTheBitsOfAFreshWorkspace) {
+  // the workspace keeps the sines and cosines of the last q: interleaved calls at two
+  // configurations one bit apart equal those on a fresh workspace, bit for bit
+  test::Rng rng(4);
+  for (const PlanarWorktable& c : tables()) {
+    const int n = c.nq();
+    auto kept = c.createData();
+    for (int trial = 0; trial < 10; ++trial) {
+      const Eigen::VectorXd q1 = rng.vec(n, M_PI), qd = rng.vec(n, 1.0);
+      Eigen::VectorXd q2 = q1;
+      q2(trial % n) = std::nextafter(q2(trial % n), 10.0);
+      for (const Eigen::VectorXd& q : {q1, q2, q1, q1}) {
+        Eigen::VectorXd a(1), b(1), ja(1), jb(1);
+        Eigen::MatrixXd Ja(1, n), Jb(1, n), Sa(2, n), Sb(2, n);
+        c.jdotQd(q, qd, *kept, ja);
+        c.phi(q, *kept, a);
+        c.jacobian(q, *kept, Ja);
+        c.sensorJacobian(q, *kept, Sa);
+        c.phi(q, *c.createData(), b);
+        c.jacobian(q, *c.createData(), Jb);
+        c.jdotQd(q, qd, *c.createData(), jb);
+        c.sensorJacobian(q, *c.createData(), Sb);
+        EXPECT_TRUE(a == b && Ja == Jb && ja == jb && Sa == Sb) << "n = " << n;
+      }
+    }
   }
 }
 

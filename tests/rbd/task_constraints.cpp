@@ -2,6 +2,8 @@
 // Jdot qd against finite differences of J along the motion, sensor Jacobian, stacking.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "apfc/constraint/task_line.hpp"
 #include "apfc/constraint/task_plane.hpp"
 #include "apfc/constraint/task_sphere.hpp"
@@ -45,6 +47,36 @@ TEST_P(TaskConstraints, DimensionsAndSensor) {
     EXPECT_EQ(all[k].second->dim(), dims[k]) << all[k].first;
     EXPECT_EQ(all[k].second->nq(), model_.chain->nq());
     EXPECT_EQ(all[k].second->sensorDim(), 3) << all[k].first;
+  }
+}
+
+TEST_P(TaskConstraints, KeptPosesGiveTheBitsOfAFreshWorkspace) {
+  // the workspace keeps the poses of the last q: interleaved calls at two configurations (and at
+  // a q that differs in one bit) equal those on a fresh workspace, bit for bit
+  rbd::test::StateSampler sample(*model_.chain, 83);
+  const int n = model_.chain->nq();
+  for (const auto& [name, c] : constraintsFor(model_.chain)) {
+    auto kept = c->createData();
+    const int r = c->dim();
+    for (int trial = 0; trial < 10; ++trial) {
+      const Eigen::VectorXd q1 = sample.position(), qd = sample.vector(1.0);
+      Eigen::VectorXd q2 = q1;
+      q2(trial % n) = std::nextafter(q2(trial % n), 10.0);
+      for (const Eigen::VectorXd& q : {q1, q2, q1, q1}) {
+        auto fresh = c->createData();
+        Eigen::VectorXd a(r), b(r), ja(r), jb(r);
+        Eigen::MatrixXd Ja(r, n), Jb(r, n), Sa(3, n), Sb(3, n);
+        c->jdotQd(q, qd, *kept, ja);
+        c->phi(q, *kept, a);
+        c->jacobian(q, *kept, Ja);
+        c->sensorJacobian(q, *kept, Sa);
+        c->phi(q, *fresh, b);
+        c->jacobian(q, *c->createData(), Jb);
+        c->jdotQd(q, qd, *c->createData(), jb);
+        c->sensorJacobian(q, *c->createData(), Sb);
+        EXPECT_TRUE(a == b && Ja == Jb && ja == jb && Sa == Sb) << name << " trial " << trial;
+      }
+    }
   }
 }
 

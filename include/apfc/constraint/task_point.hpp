@@ -14,12 +14,17 @@
 
 namespace apfc {
 
-// Workspace of a tool-point constraint.
+// Workspace of a tool-point constraint. It keeps the poses (and the Jacobian) of the last q, so that
+// phi, J and Jdot qd at one q (a KKT solve, the polarization of Jdot) share one evaluation of the
+// joints' sines and cosines; the same operations either way, so the same bits.
 struct TaskPointData : ConstraintData {
   explicit TaskPointData(const rbd::Chain& chain);
   rbd::ChainData chain;  // kinematics workspace
   Matrix J6;             // tip Jacobian [linear; angular] (6 x n)
   Vector jdqd6;          // tip velocity product Jdot qd (6)
+  Vector q_poses;        // the q of chain.X, chain.oX, chain.oXtip (n)
+  bool poses_valid = false;
+  bool jacobian_valid = false;  // J6 is the Jacobian at q_poses
 };
 
 class TaskPointConstraint : public HolonomicConstraint {
@@ -43,6 +48,8 @@ class TaskPointConstraint : public HolonomicConstraint {
   // Classical acceleration Jdot_e qd (3) of the tool point at qdd = 0, base frame.
   Eigen::Vector3d pointJdotQd(const VectorCRef& q, const VectorCRef& qd, TaskPointData& d) const;
   static TaskPointData& pointData(ConstraintData& data);
+  // The poses at q in d.chain: forwardKinematics() unless they are those of the same q (bitwise).
+  void updatePoses(const VectorCRef& q, TaskPointData& d) const;
 
  private:
   std::shared_ptr<const rbd::Chain> chain_;

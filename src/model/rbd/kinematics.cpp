@@ -63,8 +63,12 @@ const Pose& forwardKinematics(const Chain& model, ChainData& data, const VectorC
 }
 
 void tipJacobian(const Chain& model, ChainData& data, const VectorCRef& q, MatrixRef J) {
-  assert(J.rows() == 6 && J.cols() == model.nq());
   forwardKinematics(model, data, q);
+  tipJacobianAtPoses(model, data, J);
+}
+
+void tipJacobianAtPoses(const Chain& model, const ChainData& data, MatrixRef J) {
+  assert(J.rows() == 6 && J.cols() == model.nq());
   const Eigen::Vector3d& p_tip = data.oXtip.p;
   for (int j = 0; j < model.nq(); ++j) {
     const Pose& oX = data.oX[static_cast<std::size_t>(j)];
@@ -82,8 +86,12 @@ void tipJacobian(const Chain& model, ChainData& data, const VectorCRef& q, Matri
 
 void tipJdotQd(const Chain& model, ChainData& data, const VectorCRef& q, const VectorCRef& qd,
                VectorRef out) {
-  assert(qd.size() == model.nq() && out.size() == 6);
   forwardKinematics(model, data, q);
+  tipJdotQdAtPoses(model, data, qd, out);
+}
+
+void tipJdotQdAtPoses(const Chain& model, ChainData& data, const VectorCRef& qd, VectorRef out) {
+  assert(qd.size() == model.nq() && out.size() == 6);
   const int n = model.nq();
   // body velocities and bias accelerations (qdd = 0, no gravity), body coordinates
   Motion v_parent;

@@ -37,4 +37,10 @@ void tipJacobian(const Chain& model, ChainData& data, const VectorCRef& q, Matri
 void tipJdotQd(const Chain& model, ChainData& data, const VectorCRef& q, const VectorCRef& qd,
                VectorRef out);
 
+// tipJacobian() and tipJdotQd() at the poses forwardKinematics() left in data (data.X, data.oX,
+// data.oXtip): the same operations without recomputing the joints' sines and cosines, for callers
+// that keep the poses of the last q (the task constraints' workspace).
+void tipJacobianAtPoses(const Chain& model, const ChainData& data, MatrixRef J);
+void tipJdotQdAtPoses(const Chain& model, ChainData& data, const VectorCRef& qd, VectorRef out);
+
 }  // namespace apfc::rbd
