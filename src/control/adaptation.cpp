@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "apfc/model/rbd/chain_robot_model.hpp"
+
 namespace apfc {
 
 const char* toString(AdaptationLaw a) noexcept {
@@ -97,6 +99,11 @@ Status TangentPredictionFilter::kinematics(const VectorCRef& q, const VectorCRef
   // regressors from Y(q, qd, v, a) theta = M a + C(q, qd) v + G:
   //   G: Y(q, qd, 0, 0);  p = M qd: Y(q, qd, 0, qd) - Y_G;  (C^T qd)_i = qd^T (Y(q, qd, e_i, 0) -
   //   Y_G)
+  // a serial chain has both in one pass (rbd/momentum_regressor.hpp), the same values to rounding
+  if (const auto* chain = dynamic_cast<const rbd::ChainRobotModel*>(&model_)) {
+    chain->momentumRegressors(q, qd, *rdata_, Phi_, Xi_);
+    return Status::Ok;
+  }
   model_.regressor(q, qd, zero_n_, zero_n_, *rdata_, Yg_);
   model_.regressor(q, qd, zero_n_, qd, *rdata_, Phi_);
   Phi_ -= Yg_;

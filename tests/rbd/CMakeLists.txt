@@ -23,6 +23,7 @@ apfc_rbd_test(test_rbd
   crba.cpp
   coriolis.cpp
   regressor.cpp
+  momentum_regressor.cpp
   base_parameters.cpp
   chain_robot_model.cpp
   task_constraints.cpp

@@ -6,6 +6,7 @@
 
 #include "apfc/model/rbd/coriolis.hpp"
 #include "apfc/model/rbd/crba.hpp"
+#include "apfc/model/rbd/momentum_regressor.hpp"
 #include "apfc/model/rbd/regressor.hpp"
 #include "apfc/model/rbd/rnea.hpp"
 
@@ -14,7 +15,8 @@ namespace apfc::rbd {
 ChainRobotData::ChainRobotData(const Chain& chain_model, int num_full)
     : chain(chain_model),
       pi_full(Vector::Zero(num_full)),
-      Y_full(Matrix::Zero(chain_model.nq(), num_full)) {
+      Y_full(Matrix::Zero(chain_model.nq(), num_full)),
+      Y_full2(Matrix::Zero(chain_model.nq(), num_full)) {
   C = Matrix::Zero(chain_model.nq(), chain_model.nq());
   g = Vector::Zero(chain_model.nq());
 }
@@ -102,6 +104,32 @@ void ChainRobotModel::regressor(const VectorCRef& q, const VectorCRef& qd, const
   jointTorqueRegressor(*chain_, d.chain, q, qd, qr_d, qr_dd, gravity_, Yf.leftCols(10 * n));
   if (options_.friction) frictionRegressor(qd, qr_d, Yf.rightCols(2 * n));
   if (!full) baseRegressor(base_, d.Y_full, Y);
+}
+
+void ChainRobotModel::momentumRegressors(const VectorCRef& q, const VectorCRef& qd, RobotData& data,
+                                         MatrixRef Phi, MatrixRef Xi) const {
+  assert(Phi.rows() == nq() && Phi.cols() == numParameters());
+  assert(Xi.rows() == nq() && Xi.cols() == numParameters());
+  ChainRobotData& d = chainData(data);
+  const int n = chain_->nq();
+  const bool full = options_.parameterisation == Parameterisation::Full;
+  MatrixRef Pf = full ? Phi : MatrixRef(d.Y_full);
+  MatrixRef Xf = full ? Xi : MatrixRef(d.Y_full2);
+  rbd::momentumRegressors(*chain_, d.chain, q, qd, gravity_, Pf.leftCols(10 * n),
+                          Xf.leftCols(10 * n));
+  if (options_.friction) {
+    auto Pfr = Pf.rightCols(2 * n);
+    auto Xfr = Xf.rightCols(2 * n);
+    Pfr.setZero();
+    Xfr.setZero();
+    for (int k = 0; k < n; ++k) {
+      Xfr(k, 2 * k) = -qd(k);
+      Xfr(k, 2 * k + 1) = static_cast<double>((qd(k) > 0.0) - (qd(k) < 0.0));
+    }
+  }
+  if (full) return;
+  baseRegressor(base_, d.Y_full, Phi);
+  baseRegressor(base_, d.Y_full2, Xi);
 }
 
 void ChainRobotModel::bias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,

@@ -40,6 +40,7 @@ struct ChainRobotData : RobotData {
   ChainData chain;  // recursion workspace
   Vector pi_full;   // full parameter vector (10 n or 12 n) mapped from a base theta
   Matrix Y_full;    // full regressor (n x 10 n or 12 n) before the base-column selection
+  Matrix Y_full2;   // a second one (momentumRegressors)
 };
 
 class ChainRobotModel : public RobotModel {
@@ -67,6 +68,15 @@ class ChainRobotModel : public RobotModel {
   // Y (n x l) with Y theta = M qr_dd + C(q, qd) qr_d + G (+ friction, regressor.hpp).
   void regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& qr_d,
                  const VectorCRef& qr_dd, RobotData& data, MatrixRef Y) const override;
+  // The momentum and bias regressors of momentum_regressor.hpp in this parameterisation, Phi and Xi
+  // (n x l), with the friction columns of the generic route of control/adaptation.cpp (regressor()
+  // differences, Y_G = Y(q, qd, 0, 0)):
+  //   Phi = Y(q, qd, 0, qd) - Y_G:                       Phi theta = M qd (no friction),
+  //   Xi = Y_G - [qd^T (Y(q, qd, e_k, 0) - Y_G)]_k:     Xi theta = G - C^T qd + fc sign(qd) - fv qd
+  // (the viscous column, linear in qr_d, enters that route's C^T qd). One pass instead of n + 2
+  // regressor evaluations.
+  void momentumRegressors(const VectorCRef& q, const VectorCRef& qd, RobotData& data, MatrixRef Phi,
+                          MatrixRef Xi) const;
   // h (n) = C qd + G (+ fv qd + fc sign(qd)) by one RNEA pass.
   void bias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd, RobotData& data,
             VectorRef h) const override;
