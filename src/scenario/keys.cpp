@@ -210,7 +210,9 @@ const std::vector<KeySpec>& simulationKeys() {
       {"simulation.output_dt", "number", defaultText(sim.output_dt), "s", "> 0", "Output period."},
       {"simulation.control_rate", "number", defaultText(1.0 / sim.control_period), "Hz", "(0, 1e7]",
        "Sampled mode's controller rate."},
-      {"simulation.integrator", "string", "rk4", "", "", "rk4 (fixed step) or dopri5 (adaptive)."},
+      {"simulation.integrator", "string", "rk4", "", "",
+       "rk4 (fixed step), dopri5 (adaptive) or rosenbrock4 (adaptive, linearly implicit; "
+       "docs/performance.md)."},
       {"simulation.dt", "number", defaultText(sim.integrator.dt), "s", "[1e-9, 1]",
        "rk4 step; dopri5 initial step (see docs/paper-notes.md for the choice)."},
       {"simulation.abs_tol", "number", defaultText(sim.integrator.abs_tol), "", "> 0",

@@ -22,15 +22,16 @@ void readSimulation(const Reader& rd, Scenario& sc) {
     if (std::abs(ratio - std::round(ratio)) > 1e-9 * std::max(1.0, ratio) || std::round(ratio) < 1)
       rd.fail("simulation.output_dt", "in sampled mode, expected a multiple of 1/control_rate");
   }
-  const std::string integ = rd.choice("simulation.integrator", {"rk4", "dopri5"});
-  s.integrator.kind =
-      integ == "rk4" ? IntegratorOptions::Kind::Rk4 : IntegratorOptions::Kind::Dopri5;
+  const std::string integ = rd.choice("simulation.integrator", {"rk4", "dopri5", "rosenbrock4"});
+  s.integrator.kind = integ == "rk4"      ? IntegratorOptions::Kind::Rk4
+                      : integ == "dopri5" ? IntegratorOptions::Kind::Dopri5
+                                          : IntegratorOptions::Kind::Rosenbrock4;
   s.integrator.dt = rd.number("simulation.dt");
   s.integrator.abs_tol = rd.number("simulation.abs_tol");
   s.integrator.rel_tol = rd.number("simulation.rel_tol");
   s.integrator.dt_min = rd.number("simulation.dt_min");
   s.integrator.dt_max = rd.number("simulation.dt_max");
-  if (s.integrator.kind == IntegratorOptions::Kind::Dopri5 &&
+  if (s.integrator.kind != IntegratorOptions::Kind::Rk4 &&
       !(s.integrator.dt_min <= s.integrator.dt_max))
     rd.fail(rd.has("simulation.dt_min") ? "simulation.dt_min" : "simulation.dt_max",
             "expected simulation.dt_min (" + fmt(s.integrator.dt_min) + ") <= simulation.dt_max (" +

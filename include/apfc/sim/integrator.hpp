@@ -1,5 +1,6 @@
-// Time integration with Boost.Odeint: fixed-step RK4 or adaptive Dormand-Prince 5(4), with a
-// projection hook after every accepted step (to keep the state on the constraint manifold).
+// Time integration with Boost.Odeint: fixed-step RK4, adaptive Dormand-Prince 5(4) or the linearly
+// implicit Rosenbrock4 (L-stable, a finite-difference Jacobian), with a projection hook after every
+// accepted step (to keep the state on the constraint manifold). docs/performance.md compares them.
 #pragma once
 
 #include <functional>
@@ -10,13 +11,14 @@
 namespace apfc {
 
 struct IntegratorOptions {
-  enum class Kind { Rk4, Dopri5 } kind = Kind::Rk4;
-  double dt = 1e-4;           // RK4 step; initial step of Dopri5 [s], > 0
-  double abs_tol = 1e-9;      // Dopri5 absolute tolerance, > 0
-  double rel_tol = 1e-9;      // Dopri5 relative tolerance, > 0
-  double dt_min = 1e-10;      // Dopri5: a step below this ends the run with an error [s], > 0
-  double dt_max = 1e-3;       // Dopri5: largest step [s], > 0
-  long max_steps = 20000000;  // Dopri5: attempted steps per run before the run ends with an error
+  // the adaptive ones (Dopri5, Rosenbrock4) share the step and tolerance settings below
+  enum class Kind { Rk4, Dopri5, Rosenbrock4 } kind = Kind::Rk4;
+  double dt = 1e-4;           // RK4 step; initial step of the adaptive ones [s], > 0
+  double abs_tol = 1e-9;      // adaptive: absolute tolerance, > 0
+  double rel_tol = 1e-9;      // adaptive: relative tolerance, > 0
+  double dt_min = 1e-10;      // adaptive: a step below this ends the run with an error [s], > 0
+  double dt_max = 1e-3;       // adaptive: largest step [s], > 0
+  long max_steps = 20000000;  // adaptive: attempted steps per run before the run ends with an error
 };
 
 class OdeIntegrator {
@@ -36,12 +38,13 @@ class OdeIntegrator {
   Status integrate(State& x, double t0, double t1, const Rhs& rhs, const PostStep& post);
 
   long steps() const { return steps_; }        // accepted steps
-  long rejected() const { return rejected_; }  // rejected (Dopri5)
+  long rejected() const { return rejected_; }  // rejected (adaptive)
   double lastStep() const { return dt_; }      // last accepted (or suggested) step
   double minStepTaken() const { return min_taken_; }
   const IntegratorOptions& options() const { return opt_; }
 
  private:
+  Status rosenbrock(State& x, double t0, double t1, const Rhs& rhs, const PostStep& post);
   struct Impl;
   IntegratorOptions opt_;
   Impl* impl_;
