@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "apfc/model/joint_friction_model.hpp"
+#include "apfc/model/rbd/chain_robot_model.hpp"
 
 namespace apfc {
 
@@ -99,6 +100,22 @@ Status TangentPredictionFilter::kinematics(const VectorCRef& q, const VectorCRef
   // regressors from Y(q, qd, v, a) theta = M a + C(q, qd) v + G:
   //   G: Y(q, qd, 0, 0);  p = M qd: Y(q, qd, 0, qd) - Y_G;  (C^T qd)_i = qd^T (Y(q, qd, e_i, 0) -
   //   Y_G)
+  // a serial chain has both in one pass (rbd/momentum_regressor.hpp), the same values to rounding
+  if (const auto* chain = dynamic_cast<const rbd::ChainRobotModel*>(&model_)) {
+    chain->momentumRegressors(q, qd, *rdata_, Phi_, Xi_);
+    return Status::Ok;
+  }
+  // joint friction and armature around a chain: the chain's columns in one pass, then the joint
+  // terms' own (p gets ia_k qd_k, the bias +tau_f(qd), as below)
+  if (const auto* fm = dynamic_cast<const JointFrictionModel*>(&model_))
+    if (const auto* chain = dynamic_cast<const rbd::ChainRobotModel*>(&fm->inner())) {
+      const int li = fm->numInnerParameters();
+      chain->momentumRegressors(q, qd, *static_cast<JointFrictionData&>(*rdata_).inner,
+                                Phi_.leftCols(li), Xi_.leftCols(li));
+      fm->frictionColumns(zero_n_, qd, Phi_.rightCols(3 * n_));
+      fm->frictionColumns(qd, zero_n_, Xi_.rightCols(3 * n_));
+      return Status::Ok;
+    }
   model_.regressor(q, qd, zero_n_, zero_n_, *rdata_, Yg_);
   model_.regressor(q, qd, zero_n_, qd, *rdata_, Phi_);
   Phi_ -= Yg_;
