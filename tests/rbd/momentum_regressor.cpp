@@ -101,8 +101,9 @@ TEST_P(ModelMomentumRegressor, EqualsRegressorDifferencesToRounding) {
     const double tol = 1e-12 * (1.0 + Yg.norm() + Phi_ref.norm());
     EXPECT_LT((Phi - Phi_ref).norm(), tol) << "trial " << trial;
     // (with friction in base parameters the columns' places are the map's: the balance below)
-    if (!std::get<2>(GetParam()) || std::get<1>(GetParam()) == Parameterisation::Full)
+    if (!std::get<2>(GetParam()) || std::get<1>(GetParam()) == Parameterisation::Full) {
       EXPECT_LT((Xi - Xi_ref).norm(), tol) << "trial " << trial;
+    }
     // and p = M qd in this parameterisation (friction has no momentum)
     const Eigen::VectorXd& theta = robot_->parameters();
     Eigen::MatrixXd M(n, n);
