@@ -6,7 +6,7 @@
 # known to MuJoCo only. The law in contact is scenarios/iiwa14_table_sensorless_mujoco.yaml's with
 # the momentum observer as its force estimate, started from the arm's nominal parameters and held
 # in contact. Encoders of 2^20 counts per turn, the velocity from the counts through a 2 ms filter.
-# The pressing goal (max error < 0.5 N) is not met on this arm: docs/contact-tasks.md.
+# theta_hat is identified by least squares over the excitation and held from then on.
 name: iiwa14_approach_press_mujoco
 description: "iiwa14: identify, approach, detect, press 10 N along the circle, release, retract; unknown 2 kg payload"
 plant: mujoco
@@ -50,7 +50,9 @@ controller:
   K_v: [40, 40, 20, 20, 4, 3, 0.2]  # scaled to the joints' inertias (M_77 = 0.001 kg m^2): a
                                     # uniform 30 makes the wrist loop unstable at 1 kHz
   P: 3
-  K_f: 1
+  K_f: 0.1             # lambda - lambda_d = (e_law + K_f e_obs) / (1 + K_f), e_obs (the observer's
+                       # model error, unmodelled damping included) the larger: press max error
+                       # 1.61 N at K_f = 1, 0.65 N at 0.3, 0.36 N at 0.1 (docs/contact-tasks.md)
   Gamma1: [895.1, 8.611e+05, 0.09467, 0.6447, 2e+06, 2e+06, 1.262e+04, 0.6384, 2e+06, 1.594e+04,
            5083, 2e+06, 2e+06, 2.172e+04, 3211, 2e+06, 0.5677, 5.668, 2e+06, 2e+06, 4.916e+04,
            5.586, 2e+06, 590, 5.491e+04, 2e+06, 2e+06, 1.06e+05, 2.712e+04, 2e+06, 209, 1.73e+04,
@@ -79,6 +81,7 @@ task:
   adapt_in_contact: false         # theta_hat held from the switch on: adapting in contact moved it
                                   # along the unobservable weight (press max error 9.6 N, 5.1 N held)
   free: {Lambda: 10, Gamma_scale: 0.1}   # K_v: controller.K_v
+  identification: {method: least_squares, adapt_after: false}   # theta_hat error 5.4 % -> 2.7 %
   excitation: {amplitude: 0.3, period: 4.0, cycles: 3, clearance: 0.06}
   approach: {accel_time: 0.2}
   retract: {accel_time: 0.2, stop_time: 0.3}   # 0.02 s: the arm rings, 5 false detections

@@ -15,29 +15,13 @@ double smooth(double x) noexcept {
 }  // namespace
 
 const char* toString(TaskEvent::Kind k) noexcept {
-  switch (k) {
-    case TaskEvent::Kind::PhaseStart:
-      return "phase_start";
-    case TaskEvent::Kind::Calibrated:
-      return "calibrated";
-    case TaskEvent::Kind::ContactDetected:
-      return "contact_detected";
-    case TaskEvent::Kind::ForceReached:
-      return "force_reached";
-    case TaskEvent::Kind::ContactReleased:
-      return "contact_released";
-    case TaskEvent::Kind::ContactLost:
-      return "contact_lost";
-    case TaskEvent::Kind::SwitchToConstrained:
-      return "switch_to_constrained";
-    case TaskEvent::Kind::SwitchToFree:
-      return "switch_to_free";
-    case TaskEvent::Kind::Aborted:
-      return "aborted";
-    case TaskEvent::Kind::Done:
-      return "done";
-  }
-  return "?";
+  // in the order of TaskEvent::Kind
+  static const char* const names[] = {
+      "phase_start",    "calibrated",       "identified",   "contact_detected",
+      "force_reached",  "contact_released", "contact_lost", "switch_to_constrained",
+      "switch_to_free", "aborted",          "done"};
+  const int i = static_cast<int>(k);
+  return i >= 0 && i <= static_cast<int>(TaskEvent::Kind::Done) ? names[i] : "?";
 }
 
 TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free,
@@ -54,6 +38,7 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
       path_(path),
       obs_(model, params.observer_gain),
       det_(params.detector),
+      ident_(model, params.identification),
       approach_(kinematics, params.normal, params.approach_move),
       retract_(kinematics, -params.normal, params.retract_move),
       n_(model.nq()),
@@ -96,6 +81,7 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
   tau_prev_.setZero(n_);
   theta_.setZero(l);
   theta_switch_.setZero(l);
+  theta_ls_.setZero(l);
   q_from_.setZero(n_);
   qv_.setZero(n_);
   qdv_.setZero(n_);
@@ -114,6 +100,7 @@ void TaskPhases::reset(double t0, const VectorCRef& q0, const VectorCRef& qd0) n
   // real-time safe: every buffer was sized by the constructor
   n_events_ = 0;
   aborted_ = con_active_ = blending_ = force_reached_ = retract_stop_ = false;
+  ident_start_ = identified_ = false;
   first_ = true;
   beta_ = 0.0;
   t_press_ = -1.0;
@@ -145,6 +132,7 @@ void TaskPhases::enter(int phase, double t, const VectorCRef& q) noexcept {
       break;
     case TaskPhase::Kind::Excite:
       excite_->setStartTime(t);
+      ident_start_ = p_.identify;  // the filters start at this sample's (q, qd), after the law
       break;
     case TaskPhase::Kind::Hold:
       break;
@@ -289,7 +277,18 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
         }
         break;
       case TaskPhase::Kind::Excite:
-        if (el >= excite_->duration()) enter(phase_ + 1, t, q);
+        if (p_.identify && !ident_start_) ident_.step(t, q, qd, tau_prev_, p_.period);
+        if (el >= excite_->duration()) {
+          // the least-squares estimate into the free-space law (towards its own where unexcited)
+          free_.thetaHat(z_free_, theta_);
+          if (p_.identify && ident_.solve(theta_, theta_ls_)) {
+            free_.setThetaHat(theta_ls_, z_free_);
+            theta_ = theta_ls_;
+            identified_ = true;
+            log(t, TaskEvent::Kind::Identified, ident_.conditionNumber());
+          }
+          enter(phase_ + 1, t, q);
+        }
         break;
       case TaskPhase::Kind::Approach:
         if (ev == ContactDetector::Event::Contact) {
@@ -353,6 +352,7 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
     st = freeReference(t);
     const Status s = free_.evaluate(t, q, qd, free_ref_, z_free_, tau_free_, zd_free_);
     if (st == Status::Ok) st = s;
+    if (identified_ && !p_.adapt_after_identification) zd_free_.setZero();
     free_.advance(p_.period, zd_free_, z_free_);
     free_.normalize(z_free_);
   }
@@ -377,6 +377,10 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
   if (!run_free) tau = tau_con_;
   if (!run_con) tau = tau_free_;
   tau_prev_ = tau;
+  if (ident_start_) {
+    ident_.reset(t, q, qd);
+    ident_start_ = false;
+  }
   // the estimate the observer uses next: the active law's
   if (con_active_)
     con_.thetaHat(z_con_, theta_);

@@ -55,6 +55,19 @@ const std::vector<ParamSpec>& phaseTaskKeys() {
       {"task.loss_policy", "string", "stop", "", "",
        "phases: a contact loss while pressing: stop (switch to the free law at once, run the "
        "first retract after press, end the task)."},
+      {"task.identification.method", "string", "adaptive", "", "",
+       "phases: excite: adaptive (the free-space law's gradient adaptation only) or "
+       "least_squares (the filtered momentum regressor's least squares over the phase, written "
+       "into theta_hat at its end; estimation/free_identification.hpp)."},
+      {"task.identification.filter_bandwidth", "number", "10", "1/s", "> 0",
+       "phases: least_squares: bandwidth a of the filter a / (s + a)."},
+      {"task.identification.skip", "number", "0.5", "s", ">= 0",
+       "phases: least_squares: the filter's start left out of the sums."},
+      {"task.identification.prior_weight", "number", "1e-6", "", ">= 0",
+       "phases: least_squares: ridge weight mu towards the law's theta_hat (column-scaled)."},
+      {"task.identification.adapt_after", "bool", "true", "", "",
+       "phases: least_squares: false holds the free-space law's theta_hat after the "
+       "identification."},
       {"task.adapt_in_contact", "bool", "true", "", "",
        "phases: false holds theta_hat in ramp, press and release at its value at the switch "
        "(the weight along the normal is not observable in contact)."},

@@ -133,6 +133,7 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
     if (sensed && k > 0) sensor.sample(plant.q(), plant.qd(), h);
     const bool contact = plant.inContact();
     const auto c0 = Clock::now();
+    const int p_before = task.phase();
     st = task.update(t, sensed ? sensor.q() : plant.q(), sensed ? sensor.qd() : plant.qd(), tau);
     res.controller_time_s += std::chrono::duration<double>(Clock::now() - c0).count();
     ++res.controller_calls;
@@ -162,6 +163,9 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
       if (before_press) impact_peak = std::max(impact_peak, lam[0]);
       if (t < tc + 0.05) impact_50ms = std::max(impact_50ms, lam[0]);
     }
+    // a phase's theta_hat at its end: as its last update left it (e.g. the identification's)
+    if (p != p_before && p_before < static_cast<int>(np))
+      acc[static_cast<size_t>(p_before)].theta_end = task.thetaHat();
     if (p < static_cast<int>(np)) {
       PhaseAcc& a = acc[static_cast<size_t>(p)];
       if (a.samples == 0) a.start = t;
@@ -356,6 +360,12 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
   ev["theta_hat_error_columns"] = cols;
   ev["excitation_condition_number"] =
       spec.excite ? nlohmann::json(spec.design.condition) : nlohmann::json(nullptr);
+  if (spec.params.identify)
+    ev["identification"] = {{"method", "least_squares"},
+                            {"done", task.identified()},
+                            {"condition_number", task.identification().conditionNumber()},
+                            {"residual_rms", task.identification().residualRms()},
+                            {"samples", task.identification().samples()}};
   ev["events_truncated"] = task.eventCount() > TaskPhases::kMaxEvents;
   ev["log"] = log;
   return out;

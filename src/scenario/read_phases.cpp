@@ -132,6 +132,12 @@ void readSettings(const Reader& rd, const Scenario& sc, const LoadState& ls, Pha
   tp.force_reached_fraction = rd.number("task.force_reached_fraction");
   rd.choice("task.loss_policy", {"stop"});
   tp.adapt_in_contact = rd.boolean("task.adapt_in_contact");
+  tp.identify =
+      rd.choice("task.identification.method", {"adaptive", "least_squares"}) == "least_squares";
+  tp.identification.filter_bandwidth = rd.number("task.identification.filter_bandwidth");
+  tp.identification.skip = rd.number("task.identification.skip");
+  tp.identification.prior_weight = rd.number("task.identification.prior_weight");
+  tp.adapt_after_identification = rd.boolean("task.identification.adapt_after");
   ContactDetectorParams& d = tp.detector;
   d.k_on = rd.number("task.detector.k_on");
   d.k_off = rd.number("task.detector.k_off");

@@ -4,7 +4,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(test_contact_blocks blocks.cpp)
+add_executable(test_contact_blocks blocks.cpp free_identification.cpp)
 target_link_libraries(test_contact_blocks PRIVATE apfc_scenario GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_contact_blocks PRIVATE APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_contact_blocks DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)

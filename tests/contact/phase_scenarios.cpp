@@ -230,36 +230,33 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   print("iiwa14_approach_press_mujoco", s);
   const nlohmann::json& ev = s["events"];
   const nlohmann::json& press = *phase(s, "press");
-  // what holds on this arm: the sequence runs through, the estimate improves in free motion,
-  // contact is detected within 0..5 ms of MuJoCo's, no false detection before it (encoder model
-  // on), the impact peak below 3 lambda_d, the release within 10 ms, pressing for at least 8 s
+  // the goals (lambda_d = 10 N): the sequence runs through, the estimate improves in free
+  // motion, contact detected 0..5 ms after MuJoCo's, no detection while MuJoCo has no contact
+  // (encoder model on; before the contact and after the release alike), the impact peak below
+  // 3 lambda_d, max |lambda_mj - lambda_d| < 0.5 N over at least 8 s of pressing, the release
+  // within 10 ms, a deterministic rerun
   EXPECT_TRUE(ev["done"].get<bool>());
   EXPECT_FALSE(ev["aborted"].get<bool>());
-  EXPECT_LT((*phase(s, "excite"))["theta_hat_relative_error_at_end"].get<double>(),
-            ev["theta_hat_relative_error_at_start"].get<double>());
+  ASSERT_TRUE(ev["identification"]["done"].get<bool>());
+  const double th_start = ev["theta_hat_relative_error_at_start"].get<double>();
+  const double th_excite = (*phase(s, "excite"))["theta_hat_relative_error_at_end"].get<double>();
+  EXPECT_GT(th_start, 0.1);  // the unknown 2 kg
+  EXPECT_LT(th_excite, 0.5 * th_start);
   const double latency = ev["detection_latency"].get<double>();
   EXPECT_GE(latency, 0.0);
   EXPECT_LE(latency, 5e-3 + 1e-9);
-  const double first = ev["first_contact_at"].get<double>();
-  int false_before = 0;
-  for (const auto& e : ev["log"])
-    false_before += e["event"] == "contact_detected" && !e["mujoco_contact"].get<bool>() &&
-                    e["t"].get<double>() < first;
-  EXPECT_EQ(false_before, 0);
+  EXPECT_EQ(ev["false_detections"].get<int>(), 0);
+  EXPECT_EQ(ev["false_releases"].get<int>(), 0);
   EXPECT_EQ(ev["missed_losses"].get<int>(), 0);
+  EXPECT_LT(ev["impact_peak_lambda_mujoco"].get<double>(), 3.0 * 10.0);
+  EXPECT_GE(press["end"].get<double>() - press["start"].get<double>(), 8.0);
+  EXPECT_LT(press["max_abs_lambda_minus_lambda_d"].get<double>(), 0.5);
   ASSERT_TRUE(ev["release_latency"].is_number());
   EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
-  EXPECT_GE(press["end"].get<double>() - press["start"].get<double>(), 8.0);
-  EXPECT_LT(ev["impact_peak_lambda_mujoco"].get<double>(), 3.0 * 10.0);
   // the run is deterministic
   const RunOutput again = runScenario(*loadScenario(scenarioPath("iiwa14_approach_press_mujoco")));
   EXPECT_EQ(again.summary["events"], s["events"]);
   EXPECT_EQ(again.summary["phases"], s["phases"]);
-  // what does not hold (docs/contact-tasks.md): printed, not asserted
-  std::cout << "[ goal missed ] press max |lambda_mj - lambda_d| "
-            << press["max_abs_lambda_minus_lambda_d"] << " N (goal < 0.5 N), mean "
-            << press["mean_lambda_mujoco"] << " N for 10 N; false detections (all after the "
-            << "release) " << ev["false_detections"] << " (goal 0)\n";
 }
 
 }  // namespace

@@ -41,6 +41,7 @@
 #include "apfc/constraint/constraint.hpp"
 #include "apfc/control/free_space_controller.hpp"
 #include "apfc/estimation/contact_detector.hpp"
+#include "apfc/estimation/free_identification.hpp"
 #include "apfc/estimation/free_momentum_observer.hpp"
 #include "apfc/trajectory/fourier_excitation.hpp"
 #include "apfc/trajectory/normal_move.hpp"
@@ -75,6 +76,13 @@ struct TaskPhasesParams {
   // false: theta_hat is held in the constrained phases at its value at the switch (in contact the
   // weight along the normal cannot be told from the contact force, docs/contact-tasks.md)
   bool adapt_in_contact = true;
+  // Excite: least-squares identification over the phase (estimation/free_identification.hpp),
+  // its estimate written into the free-space law's theta_hat at the phase's end
+  bool identify = false;
+  FreeIdentificationParams identification;
+  // false: after that identification the free-space law's theta_hat is held (no more gradient
+  // adaptation, which drifts along what the motion after the excitation does not excite)
+  bool adapt_after_identification = true;
   NormalMoveParams approach_move;  // IK and smoothing of Approach (speed: the phase's)
   NormalMoveParams retract_move;   // IK and smoothing of Retract (speed, distance: phase's)
 };
@@ -83,6 +91,7 @@ struct TaskEvent {
   enum class Kind {
     PhaseStart,       // value: phase index
     Calibrated,       // value: the contact threshold [N]
+    Identified,       // value: the condition number of the least-squares regressor
     ContactDetected,  // value: lambda_hat - bias [N]
     ForceReached,     // value: lambda_hat [N]
     ContactReleased,  // value: lambda_hat - bias [N]
@@ -130,6 +139,8 @@ class TaskPhases {
   const Reference& constrainedReference() const { return con_ref_; }
   const ContactDetector& detector() const { return det_; }
   const FreeMomentumObserver& observer() const { return obs_; }
+  const FreeIdentification& identification() const { return ident_; }
+  bool identified() const { return identified_; }
   // The events so far, in time order (at most kMaxEvents kept; eventCount() counts all).
   static constexpr int kMaxEvents = 128;
   int eventCount() const { return n_events_; }
@@ -155,10 +166,11 @@ class TaskPhases {
   ReferenceGenerator* path_;
   FreeMomentumObserver obs_;
   ContactDetector det_;
+  FreeIdentification ident_;
   NormalMove approach_, retract_;
   int n_, r_;
   Vector z_free_, zd_free_, z_con_, zd_con_, tau_free_, tau_con_, tau_prev_, theta_, q_from_, qv_,
-      qdv_, theta_switch_;
+      qdv_, theta_switch_, theta_ls_;
   Matrix J_;
   Reference free_ref_, con_ref_, path_ref_;
   int phase_ = 0;
@@ -166,7 +178,7 @@ class TaskPhases {
          lambda_target_ = 0.0;
   double t_blend_ = -1.0, beta_ = 0.0, lambda_det_ = 0.0;
   bool con_active_ = false, blending_ = false, first_ = true, aborted_ = false;
-  bool force_reached_ = false, retract_stop_ = false;
+  bool force_reached_ = false, retract_stop_ = false, ident_start_ = false, identified_ = false;
   std::array<TaskEvent, kMaxEvents> events_{};
   int n_events_ = 0;
 };
