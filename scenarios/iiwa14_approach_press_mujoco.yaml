@@ -6,7 +6,8 @@
 # known to MuJoCo only. The law in contact is scenarios/iiwa14_table_sensorless_mujoco.yaml's with
 # the momentum observer as its force estimate, started from the arm's nominal parameters and held
 # in contact. Encoders of 2^20 counts per turn, the velocity from the counts through a 2 ms filter.
-# theta_hat is identified by least squares over the excitation and held from then on.
+# theta_hat is identified by least squares over the excitation and held from then on. The joints
+# have the any-arm issue's damping, Coulomb friction and armature, in MuJoCo and in the model.
 name: iiwa14_approach_press_mujoco
 description: "iiwa14: identify, approach, detect, press 10 N along the circle, release, retract; unknown 2 kg payload"
 plant: mujoco
@@ -15,14 +16,18 @@ mujoco:
   timestep: 1.0e-4
   integrator: euler
   contact_loss_timeout: 0.25      # inside ramp and press only
+  joint_dynamics: urdf            # MuJoCo's damping and frictionloss from robot.urdf
+  armature: [0.01, 0.01, 0.01, 0.01, 0.002, 0.002, 0.002]
 robot:
   type: urdf
-  urdf: ../models/iiwa14.urdf
+  urdf: ../models/iiwa14_joint_friction.urdf   # damping 0.5 N m s, Coulomb 0.1 / 0.02 N m
   base: base
   tip: iiwa_link_ee
   tip_offset: [0.0, 0.0, 0.05]    # tool point 5 cm beyond the flange
   gravity: [0.0, 0.0, -9.81]
   parameterization: base
+  joint_dynamics: true            # the controller's model: fv, fc, ia per joint appended to theta
+  armature: [0.01, 0.01, 0.01, 0.01, 0.002, 0.002, 0.002]   # kg m^2, the any-arm issue's
 payload:
   mass: 2.0                       # known to MuJoCo only
   com: [0.0, 0.0, 0.02]           # 2 cm beyond the tool point, tool frame
@@ -51,12 +56,15 @@ controller:
                                     # uniform 30 makes the wrist loop unstable at 1 kHz
   P: 3
   K_f: 0.1             # lambda - lambda_d = (e_law + K_f e_obs) / (1 + K_f), e_obs (the observer's
-                       # model error, unmodelled damping included) the larger: press max error
-                       # 1.61 N at K_f = 1, 0.65 N at 0.3, 0.36 N at 0.1 (docs/contact-tasks.md)
+                       # model error) the larger: press max error 0.80 N at K_f = 1, 0.33 N at
+                       # 0.3, 0.26 N at 0.1 (docs/contact-tasks.md)
   Gamma1: [895.1, 8.611e+05, 0.09467, 0.6447, 2e+06, 2e+06, 1.262e+04, 0.6384, 2e+06, 1.594e+04,
            5083, 2e+06, 2e+06, 2.172e+04, 3211, 2e+06, 0.5677, 5.668, 2e+06, 2e+06, 4.916e+04,
            5.586, 2e+06, 590, 5.491e+04, 2e+06, 2e+06, 1.06e+05, 2.712e+04, 2e+06, 209, 1.73e+04,
-           2e+06, 2e+06, 2e+06, 1.102e+04, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06]
+           2e+06, 2e+06, 2e+06, 1.102e+04, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06,
+           2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06,
+           2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06, 2e+06]   # 43 base, then
+           # fv, fc, ia of each joint (identified by the least squares, held in contact)
   Gamma3: 10
   k_eps: 1.0
   eps0: 100.0

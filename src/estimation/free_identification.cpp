@@ -3,11 +3,17 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "apfc/model/joint_friction_model.hpp"
+
 namespace apfc {
 
 FreeIdentification::FreeIdentification(const RobotModel& model,
                                        const FreeIdentificationParams& params)
-    : model_(model), p_(params), n_(model.nq()), l_(model.numParameters()) {
+    : model_(model),
+      friction_(dynamic_cast<const JointFrictionModel*>(&model)),
+      p_(params),
+      n_(model.nq()),
+      l_(model.numParameters()) {
   auto bad = [](const char* what) {
     throw std::invalid_argument(std::string("FreeIdentification: ") + what);
   };
@@ -43,6 +49,9 @@ void FreeIdentification::regressors(const VectorCRef& q, const VectorCRef& qd) n
     Ytmp_ -= Yg_;
     Xi_.row(i).noalias() -= qd.transpose() * Ytmp_;
   }
+  // a model with joint friction: its columns of Xi are tau_f(qd)'s, [qd_k, tanh(qd_k / v_s), 0]
+  // (the e_i trick above reads them at the unit velocities); Phi's armature columns are right
+  if (friction_) friction_->frictionColumns(qd, zero_n_, Xi_.rightCols(3 * n_));
   // the filters' input Xi - a Phi, held over the next sample
   U_ = Xi_ - p_.filter_bandwidth * Phi_;
 }
@@ -55,6 +64,7 @@ void FreeIdentification::reset(double t0, const VectorCRef& q0, const VectorCRef
   tt_ = 0.0;
   samples_ = 0;
   cond_ = rms_ = 0.0;
+  rank_ = 0;
   regressors(q0, qd0);
   Psi_ = -p_.filter_bandwidth * Phi_;
   tau_f_.setZero();
@@ -101,13 +111,17 @@ bool FreeIdentification::solve(const VectorCRef& theta_prior, VectorRef theta) n
   for (int i = 0; i < l_; ++i) d_[i] = d_[i] > 1e-12 * dmax ? 1.0 / std::sqrt(d_[i]) : 0.0;
   Areg_ = d_.asDiagonal() * A_ * d_.asDiagonal();
   eig_.compute(Areg_, Eigen::EigenvaluesOnly);
-  double lo = 0.0, hi = 0.0;
-  int used = 0;
-  for (int i = 0; i < l_; ++i) used += d_[i] > 0.0;
-  // the `used` largest eigenvalues (the zero columns add exact zeros)
-  hi = eig_.eigenvalues()[l_ - 1];
-  lo = eig_.eigenvalues()[l_ - used];
-  cond_ = lo > 0.0 ? std::sqrt(hi / lo) : 0.0;
+  // over the numerical rank: eigenvalues above 1e-12 of the largest (a combination of columns
+  // that never moves apart, e.g. an armature and its link's inertia about the same axis, drops)
+  const double hi = eig_.eigenvalues()[l_ - 1];
+  rank_ = 0;
+  double lo = hi;
+  for (int i = 0; i < l_; ++i)
+    if (eig_.eigenvalues()[i] > 1e-12 * hi) {
+      ++rank_;
+      lo = std::min(lo, eig_.eigenvalues()[i]);
+    }
+  cond_ = hi > 0.0 ? std::sqrt(hi / lo) : 0.0;
   return true;
 }
 

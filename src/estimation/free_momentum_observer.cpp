@@ -3,10 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "apfc/model/joint_friction_model.hpp"
+
 namespace apfc {
 
 FreeMomentumObserver::FreeMomentumObserver(const RobotModel& model, double gain)
-    : model_(model), k_(gain), n_(model.nq()) {
+    : model_(model),
+      friction_(dynamic_cast<const JointFrictionModel*>(&model)),
+      k_(gain),
+      n_(model.nq()) {
   if (!std::isfinite(gain) || gain <= 0.0)
     throw std::invalid_argument("FreeMomentumObserver: gain: expected finite > 0");
   data_ = model_.createData();
@@ -27,10 +32,7 @@ void FreeMomentumObserver::reset(const VectorCRef& theta_hat, const VectorCRef& 
   s_.noalias() = M_ * qd;
   r_.setZero();
   // the terms of s_dot other than tau at the first instant
-  model_.coriolis(theta_hat, q, qd, *data_, C_);
-  model_.gravity(theta_hat, q, *data_, G_);
-  rest_.noalias() = C_.transpose() * qd;
-  rest_ -= G_;
+  restTerms(theta_hat, q, qd);
   theta_prev_ = theta_hat;
 }
 
@@ -50,11 +52,22 @@ void FreeMomentumObserver::step(const VectorCRef& theta_hat, const VectorCRef& q
     theta_prev_ = theta_hat;
   }
   r_ = k_ * (p_ - s_);
-  // C_hat^T qd - G_hat at this instant, for the next sample
+  // C_hat^T qd - G_hat - tau_f at this instant, for the next sample
+  restTerms(theta_hat, q, qd);
+}
+
+void FreeMomentumObserver::restTerms(const VectorCRef& theta_hat, const VectorCRef& q,
+                                     const VectorCRef& qd) noexcept {
+  // C^T qd - G - tau_f, tau_f the model's joint friction if it has any
+  // (model/joint_friction_model.hpp)
   model_.coriolis(theta_hat, q, qd, *data_, C_);
   model_.gravity(theta_hat, q, *data_, G_);
   rest_.noalias() = C_.transpose() * qd;
   rest_ -= G_;
+  if (friction_) {
+    friction_->frictionTorque(theta_hat, qd, G_);
+    rest_ -= G_;
+  }
 }
 
 }  // namespace apfc

@@ -1,5 +1,7 @@
 #include "apfc/estimation/momentum_observer.hpp"
 
+#include "apfc/model/joint_friction_model.hpp"
+
 namespace apfc {
 
 MomentumObserver::MomentumObserver(const RobotModel& model, const HolonomicConstraint& constraint,
@@ -17,7 +19,9 @@ MomentumObserver::MomentumObserver(const RobotModel& model, const HolonomicConst
       JJt_(Matrix::Zero(r_, r_)),
       G_(Vector::Zero(n_)),
       y_(Vector::Zero(r_)),
-      JJt_llt_(r_) {}
+      JJt_llt_(r_) {
+  friction_ = dynamic_cast<const JointFrictionModel*>(&model);
+}
 
 void MomentumObserver::initialState(const VectorCRef& theta, const VectorCRef& q0,
                                     const VectorCRef& qd0, VectorRef s) noexcept {
@@ -56,6 +60,11 @@ void MomentumObserver::stateDerivative(const VectorCRef& theta, const VectorCRef
   sdot = tau;
   sdot.noalias() += C_.transpose() * qd;
   sdot -= G_;
+  // - tau_f_hat: the model's joint friction, if it has any (model/joint_friction_model.hpp)
+  if (friction_) {
+    friction_->frictionTorque(theta, qd, G_);
+    sdot -= G_;
+  }
   sdot += r_obs;
   // + d/dt p_hat through theta_hat alone: M(theta_dot, q) qd (M linear in theta)
   model_.mass(theta_dot, q, *rdata_, M_);

@@ -251,6 +251,15 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
     }
     return nlohmann::json(std::sqrt(num / den));
   };
+  // the relative error of the torque theta_hat predicts over the excitation, sqrt(theta~^T A
+  // theta~ / theta^T A theta) with the identification's A: blind to what the motion cannot tell
+  const Matrix& A = task.identification().normalMatrix();
+  const bool has_A = task.identification().samples() > 0;
+  auto torqueError = [&](const Vector& th) {
+    if (!theta_known || !has_A || th.size() != l) return nlohmann::json(nullptr);
+    const Vector e = th - theta_true;
+    return nlohmann::json(std::sqrt(e.dot(A * e) / theta_true.dot(A * theta_true)));
+  };
   out.phases = nlohmann::json::array();
   for (size_t i = 0; i < np; ++i) {
     const TaskPhase& ph = spec.params.phases[i];
@@ -270,6 +279,7 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
     j["max_lambda_mujoco"] = a.max_lambda;
     j["max_torque_step"] = a.max_step;
     j["theta_hat_relative_error_at_end"] = thetaError(a.theta_end);
+    if (has_A) j["theta_hat_torque_error_at_end"] = torqueError(a.theta_end);
     if (ph.kind == Kind::Ramp || ph.kind == Kind::Press || ph.kind == Kind::Release) {
       j["max_abs_lambda_minus_lambda_d"] = a.max_f;
       j["rms_lambda_minus_lambda_d"] = std::sqrt(a.sum_f2 / static_cast<double>(a.samples));
@@ -357,6 +367,7 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
                     {"on_threshold", task.detector().onThreshold()},
                     {"off_threshold", task.detector().offThreshold()}};
   ev["theta_hat_relative_error_at_start"] = thetaError(theta_start);
+  if (has_A) ev["theta_hat_torque_error_at_start"] = torqueError(theta_start);
   ev["theta_hat_error_columns"] = cols;
   ev["excitation_condition_number"] =
       spec.excite ? nlohmann::json(spec.design.condition) : nlohmann::json(nullptr);
@@ -364,6 +375,7 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
     ev["identification"] = {{"method", "least_squares"},
                             {"done", task.identified()},
                             {"condition_number", task.identification().conditionNumber()},
+                            {"rank", task.identification().rank()},
                             {"residual_rms", task.identification().residualRms()},
                             {"samples", task.identification().samples()}};
   ev["events_truncated"] = task.eventCount() > TaskPhases::kMaxEvents;

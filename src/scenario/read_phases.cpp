@@ -6,6 +6,7 @@
 #include "apfc/scenario/phase_task.hpp"
 #include "component_readers.hpp"
 #ifdef APFC_HAVE_URDF
+#include "apfc/model/joint_friction_model.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #endif
 
@@ -348,6 +349,13 @@ void readPayload(const Reader& rd, Scenario& sc) {
 #ifdef APFC_HAVE_URDF
     if (const auto* chain = dynamic_cast<const rbd::ChainRobotModel*>(sc.model.get()))
       p->theta_shift = payloadShift(*chain, p->payload);
+    // with joint friction and armature (robot.joint_dynamics): the rigid part's shift, none of
+    // the joints' own terms
+    if (const auto* jf = dynamic_cast<const JointFrictionModel*>(sc.model.get()))
+      if (const auto* chain = dynamic_cast<const rbd::ChainRobotModel*>(&jf->inner())) {
+        p->theta_shift = Vector::Zero(jf->numParameters());
+        p->theta_shift.head(jf->numInnerParameters()) = payloadShift(*chain, p->payload);
+      }
 #endif
   } catch (const std::invalid_argument& e) {
     if (sc.plant != "mujoco") rd.fail("payload", e.what());

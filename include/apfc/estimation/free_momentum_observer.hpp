@@ -6,7 +6,8 @@
 // with tau_ext = -J^T lambda in the paper's convention (eq. 15, 19: the environment's torque on the
 // arm). The observer keeps s (n) with the model at theta_hat,
 //   r = K_O (p_hat - s),   s(0) = p_hat(0) = M_hat(q0) qd0,
-//   s_dot = tau + C_hat^T qd - G_hat + r     (+ M(theta_hat_dot) qd: adaptation moves p_hat)
+//   s_dot = tau + C_hat^T qd - G_hat - tau_f_hat + r   (+ M(theta_hat_dot) qd: adaptation moves p_hat)
+// (tau_f_hat: the model's joint friction, JointFrictionModel; zero for a rigid-body model)
 // i.e. r = K_O (p_hat - p_hat(0) - integral(tau + C_hat^T qd - G_hat + r)), and with an exact model
 // r_dot = K_O (tau_ext - r): r follows tau_ext with the lag 1 / K_O, from r(0) = 0. Nothing here
 // depends on a constraint: r is defined in free space and in contact alike.
@@ -21,6 +22,8 @@
 #include "apfc/model/robot_model.hpp"
 
 namespace apfc {
+
+class JointFrictionModel;
 
 class FreeMomentumObserver {
  public:
@@ -40,7 +43,11 @@ class FreeMomentumObserver {
   const Vector& residual() const { return r_; }
 
  private:
+  // rest_ = C_hat^T qd - G_hat - tau_f_hat (the model's friction, if any) at (q, qd)
+  void restTerms(const VectorCRef& theta_hat, const VectorCRef& q, const VectorCRef& qd) noexcept;
+
   const RobotModel& model_;
+  const JointFrictionModel* friction_;  // the model, if it carries joint friction
   double k_;
   int n_;
   std::unique_ptr<RobotData> data_;

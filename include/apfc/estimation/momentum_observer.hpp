@@ -29,6 +29,8 @@
 
 namespace apfc {
 
+class JointFrictionModel;
+
 struct MomentumObserverParams {
   // Observer gain K_O [1/s], finite, > 0: lambda_hat follows lambda with time constant 1 / K_O.
   // In sampled mode (explicit Euler) keep K_O h < 1. Scenario key momentum_observer.gain.
@@ -74,6 +76,7 @@ class MomentumObserver {
   Vector G_;    // G_hat (n)
   Vector y_;    // J r_obs (r)
   Eigen::LLT<Matrix> JJt_llt_;
+  const JointFrictionModel* friction_ = nullptr;  // the model, if it carries joint friction
 };
 
 }  // namespace apfc
