@@ -62,6 +62,7 @@ TEST(ContactTaskNoAlloc, UpdateAllocatesNothingOverTheTask) {
   GTEST_SKIP() << "AddressSanitizer owns malloc";
 #endif
   TaskOptions o;
+  o.identify = true;  // the least squares' accumulation and its solve at the excitation's end too
   long updates = 0;
   o.around_update = [&](bool on) {
     updates += on ? 1 : 0;

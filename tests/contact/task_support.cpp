@@ -140,6 +140,8 @@ TaskRun runTwoLinkTask(const TaskOptions& o) {
   tp.period = h;
   tp.normal = (Vector(2) << 0.0, 1.0).finished();
   tp.observer_gain = o.observer_gain;
+  tp.identify = o.identify;
+  tp.adapt_after_identification = !o.identify;
   tp.approach_move.accel_time = o.approach_accel_time;
   tp.retract_move.accel_time = 0.02;
   tp.retract_move.stop_time = 0.3;

@@ -29,11 +29,12 @@ struct TaskOptions {
   double approach_accel_time = 0.2;  // smooth start of the approach [s]
   double gamma = 0.2;                // free-space adaptation metric (Gamma = gamma I)
   int excitation_cycles = 3;
-  double excitation_amplitude = 0.3;           // [rad] per joint (iiwa)
-  double release_fraction = 0.3;               // Release ramps lambda_d down to this * lambda_d
-  double lambda_d = 6.0;                       // [N]
-  double press_time = 8.0;                     // [s]
-  double observer_gain = 100.0;                // K_O [1/s]
+  double excitation_amplitude = 0.3;  // [rad] per joint (iiwa)
+  double release_fraction = 0.3;      // Release ramps lambda_d down to this * lambda_d
+  double lambda_d = 6.0;              // [N]
+  double press_time = 8.0;            // [s]
+  double observer_gain = 100.0;       // K_O [1/s]
+  bool identify = false;              // least squares over the excitation, theta_hat held after it
   Eigen::Vector3d drop_shift{0.0, 0.05, 0.0};  // how the table moves then [m]
   double drop_table_at = -1.0;  // > 0: the table moves 5 cm away at this time (contact loss)
   // called with true just before and false just after each TaskPhases::update (after the first
