@@ -39,6 +39,7 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
       obs_(model, params.observer_gain),
       det_(params.detector),
       ident_(model, params.identification),
+      guard_(model.nq()),
       approach_(kinematics, params.normal, params.approach_move),
       retract_(kinematics, -params.normal, params.retract_move),
       n_(model.nq()),
@@ -75,6 +76,8 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
   z_free_.setZero(free.stateSize());
   zd_free_.setZero(free.stateSize());
   z_con_.setZero(constrained.stateSize());
+  z_free_keep_ = z_free_;
+  z_con_keep_ = z_con_;
   zd_con_.setZero(constrained.stateSize());
   tau_free_.setZero(n_);
   tau_con_.setZero(n_);
@@ -113,6 +116,7 @@ void TaskPhases::reset(double t0, const VectorCRef& q0, const VectorCRef& qd0) n
   con_ref_.lambda_d.setZero();
   obs_.reset(theta_, q0, qd0);
   tau_prev_.setZero();
+  guard_.reset();
   lambda_det_ = 0.0;
   enter(0, t0, q0);
 }
@@ -184,69 +188,15 @@ void TaskPhases::startSwitch(bool to_constrained, double t, const VectorCRef& q,
   t_blend_ = t;
 }
 
-Status TaskPhases::freeReference(double t) noexcept {
-  // the free-space law's reference: that of the last free phase, continued while blending out
-  int k = phase_;
-  while (k > 0 && k < static_cast<int>(p_.phases.size()) &&
-         (p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Ramp ||
-          p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Press ||
-          p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Release))
-    --k;
-  if (done()) k = -1;
-  const TaskPhase* ph = k >= 0 ? &p_.phases[static_cast<size_t>(k)] : nullptr;
-  const double h = p_.period;
-  if (ph && ph->kind == TaskPhase::Kind::Move) {
-    // quintic from q_from to q_target, at rest at both ends
-    const double T = ph->duration, x = std::min(1.0, std::max(0.0, (t - t_phase_) / T));
-    const double s = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
-    const double sd = 30.0 * x * x * (1.0 - 2.0 * x + x * x) / T;
-    const double sdd = 60.0 * x * (1.0 - 3.0 * x + 2.0 * x * x) / (T * T);
-    free_ref_.q = q_from_ + s * (ph->q_target - q_from_);
-    free_ref_.qd = sd * (ph->q_target - q_from_);
-    free_ref_.qdd = sdd * (ph->q_target - q_from_);
-    return Status::Ok;
-  }
-  if (ph && ph->kind == TaskPhase::Kind::Excite) return excite_->evaluate(t, free_ref_);
-  if (ph && ph->kind == TaskPhase::Kind::Approach) return approach_.step(h, free_ref_);
-  if (ph && ph->kind == TaskPhase::Kind::Retract) return retract_.step(h, free_ref_);
-  // Hold, done, aborted: at rest where the reference is
-  free_ref_.qd.setZero();
-  free_ref_.qdd.setZero();
-  return Status::Ok;
-}
-
-Status TaskPhases::constrainedReference(double t) noexcept {
-  // the path at the time since Press started (0 before, its end after), and lambda_d
-  double tp = 0.0, lambda = con_ref_.lambda_d.size() ? con_ref_.lambda_d[0] : 0.0;
-  if (!done()) {
-    const TaskPhase& ph = current();
-    const double x = (t - t_phase_) / ph.duration;
-    switch (ph.kind) {
-      case TaskPhase::Kind::Ramp:
-        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smooth(x);
-        lambda_target_ = ph.lambda_d;
-        break;
-      case TaskPhase::Kind::Press:
-        tp = t - t_press_;
-        lambda = lambda_target_;
-        break;
-      case TaskPhase::Kind::Release:
-        tp = t_path_end_;
-        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smooth(x);
-        break;
-      default:
-        tp = t_path_end_;
-        break;
-    }
-  }
-  const Status s = path_->evaluate(tp, con_ref_);
-  con_ref_.lambda_d.setConstant(lambda);
-  return s;
-}
-
 Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
                           VectorRef tau) noexcept {
   // real-time safe: no allocation, no exceptions, no I/O
+  // 0. the guard's watchdog and measurement check: a non-finite reading changes no state
+  if (!guard_.begin(t, q, qd, p_.period)) {
+    guard_.safeTorque(tau, p_.period, false);
+    tau_prev_ = tau;
+    return Status::NonFinite;
+  }
   // 1. the detector: momentum residual over the last sample, its normal component, hysteresis
   if (first_)
     first_ = false;
@@ -345,9 +295,11 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
     }
   }
 
-  // 3. the laws: the active one, both while blending
+  // 3. the laws: the active one, both while blending (their states kept for the guard)
   const bool run_free = !con_active_ || blending_, run_con = con_active_ || blending_;
   Status st = Status::Ok;
+  z_free_keep_ = z_free_;
+  z_con_keep_ = z_con_;
   if (run_free) {
     st = freeReference(t);
     const Status s = free_.evaluate(t, q, qd, free_ref_, z_free_, tau_free_, zd_free_);
@@ -376,6 +328,18 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
   tau = (1.0 - w_con) * tau_free_ + w_con * tau_con_;
   if (!run_free) tau = tau_con_;
   if (!run_con) tau = tau_free_;
+  // 5. the guard: a failed law leaves both states as they were and applies the safe torque; a
+  // saturated torque is clamped and, with anti-windup, theta_hat keeps its value over the sample
+  if (st == Status::Ok && !tau.allFinite()) st = Status::NonFinite;
+  const int l = static_cast<int>(theta_.size());
+  if (st != Status::Ok) {
+    z_free_ = z_free_keep_;
+    z_con_ = z_con_keep_;
+    guard_.safeTorque(tau, p_.period, true);
+  } else if (guard_.saturate(tau)) {
+    z_free_.head(l) = z_free_keep_.head(l);
+    z_con_.head(l) = z_con_keep_.head(l);
+  }
   tau_prev_ = tau;
   if (ident_start_) {
     ident_.reset(t, q, qd);
@@ -386,7 +350,6 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
     con_.thetaHat(z_con_, theta_);
   else
     free_.thetaHat(z_free_, theta_);
-  if (st == Status::Ok && !tau.allFinite()) st = Status::NonFinite;
   return st;
 }
 

@@ -98,6 +98,7 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
   };
   TaskPhases task(spec.params, free, *constrained, seed, *sc.model, *sc.constraint, *kin,
                   excitation.get(), &path);
+  task.setGuard(opt.guard);  // the torque limits, safe torque and watchdog of the unphased loop
   const Vector theta_true = sc.payload && sc.payload->theta_shift.size() == l
                                 ? Vector(sc.model->parameters() + sc.payload->theta_shift)
                                 : Vector(sc.model->parameters());
@@ -136,6 +137,7 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
     const int p_before = task.phase();
     st = task.update(t, sensed ? sensor.q() : plant.q(), sensed ? sensor.qd() : plant.qd(), tau);
     res.controller_time_s += std::chrono::duration<double>(Clock::now() - c0).count();
+    res.faults = task.guard().counters();
     ++res.controller_calls;
     ++res.controller_updates;
     if (st == Status::Ok && !(tau.allFinite() && tau.cwiseAbs().maxCoeff() < opt.divergence_bound))

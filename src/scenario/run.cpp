@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "apfc/model/joint_friction_model.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/scenario/arm_geometry.hpp"
 #include "apfc/scenario/csv_sink.hpp"
@@ -116,7 +117,9 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   opt.log_sink = &tee;
   opt.keep_log = sink == nullptr;
   // a URDF arm's joint torques are limited to its joints' effort (sampled mode)
-  if (auto* chain_model = dynamic_cast<const rbd::ChainRobotModel*>(sc.model.get());
+  const RobotModel* rigid = sc.model.get();  // with joint friction: its rigid-body model's chain
+  if (const auto* jf = dynamic_cast<const JointFrictionModel*>(rigid)) rigid = &jf->inner();
+  if (auto* chain_model = dynamic_cast<const rbd::ChainRobotModel*>(rigid);
       chain_model != nullptr && opt.guard.torque_limit.size() == 0) {
     Vector effort(n);
     for (int i = 0; i < n; ++i) effort[i] = chain_model->chain().joints()[i].effort;

@@ -10,7 +10,7 @@ target_compile_definitions(test_contact_blocks PRIVATE APFC_SOURCE_DIR="${PROJEC
 gtest_discover_tests(test_contact_blocks DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
 
 if(TARGET apfc_mujoco)
-  add_executable(test_contact_mujoco mujoco_task.cpp iiwa_task.cpp task_support.cpp)
+  add_executable(test_contact_mujoco mujoco_task.cpp iiwa_task.cpp task_guard.cpp task_support.cpp)
   target_link_libraries(test_contact_mujoco PRIVATE apfc_mujoco apfc_scenario GTest::gtest
                         GTest::gtest_main)
   target_compile_definitions(test_contact_mujoco PRIVATE

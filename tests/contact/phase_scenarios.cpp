@@ -253,6 +253,10 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   EXPECT_LT(press["max_abs_lambda_minus_lambda_d"].get<double>(), 0.5);
   ASSERT_TRUE(ev["release_latency"].is_number());
   EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
+  // the URDF's effort limits guard the phased loop too (none reached here)
+  EXPECT_TRUE(s["run"]["faults"]["torque_limits"].get<bool>());
+  EXPECT_EQ(s["run"]["faults"]["saturated_samples"].get<long>(), 0);
+  EXPECT_EQ(s["run"]["faults"]["late_samples"].get<long>(), 0);
   // the run is deterministic
   const RunOutput again = runScenario(*loadScenario(scenarioPath("iiwa14_approach_press_mujoco")));
   EXPECT_EQ(again.summary["events"], s["events"]);

@@ -27,7 +27,8 @@ void simulate(TaskPhases& task, MujocoPlant& plant, const Vector& q0,
   sensor.reset(plant.q(), plant.qd());
   task.reset(0.0, sensor.q(), sensor.qd());
   run.theta_start = task.thetaHat();
-  Vector tau(n), lam(1);
+  Vector tau(n), lam(1), q_read = sensor.q(), theta_before = task.thetaHat();
+  run.fault_qd = sensor.qd();
   const int table_geom = mj_name2id(plant.model(), mjOBJ_GEOM, plant.options().table_geom.c_str());
   bool excited = false;
   for (long k = 0; k * h < t_end && !task.done(); ++k) {
@@ -36,9 +37,20 @@ void simulate(TaskPhases& task, MujocoPlant& plant, const Vector& q0,
     const bool watch = o.around_update && t >= 1.0;
     if (watch) o.around_update(true);
     if (k > 0) sensor.sample(plant.q(), plant.qd(), h);
-    run.status = task.update(t, sensor.q(), sensor.qd(), tau);
+    q_read = sensor.q();  // (sized: no allocation)
+    if (o.nan_reading_at > 0.0 && std::abs(t - o.nan_reading_at) < 0.5 * h) q_read[0] = NAN;
+    const double t_task = o.skip_samples_at > 0.0 && t >= o.skip_samples_at ? t + 2.0 * h : t;
+    theta_before = task.thetaHat();
+    run.status = task.update(t_task, q_read, sensor.qd(), tau);
     if (watch) o.around_update(false);
-    if (run.status != Status::Ok) break;
+    run.faults = task.guard().counters();
+    if (task.guard().faults().saturated_joints > 0 && task.thetaHat() != theta_before)
+      ++run.saturated_theta_moved;
+    if (run.status != Status::Ok) {
+      run.fault_tau = tau;
+      break;
+    }
+    run.fault_qd = sensor.qd();  // the last velocity the guard accepted
     if (!excited && task.phase() >= 1) {
       excited = true;
       run.theta_after_excitation = task.thetaHat();
@@ -160,6 +172,7 @@ TaskRun runTwoLinkTask(const TaskOptions& o) {
     z.head(th.size()) = th;
   };
   TaskPhases task(tp, free, *constrained, seed, model, table, *kin, &excitation, &path);
+  task.setGuard(o.guard);
 
   const double t_end =
       fp.period * fp.cycles + 2.0 + 1.0 + 6.0 + 0.5 + o.press_time + 0.3 + 2.0 + 0.5;

@@ -35,6 +35,9 @@ struct TaskOptions {
   double press_time = 8.0;            // [s]
   double observer_gain = 100.0;       // K_O [1/s]
   bool identify = false;              // least squares over the excitation, theta_hat held after it
+  SampleGuardOptions guard;           // the task's sample guard (control/task_guard.hpp)
+  double nan_reading_at = -1.0;       // > 0: q reads NaN at this sample
+  double skip_samples_at = -1.0;      // > 0: the task's clock jumps 2 samples ahead here
   Eigen::Vector3d drop_shift{0.0, 0.05, 0.0};  // how the table moves then [m]
   double drop_table_at = -1.0;  // > 0: the table moves 5 cm away at this time (contact loss)
   // called with true just before and false just after each TaskPhases::update (after the first
@@ -59,6 +62,10 @@ struct TaskRun {
   double excitation_condition = 0.0;
   double threshold_on = 0.0, threshold_off = 0.0, noise_std = 0.0, bias = 0.0;
   bool aborted = false, done = false;
+  FaultCounters faults;            // the guard's
+  Vector fault_tau;                // the torque of the sample that ended the run with a fault
+  Vector fault_qd;                 // the last finite velocity read before it
+  long saturated_theta_moved = 0;  // saturated samples over which theta_hat changed
   std::vector<TaskPhase> phases;
   // the first event of a kind (-1: none)
   double eventTime(TaskEvent::Kind k, double after = -1.0) const {

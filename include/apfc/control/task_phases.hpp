@@ -40,6 +40,7 @@
 
 #include "apfc/constraint/constraint.hpp"
 #include "apfc/control/free_space_controller.hpp"
+#include "apfc/control/task_guard.hpp"
 #include "apfc/estimation/contact_detector.hpp"
 #include "apfc/estimation/free_identification.hpp"
 #include "apfc/estimation/free_momentum_observer.hpp"
@@ -146,6 +147,10 @@ class TaskPhases {
   int eventCount() const { return n_events_; }
   const TaskEvent& event(int i) const { return events_[static_cast<size_t>(i)]; }
   const TaskPhasesParams& params() const { return p_; }
+  // The sample guard (control/task_guard.hpp): torque limits, safe torque, watchdog, as
+  // SampledController's. setGuard allocates and throws std::invalid_argument on bad options.
+  void setGuard(const SampleGuardOptions& options) { guard_.setOptions(options); }
+  const TaskGuard& guard() const { return guard_; }
 
  private:
   void log(double t, TaskEvent::Kind kind, double value = 0.0) noexcept;
@@ -167,10 +172,11 @@ class TaskPhases {
   FreeMomentumObserver obs_;
   ContactDetector det_;
   FreeIdentification ident_;
+  TaskGuard guard_;
   NormalMove approach_, retract_;
   int n_, r_;
-  Vector z_free_, zd_free_, z_con_, zd_con_, tau_free_, tau_con_, tau_prev_, theta_, q_from_, qv_,
-      qdv_, theta_switch_, theta_ls_;
+  Vector z_free_, zd_free_, z_con_, zd_con_, z_free_keep_, z_con_keep_, tau_free_, tau_con_,
+      tau_prev_, theta_, q_from_, qv_, qdv_, theta_switch_, theta_ls_;
   Matrix J_;
   Reference free_ref_, con_ref_, path_ref_;
   int phase_ = 0;
