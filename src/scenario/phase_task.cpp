@@ -13,25 +13,16 @@
 
 namespace apfc {
 
-Status SmoothStartReference::evaluate(double t, Reference& ref) noexcept {
-  if (!(T_ > 0.0) || t >= T_) return inner_.evaluate(T_ > 0.0 ? t - 0.5 * T_ : t, ref);
-  const double x = M_PI * std::max(t, 0.0) / T_;
-  const double s = 0.5 * std::max(t, 0.0) - T_ / (2.0 * M_PI) * std::sin(x);
-  const double sd = 0.5 * (1.0 - std::cos(x)), sdd = M_PI / (2.0 * T_) * std::sin(x);
-  const Status st = inner_.evaluate(s, ref);
-  // chain rule: dq/dt = q' s', d2q/dt2 = q'' s'^2 + q' s''
-  ref.qdd = ref.qdd * (sd * sd) + ref.qd * sdd;
-  ref.qd *= sd;
-  return st;
-}
-
 #ifdef APFC_HAVE_MUJOCO
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using Kind = TaskPhase::Kind;
 
-std::vector<std::string> columns(int n, int l) {
+// the unphased CSV's columns (sim/simulation.cpp), the task's, then each law's signals: the
+// constrained law's under their own names, the free-space law's prefixed free_ (NaN in a sample
+// where that law did not run)
+std::vector<std::string> columns(int n, int l, const Controller& con, const Controller& free) {
   std::vector<std::string> cols{"t"};
   for (const char* base : {"q", "dq", "qd", "dqd"})
     for (auto& s : indexedNames(base, n)) cols.push_back(s);
@@ -42,6 +33,8 @@ std::vector<std::string> columns(int n, int l) {
     for (auto& s : indexedNames(base, n)) cols.push_back(s);
   for (const char* c : {"phi", "phase", "beta", "lambda_detector", "contact_mujoco"})
     cols.emplace_back(c);
+  for (auto& s : con.signalNames()) cols.push_back(s);
+  for (auto& s : free.signalNames()) cols.push_back("free_" + s);
   return cols;
 }
 
@@ -61,6 +54,10 @@ struct PhaseAcc {
 };
 
 nlohmann::json orNull(double v) { return v >= 0.0 ? nlohmann::json(v) : nlohmann::json(nullptr); }
+// b - a when both times are known (>= 0), else null
+nlohmann::json since(double a, double b) {
+  return a >= 0.0 && b >= 0.0 ? nlohmann::json(a - b) : nlohmann::json(nullptr);
+}
 
 }  // namespace
 
@@ -104,7 +101,9 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
                                 : Vector(sc.model->parameters());
   const bool theta_known = !sc.payload || sc.payload->theta_shift.size() == l;
 
-  res.log = TrajectoryLog(columns(n, l));
+  res.log = TrajectoryLog(columns(n, l, *constrained, free));
+  Vector sig_con(static_cast<int>(constrained->signalNames().size())),
+      sig_free(static_cast<int>(free.signalNames().size())), gamma(n);
   res.log.attach(opt.log_sink, opt.keep_log);
   const long nsamples = static_cast<long>(std::llround(opt.duration / h));
   const long every = std::max(1L, static_cast<long>(std::llround(opt.output_dt / h)));
@@ -199,12 +198,22 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
       row[c++] = lambda_d;
       put(task.thetaHat());
       put(tau);
-      put(tau);
+      // Gamma: the law's torque before the guard (the paper's Gamma, eq. 30), blended as tau
+      const double b = task.blend();
+      gamma = (1.0 - b) * free.actuatorTorque();
+      if (b > 0.0) gamma += b * constrained->actuatorTorque();
+      put(gamma);
       row[c++] = plant.constraintResidual();
       row[c++] = p;
       row[c++] = task.blend();
       row[c++] = lam_det;
       row[c++] = contact ? 1.0 : 0.0;
+      // a law's signals while it runs (both while blending), NaN otherwise
+      const bool con_runs = b > 0.0 || task.constrainedActive(), free_runs = b < 1.0;
+      if (con_runs) constrained->signals(sig_con);
+      if (free_runs) free.signals(sig_free);
+      for (int i = 0; i < sig_con.size(); ++i) row[c++] = con_runs ? sig_con[i] : NAN;
+      for (int i = 0; i < sig_free.size(); ++i) row[c++] = free_runs ? sig_free[i] : NAN;
       res.log.append(row.data());
     }
     if (task.done() || k == nsamples) break;
@@ -323,12 +332,10 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
                    {"value", e.value},
                    {"mujoco_contact", mj}});
   }
-  double mj_release = -1.0;
+  double mj_release = -1.0;  // MuJoCo's first loss after the release started
   for (const auto& c : plant.contactLossEvents())
-    if (release_start >= 0.0 && c.lost_at >= release_start) {
+    if (release_start >= 0.0 && c.lost_at >= release_start && mj_release < 0.0)
       mj_release = c.lost_at;
-      break;
-    }
   // a missed loss: MuJoCo loses the contact for 10 ms or more before the release phase, and the
   // detector neither releases nor declares the loss within 10 ms of its start
   int missed_losses = 0;
@@ -349,13 +356,10 @@ PhaseRunOutput runPhaseTask(const Scenario& sc, MujocoPlant& plant, const Simula
   ev["missed_losses"] = missed_losses;
   ev["first_contact_at"] = orNull(first);
   ev["contact_detected_at"] = orNull(detected);
-  ev["detection_latency"] =
-      detected >= 0.0 && first >= 0.0 ? nlohmann::json(detected - first) : nlohmann::json(nullptr);
+  ev["detection_latency"] = since(detected, first);
   ev["release_detected_at"] = orNull(released);
   ev["mujoco_release_at"] = orNull(mj_release);
-  ev["release_latency"] = released >= 0.0 && mj_release >= 0.0
-                              ? nlohmann::json(released - mj_release)
-                              : nlohmann::json(nullptr);
+  ev["release_latency"] = since(released, mj_release);
   ev["false_detections"] = false_detections;
   ev["false_releases"] = false_releases;
   ev["contact_lost_at"] = orNull(lost);

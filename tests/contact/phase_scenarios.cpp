@@ -3,6 +3,7 @@
 // loss policy from a scenario (the table moves away mid-press), and the loader's refusals.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -76,6 +77,29 @@ TEST(PhaseScenarios, TwoLinkMeetsTheGoals) {
   EXPECT_EQ(out.result.log.at(0, col), 0.0);
   EXPECT_EQ(out.result.log.at(out.result.log.numKeptRows() - 1, col),
             static_cast<double>(ph.size()));
+  // the laws' signal columns, as in the unphased CSV: the constrained law's (eps, ...) while it
+  // runs, NaN in free space; the free-space law's (free_s_norm) while it runs, NaN in contact
+  const TrajectoryLog& lg = out.result.log;
+  const int eps = lg.column("eps"), s_free = lg.column("free_s_norm"), beta = lg.column("beta");
+  ASSERT_GE(eps, 0);
+  ASSERT_GE(s_free, 0);
+  long con_rows = 0, free_rows = 0;
+  for (long k = 0; k < lg.numKeptRows(); ++k) {
+    const double b = lg.at(k, beta);
+    if (b == 1.0) {
+      ++con_rows;
+      EXPECT_TRUE(std::isfinite(lg.at(k, eps)) && std::isnan(lg.at(k, s_free))) << k;
+    }
+    // free space away from a switch (its first sample runs both laws at beta = 0)
+    const bool settled =
+        k > 0 && k + 1 < lg.numKeptRows() && lg.at(k - 1, beta) == 0.0 && lg.at(k + 1, beta) == 0.0;
+    if (b == 0.0 && settled && lg.at(k, col) < static_cast<double>(ph.size())) {
+      ++free_rows;
+      EXPECT_TRUE(std::isnan(lg.at(k, eps)) && std::isfinite(lg.at(k, s_free))) << k;
+    }
+  }
+  EXPECT_GT(con_rows, 8000);
+  EXPECT_GT(free_rows, 15000);
 }
 
 TEST(PhaseScenarios, TwoLinkIsDeterministic) {
@@ -85,8 +109,10 @@ TEST(PhaseScenarios, TwoLinkIsDeterministic) {
   ASSERT_EQ(again.result.log.numKeptRows(), twoLink().result.log.numKeptRows());
   const long cells = again.result.log.numKeptRows() * again.result.log.numColumns();
   long differing = 0;
-  for (long i = 0; i < cells; ++i)
-    differing += again.result.log.data()[i] != twoLink().result.log.data()[i];
+  for (long i = 0; i < cells; ++i) {
+    const double x = again.result.log.data()[i], y = twoLink().result.log.data()[i];
+    differing += !(x == y || (std::isnan(x) && std::isnan(y)));  // NaN: a law that did not run
+  }
   EXPECT_EQ(differing, 0);
 }
 

@@ -16,6 +16,7 @@
 #include "apfc/control/free_space_controller.hpp"
 #include "apfc/control/task_phases.hpp"
 #include "apfc/model/payload.hpp"
+#include "apfc/scenario/smooth_start_reference.hpp"
 #include "apfc/sim/simulation.hpp"
 #include "apfc/trajectory/fourier_excitation.hpp"
 
@@ -43,19 +44,6 @@ struct PhaseTaskSpec {
 struct ScenarioPayload {
   Payload payload;
   Vector theta_shift;  // true theta = model theta + this (l); empty when the model cannot say
-};
-
-// The smooth start of a path: evaluates `inner` at s(t), s' = (1 - cos(pi t / T)) / 2 for t < T,
-// s' = 1 after (s, s', s'' continuous), so the reference starts at rest. Real-time safe.
-class SmoothStartReference final : public ReferenceGenerator {
- public:
-  SmoothStartReference(ReferenceGenerator& inner, double start_time)
-      : inner_(inner), T_(start_time) {}
-  Status evaluate(double t, Reference& ref) noexcept override;
-
- private:
-  ReferenceGenerator& inner_;
-  double T_;
 };
 
 struct PhaseRunOutput {
