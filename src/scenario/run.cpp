@@ -179,6 +179,16 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   if (!out.result.ok()) s["error"] = out.result.message;
   s["metrics"] = metricsJson(out.metrics);
   s["metrics"]["final_theta_hat_names"] = sc.model->parameterNames();
+  // a phased run: the windows of simulation.duration (its second half, last quarter, after the
+  // transient or 1 s) straddle free space, impact and contact, and the task may end before
+  // duration; those metrics are left null, the phases' own are in summary.phases
+  if (sc.phase_task) {
+    for (auto* block : {&s["metrics"], &s["mujoco"]})
+      for (auto it = block->begin(); it != block->end(); ++it)
+        for (const char* w : {"second_half", "last_quarter", "after_transient", "after_1s"})
+          if (it.key().find(w) != std::string::npos) it.value() = nullptr;
+    s["metrics"]["phased_run"] = "windowed metrics null: see phases[]";
+  }
   // the gains' design and margins (controller.tuning), the observability floor (paper laws)
   if (sc.values.contains("controller") && sc.values["controller"].contains("tuning_design"))
     s["tuning"] = sc.values["controller"]["tuning_design"];

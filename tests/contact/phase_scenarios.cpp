@@ -279,6 +279,10 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   EXPECT_LT(press["max_abs_lambda_minus_lambda_d"].get<double>(), 0.5);
   ASSERT_TRUE(ev["release_latency"].is_number());
   EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
+  // the whole-run windows of simulation.duration are not a phased run's: null, the phases' instead
+  EXPECT_TRUE(s["metrics"]["max_abs_lambda_minus_lambda_d_second_half"].is_null());
+  EXPECT_TRUE(s["mujoco"]["rms_lambda_mujoco_minus_lambda_d_second_half"].is_null());
+  EXPECT_TRUE(s["metrics"]["max_abs_tau"].is_number());
   // the URDF's effort limits guard the phased loop too (none reached here)
   EXPECT_TRUE(s["run"]["faults"]["torque_limits"].get<bool>());
   EXPECT_EQ(s["run"]["faults"]["saturated_samples"].get<long>(), 0);
