@@ -52,6 +52,7 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
     bad("the two laws must adapt the same theta (the model's)");
   if (!seed_) bad("a StateSeeder is required");
   if (!(p_.loss_fraction >= 0.0 && p_.loss_fraction < 1.0)) bad("loss_fraction: expected [0, 1)");
+  if (!(p_.identification_blend > 0.0)) bad("identification_blend: expected > 0");
   if (!(p_.period > 0.0) || !(p_.blend_time >= p_.period)) bad("expected 0 < period <= blend_time");
   if (p_.phases.empty()) bad("phases: expected at least one");
   for (size_t k = 0; k < p_.phases.size(); ++k) {
@@ -85,6 +86,7 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
   theta_.setZero(l);
   theta_switch_.setZero(l);
   theta_ls_.setZero(l);
+  theta_from_.setZero(l);
   q_from_.setZero(n_);
   qv_.setZero(n_);
   qdv_.setZero(n_);
@@ -232,8 +234,8 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
           // the least-squares estimate into the free-space law (towards its own where unexcited)
           free_.thetaHat(z_free_, theta_);
           if (p_.identify && ident_.solve(theta_, theta_ls_)) {
-            free_.setThetaHat(theta_ls_, z_free_);
-            theta_ = theta_ls_;
+            theta_from_ = theta_;  // blended to theta_ls_ over identification_blend (step 3)
+            t_ident_ = t;
             identified_ = true;
             log(t, TaskEvent::Kind::Identified, ident_.conditionNumber());
           }
@@ -301,6 +303,12 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
   z_free_keep_ = z_free_;
   z_con_keep_ = z_con_;
   if (run_free) {
+    // after the identification: theta_hat from the law's to the estimate, smoothly (no torque step)
+    if (identified_ && t - t_ident_ < p_.identification_blend + p_.period) {
+      const double b = smooth((t - t_ident_) / p_.identification_blend);
+      theta_ = theta_from_ + b * (theta_ls_ - theta_from_);
+      free_.setThetaHat(theta_, z_free_);
+    }
     st = freeReference(t);
     const Status s = free_.evaluate(t, q, qd, free_ref_, z_free_, tau_free_, zd_free_);
     if (st == Status::Ok) st = s;

@@ -65,6 +65,8 @@ const std::vector<ParamSpec>& phaseTaskKeys() {
        "phases: least_squares: the filter's start left out of the sums."},
       {"task.identification.prior_weight", "number", "1e-6", "", ">= 0",
        "phases: least_squares: ridge weight mu towards the law's theta_hat (column-scaled)."},
+      {"task.identification.blend_time", "number", "0.2", "s", "> 0",
+       "phases: least_squares: theta_hat moves to the estimate smoothly over this time."},
       {"task.identification.adapt_after", "bool", "true", "", "",
        "phases: least_squares: false holds the free-space law's theta_hat after the "
        "identification."},

@@ -139,6 +139,7 @@ void readSettings(const Reader& rd, const Scenario& sc, const LoadState& ls, Pha
   tp.identification.skip = rd.number("task.identification.skip");
   tp.identification.prior_weight = rd.number("task.identification.prior_weight");
   tp.adapt_after_identification = rd.boolean("task.identification.adapt_after");
+  tp.identification_blend = rd.number("task.identification.blend_time");
   ContactDetectorParams& d = tp.detector;
   d.k_on = rd.number("task.detector.k_on");
   d.k_off = rd.number("task.detector.k_off");
@@ -190,9 +191,15 @@ void readExcitation(const Reader& rd, const Scenario& sc, const Vector& q0, Geom
   if (g.height(q0) <= s.excitation_clearance)
     rd.fail("task.excitation.clearance",
             "the excitation's centre is " + fmt(g.height(q0)) + " m above the surface");
+  // designed on the rigid-body model: a joint's armature never moves apart from its link's
+  // inertia about the same axis, so with it every candidate's condition number is infinite
+  const RobotModel* rigid = sc.model.get();
+#ifdef APFC_HAVE_URDF
+  if (const auto* jf = dynamic_cast<const JointFrictionModel*>(rigid)) rigid = &jf->inner();
+#endif
   try {
     s.design = designFourierExcitation(
-        *sc.model, fp, [&](const Vector& q) { return g.height(q) > s.excitation_clearance; });
+        *rigid, fp, [&](const Vector& q) { return g.height(q) > s.excitation_clearance; });
   } catch (const std::exception& e) {
     rd.fail("task.excitation", e.what());
   }

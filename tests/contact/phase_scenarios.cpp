@@ -268,6 +268,12 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   const double th_excite = (*phase(s, "excite"))["theta_hat_relative_error_at_end"].get<double>();
   EXPECT_GT(th_start, 0.1);  // the unknown 2 kg
   EXPECT_LT(th_excite, 0.5 * th_start);
+  // the least-squares estimate, blended in after the excitation: before the approach
+  const double th_hover =
+      (*phase(s, "hold_calibrate"))["theta_hat_relative_error_at_end"].get<double>();
+  EXPECT_LT(th_hover, 0.05);
+  EXPECT_LT((*phase(s, "hold_calibrate"))["theta_hat_torque_error_at_end"].get<double>(),
+            0.1 * ev["theta_hat_torque_error_at_start"].get<double>());
   const double latency = ev["detection_latency"].get<double>();
   EXPECT_GE(latency, 0.0);
   EXPECT_LE(latency, 5e-3 + 1e-9);

@@ -84,6 +84,8 @@ struct TaskPhasesParams {
   // false: after that identification the free-space law's theta_hat is held (no more gradient
   // adaptation, which drifts along what the motion after the excitation does not excite)
   bool adapt_after_identification = true;
+  // the free-space law's theta_hat moves to the estimate smoothly over this time [s] (> 0)
+  double identification_blend = 0.2;
   NormalMoveParams approach_move;  // IK and smoothing of Approach (speed: the phase's)
   NormalMoveParams retract_move;   // IK and smoothing of Retract (speed, distance: phase's)
 };
@@ -176,13 +178,13 @@ class TaskPhases {
   NormalMove approach_, retract_;
   int n_, r_;
   Vector z_free_, zd_free_, z_con_, zd_con_, z_free_keep_, z_con_keep_, tau_free_, tau_con_,
-      tau_prev_, theta_, q_from_, qv_, qdv_, theta_switch_, theta_ls_;
+      tau_prev_, theta_, q_from_, qv_, qdv_, theta_switch_, theta_ls_, theta_from_;
   Matrix J_;
   Reference free_ref_, con_ref_, path_ref_;
   int phase_ = 0;
   double t_phase_ = 0.0, t_press_ = -1.0, t_path_end_ = 0.0, lambda_from_ = 0.0,
          lambda_target_ = 0.0;
-  double t_blend_ = -1.0, beta_ = 0.0, lambda_det_ = 0.0;
+  double t_blend_ = -1.0, beta_ = 0.0, lambda_det_ = 0.0, t_ident_ = -1.0;
   bool con_active_ = false, blending_ = false, first_ = true, aborted_ = false;
   bool force_reached_ = false, retract_stop_ = false, ident_start_ = false, identified_ = false;
   std::array<TaskEvent, kMaxEvents> events_{};
