@@ -15,29 +15,13 @@ double smooth(double x) noexcept {
 }  // namespace
 
 const char* toString(TaskEvent::Kind k) noexcept {
-  switch (k) {
-    case TaskEvent::Kind::PhaseStart:
-      return "phase_start";
-    case TaskEvent::Kind::Calibrated:
-      return "calibrated";
-    case TaskEvent::Kind::ContactDetected:
-      return "contact_detected";
-    case TaskEvent::Kind::ForceReached:
-      return "force_reached";
-    case TaskEvent::Kind::ContactReleased:
-      return "contact_released";
-    case TaskEvent::Kind::ContactLost:
-      return "contact_lost";
-    case TaskEvent::Kind::SwitchToConstrained:
-      return "switch_to_constrained";
-    case TaskEvent::Kind::SwitchToFree:
-      return "switch_to_free";
-    case TaskEvent::Kind::Aborted:
-      return "aborted";
-    case TaskEvent::Kind::Done:
-      return "done";
-  }
-  return "?";
+  // in the order of TaskEvent::Kind
+  static const char* const names[] = {
+      "phase_start",    "calibrated",       "identified",   "contact_detected",
+      "force_reached",  "contact_released", "contact_lost", "switch_to_constrained",
+      "switch_to_free", "aborted",          "done"};
+  const int i = static_cast<int>(k);
+  return i >= 0 && i <= static_cast<int>(TaskEvent::Kind::Done) ? names[i] : "?";
 }
 
 TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free,
@@ -54,6 +38,8 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
       path_(path),
       obs_(model, params.observer_gain),
       det_(params.detector),
+      ident_(model, params.identification),
+      guard_(model.nq()),
       approach_(kinematics, params.normal, params.approach_move),
       retract_(kinematics, -params.normal, params.retract_move),
       n_(model.nq()),
@@ -66,6 +52,7 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
     bad("the two laws must adapt the same theta (the model's)");
   if (!seed_) bad("a StateSeeder is required");
   if (!(p_.loss_fraction >= 0.0 && p_.loss_fraction < 1.0)) bad("loss_fraction: expected [0, 1)");
+  if (!(p_.identification_blend > 0.0)) bad("identification_blend: expected > 0");
   if (!(p_.period > 0.0) || !(p_.blend_time >= p_.period)) bad("expected 0 < period <= blend_time");
   if (p_.phases.empty()) bad("phases: expected at least one");
   for (size_t k = 0; k < p_.phases.size(); ++k) {
@@ -90,12 +77,16 @@ TaskPhases::TaskPhases(const TaskPhasesParams& params, FreeSpaceController& free
   z_free_.setZero(free.stateSize());
   zd_free_.setZero(free.stateSize());
   z_con_.setZero(constrained.stateSize());
+  z_free_keep_ = z_free_;
+  z_con_keep_ = z_con_;
   zd_con_.setZero(constrained.stateSize());
   tau_free_.setZero(n_);
   tau_con_.setZero(n_);
   tau_prev_.setZero(n_);
   theta_.setZero(l);
   theta_switch_.setZero(l);
+  theta_ls_.setZero(l);
+  theta_from_.setZero(l);
   q_from_.setZero(n_);
   qv_.setZero(n_);
   qdv_.setZero(n_);
@@ -114,6 +105,7 @@ void TaskPhases::reset(double t0, const VectorCRef& q0, const VectorCRef& qd0) n
   // real-time safe: every buffer was sized by the constructor
   n_events_ = 0;
   aborted_ = con_active_ = blending_ = force_reached_ = retract_stop_ = false;
+  ident_start_ = identified_ = false;
   first_ = true;
   beta_ = 0.0;
   t_press_ = -1.0;
@@ -126,6 +118,7 @@ void TaskPhases::reset(double t0, const VectorCRef& q0, const VectorCRef& qd0) n
   con_ref_.lambda_d.setZero();
   obs_.reset(theta_, q0, qd0);
   tau_prev_.setZero();
+  guard_.reset();
   lambda_det_ = 0.0;
   enter(0, t0, q0);
 }
@@ -145,6 +138,7 @@ void TaskPhases::enter(int phase, double t, const VectorCRef& q) noexcept {
       break;
     case TaskPhase::Kind::Excite:
       excite_->setStartTime(t);
+      ident_start_ = p_.identify;  // the filters start at this sample's (q, qd), after the law
       break;
     case TaskPhase::Kind::Hold:
       break;
@@ -196,69 +190,15 @@ void TaskPhases::startSwitch(bool to_constrained, double t, const VectorCRef& q,
   t_blend_ = t;
 }
 
-Status TaskPhases::freeReference(double t) noexcept {
-  // the free-space law's reference: that of the last free phase, continued while blending out
-  int k = phase_;
-  while (k > 0 && k < static_cast<int>(p_.phases.size()) &&
-         (p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Ramp ||
-          p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Press ||
-          p_.phases[static_cast<size_t>(k)].kind == TaskPhase::Kind::Release))
-    --k;
-  if (done()) k = -1;
-  const TaskPhase* ph = k >= 0 ? &p_.phases[static_cast<size_t>(k)] : nullptr;
-  const double h = p_.period;
-  if (ph && ph->kind == TaskPhase::Kind::Move) {
-    // quintic from q_from to q_target, at rest at both ends
-    const double T = ph->duration, x = std::min(1.0, std::max(0.0, (t - t_phase_) / T));
-    const double s = x * x * x * (10.0 - 15.0 * x + 6.0 * x * x);
-    const double sd = 30.0 * x * x * (1.0 - 2.0 * x + x * x) / T;
-    const double sdd = 60.0 * x * (1.0 - 3.0 * x + 2.0 * x * x) / (T * T);
-    free_ref_.q = q_from_ + s * (ph->q_target - q_from_);
-    free_ref_.qd = sd * (ph->q_target - q_from_);
-    free_ref_.qdd = sdd * (ph->q_target - q_from_);
-    return Status::Ok;
-  }
-  if (ph && ph->kind == TaskPhase::Kind::Excite) return excite_->evaluate(t, free_ref_);
-  if (ph && ph->kind == TaskPhase::Kind::Approach) return approach_.step(h, free_ref_);
-  if (ph && ph->kind == TaskPhase::Kind::Retract) return retract_.step(h, free_ref_);
-  // Hold, done, aborted: at rest where the reference is
-  free_ref_.qd.setZero();
-  free_ref_.qdd.setZero();
-  return Status::Ok;
-}
-
-Status TaskPhases::constrainedReference(double t) noexcept {
-  // the path at the time since Press started (0 before, its end after), and lambda_d
-  double tp = 0.0, lambda = con_ref_.lambda_d.size() ? con_ref_.lambda_d[0] : 0.0;
-  if (!done()) {
-    const TaskPhase& ph = current();
-    const double x = (t - t_phase_) / ph.duration;
-    switch (ph.kind) {
-      case TaskPhase::Kind::Ramp:
-        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smooth(x);
-        lambda_target_ = ph.lambda_d;
-        break;
-      case TaskPhase::Kind::Press:
-        tp = t - t_press_;
-        lambda = lambda_target_;
-        break;
-      case TaskPhase::Kind::Release:
-        tp = t_path_end_;
-        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smooth(x);
-        break;
-      default:
-        tp = t_path_end_;
-        break;
-    }
-  }
-  const Status s = path_->evaluate(tp, con_ref_);
-  con_ref_.lambda_d.setConstant(lambda);
-  return s;
-}
-
 Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
                           VectorRef tau) noexcept {
   // real-time safe: no allocation, no exceptions, no I/O
+  // 0. the guard's watchdog and measurement check: a non-finite reading changes no state
+  if (!guard_.begin(t, q, qd, p_.period)) {
+    guard_.safeTorque(tau, p_.period, false);
+    tau_prev_ = tau;
+    return Status::NonFinite;
+  }
   // 1. the detector: momentum residual over the last sample, its normal component, hysteresis
   if (first_)
     first_ = false;
@@ -289,7 +229,18 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
         }
         break;
       case TaskPhase::Kind::Excite:
-        if (el >= excite_->duration()) enter(phase_ + 1, t, q);
+        if (p_.identify && !ident_start_) ident_.step(t, q, qd, tau_prev_, p_.period);
+        if (el >= excite_->duration()) {
+          // the least-squares estimate into the free-space law (towards its own where unexcited)
+          free_.thetaHat(z_free_, theta_);
+          if (p_.identify && ident_.solve(theta_, theta_ls_)) {
+            theta_from_ = theta_;  // blended to theta_ls_ over identification_blend (step 3)
+            t_ident_ = t;
+            identified_ = true;
+            log(t, TaskEvent::Kind::Identified, ident_.conditionNumber());
+          }
+          enter(phase_ + 1, t, q);
+        }
         break;
       case TaskPhase::Kind::Approach:
         if (ev == ContactDetector::Event::Contact) {
@@ -346,13 +297,22 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
     }
   }
 
-  // 3. the laws: the active one, both while blending
+  // 3. the laws: the active one, both while blending (their states kept for the guard)
   const bool run_free = !con_active_ || blending_, run_con = con_active_ || blending_;
   Status st = Status::Ok;
+  z_free_keep_ = z_free_;
+  z_con_keep_ = z_con_;
   if (run_free) {
+    // after the identification: theta_hat from the law's to the estimate, smoothly (no torque step)
+    if (identified_ && t - t_ident_ < p_.identification_blend + p_.period) {
+      const double b = smooth((t - t_ident_) / p_.identification_blend);
+      theta_ = theta_from_ + b * (theta_ls_ - theta_from_);
+      free_.setThetaHat(theta_, z_free_);
+    }
     st = freeReference(t);
     const Status s = free_.evaluate(t, q, qd, free_ref_, z_free_, tau_free_, zd_free_);
     if (st == Status::Ok) st = s;
+    if (identified_ && !p_.adapt_after_identification) zd_free_.setZero();
     free_.advance(p_.period, zd_free_, z_free_);
     free_.normalize(z_free_);
   }
@@ -376,13 +336,28 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
   tau = (1.0 - w_con) * tau_free_ + w_con * tau_con_;
   if (!run_free) tau = tau_con_;
   if (!run_con) tau = tau_free_;
+  // 5. the guard: a failed law leaves both states as they were and applies the safe torque; a
+  // saturated torque is clamped and, with anti-windup, theta_hat keeps its value over the sample
+  if (st == Status::Ok && !tau.allFinite()) st = Status::NonFinite;
+  const int l = static_cast<int>(theta_.size());
+  if (st != Status::Ok) {
+    z_free_ = z_free_keep_;
+    z_con_ = z_con_keep_;
+    guard_.safeTorque(tau, p_.period, true);
+  } else if (guard_.saturate(tau)) {
+    z_free_.head(l) = z_free_keep_.head(l);
+    z_con_.head(l) = z_con_keep_.head(l);
+  }
   tau_prev_ = tau;
+  if (ident_start_) {
+    ident_.reset(t, q, qd);
+    ident_start_ = false;
+  }
   // the estimate the observer uses next: the active law's
   if (con_active_)
     con_.thetaHat(z_con_, theta_);
   else
     free_.thetaHat(z_free_, theta_);
-  if (st == Status::Ok && !tau.allFinite()) st = Status::NonFinite;
   return st;
 }
 

@@ -6,6 +6,7 @@
 #include "apfc/scenario/phase_task.hpp"
 #include "component_readers.hpp"
 #ifdef APFC_HAVE_URDF
+#include "apfc/model/joint_friction_model.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #endif
 
@@ -132,6 +133,13 @@ void readSettings(const Reader& rd, const Scenario& sc, const LoadState& ls, Pha
   tp.force_reached_fraction = rd.number("task.force_reached_fraction");
   rd.choice("task.loss_policy", {"stop"});
   tp.adapt_in_contact = rd.boolean("task.adapt_in_contact");
+  tp.identify =
+      rd.choice("task.identification.method", {"adaptive", "least_squares"}) == "least_squares";
+  tp.identification.filter_bandwidth = rd.number("task.identification.filter_bandwidth");
+  tp.identification.skip = rd.number("task.identification.skip");
+  tp.identification.prior_weight = rd.number("task.identification.prior_weight");
+  tp.adapt_after_identification = rd.boolean("task.identification.adapt_after");
+  tp.identification_blend = rd.number("task.identification.blend_time");
   ContactDetectorParams& d = tp.detector;
   d.k_on = rd.number("task.detector.k_on");
   d.k_off = rd.number("task.detector.k_off");
@@ -183,9 +191,15 @@ void readExcitation(const Reader& rd, const Scenario& sc, const Vector& q0, Geom
   if (g.height(q0) <= s.excitation_clearance)
     rd.fail("task.excitation.clearance",
             "the excitation's centre is " + fmt(g.height(q0)) + " m above the surface");
+  // designed on the rigid-body model: a joint's armature never moves apart from its link's
+  // inertia about the same axis, so with it every candidate's condition number is infinite
+  const RobotModel* rigid = sc.model.get();
+#ifdef APFC_HAVE_URDF
+  if (const auto* jf = dynamic_cast<const JointFrictionModel*>(rigid)) rigid = &jf->inner();
+#endif
   try {
     s.design = designFourierExcitation(
-        *sc.model, fp, [&](const Vector& q) { return g.height(q) > s.excitation_clearance; });
+        *rigid, fp, [&](const Vector& q) { return g.height(q) > s.excitation_clearance; });
   } catch (const std::exception& e) {
     rd.fail("task.excitation", e.what());
   }
@@ -342,6 +356,13 @@ void readPayload(const Reader& rd, Scenario& sc) {
 #ifdef APFC_HAVE_URDF
     if (const auto* chain = dynamic_cast<const rbd::ChainRobotModel*>(sc.model.get()))
       p->theta_shift = payloadShift(*chain, p->payload);
+    // with joint friction and armature (robot.joint_dynamics): the rigid part's shift, none of
+    // the joints' own terms
+    if (const auto* jf = dynamic_cast<const JointFrictionModel*>(sc.model.get()))
+      if (const auto* chain = dynamic_cast<const rbd::ChainRobotModel*>(&jf->inner())) {
+        p->theta_shift = Vector::Zero(jf->numParameters());
+        p->theta_shift.head(jf->numInnerParameters()) = payloadShift(*chain, p->payload);
+      }
 #endif
   } catch (const std::invalid_argument& e) {
     if (sc.plant != "mujoco") rd.fail("payload", e.what());

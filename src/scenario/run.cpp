@@ -6,6 +6,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "apfc/model/joint_friction_model.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/scenario/arm_geometry.hpp"
 #include "apfc/scenario/csv_sink.hpp"
@@ -116,7 +117,9 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   opt.log_sink = &tee;
   opt.keep_log = sink == nullptr;
   // a URDF arm's joint torques are limited to its joints' effort (sampled mode)
-  if (auto* chain_model = dynamic_cast<const rbd::ChainRobotModel*>(sc.model.get());
+  const RobotModel* rigid = sc.model.get();  // with joint friction: its rigid-body model's chain
+  if (const auto* jf = dynamic_cast<const JointFrictionModel*>(rigid)) rigid = &jf->inner();
+  if (auto* chain_model = dynamic_cast<const rbd::ChainRobotModel*>(rigid);
       chain_model != nullptr && opt.guard.torque_limit.size() == 0) {
     Vector effort(n);
     for (int i = 0; i < n; ++i) effort[i] = chain_model->chain().joints()[i].effort;
@@ -176,6 +179,16 @@ RunOutput runScenario(const Scenario& sc, const std::function<void(double)>& pro
   if (!out.result.ok()) s["error"] = out.result.message;
   s["metrics"] = metricsJson(out.metrics);
   s["metrics"]["final_theta_hat_names"] = sc.model->parameterNames();
+  // a phased run: the windows of simulation.duration (its second half, last quarter, after the
+  // transient or 1 s) straddle free space, impact and contact, and the task may end before
+  // duration; those metrics are left null, the phases' own are in summary.phases
+  if (sc.phase_task) {
+    for (auto* block : {&s["metrics"], &s["mujoco"]})
+      for (auto it = block->begin(); it != block->end(); ++it)
+        for (const char* w : {"second_half", "last_quarter", "after_transient", "after_1s"})
+          if (it.key().find(w) != std::string::npos) it.value() = nullptr;
+    s["metrics"]["phased_run"] = "windowed metrics null: see phases[]";
+  }
   // the gains' design and margins (controller.tuning), the observability floor (paper laws)
   if (sc.values.contains("controller") && sc.values["controller"].contains("tuning_design"))
     s["tuning"] = sc.values["controller"]["tuning_design"];

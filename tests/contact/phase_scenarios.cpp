@@ -3,6 +3,7 @@
 // loss policy from a scenario (the table moves away mid-press), and the loader's refusals.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -76,6 +77,29 @@ TEST(PhaseScenarios, TwoLinkMeetsTheGoals) {
   EXPECT_EQ(out.result.log.at(0, col), 0.0);
   EXPECT_EQ(out.result.log.at(out.result.log.numKeptRows() - 1, col),
             static_cast<double>(ph.size()));
+  // the laws' signal columns, as in the unphased CSV: the constrained law's (eps, ...) while it
+  // runs, NaN in free space; the free-space law's (free_s_norm) while it runs, NaN in contact
+  const TrajectoryLog& lg = out.result.log;
+  const int eps = lg.column("eps"), s_free = lg.column("free_s_norm"), beta = lg.column("beta");
+  ASSERT_GE(eps, 0);
+  ASSERT_GE(s_free, 0);
+  long con_rows = 0, free_rows = 0;
+  for (long k = 0; k < lg.numKeptRows(); ++k) {
+    const double b = lg.at(k, beta);
+    if (b == 1.0) {
+      ++con_rows;
+      EXPECT_TRUE(std::isfinite(lg.at(k, eps)) && std::isnan(lg.at(k, s_free))) << k;
+    }
+    // free space away from a switch (its first sample runs both laws at beta = 0)
+    const bool settled =
+        k > 0 && k + 1 < lg.numKeptRows() && lg.at(k - 1, beta) == 0.0 && lg.at(k + 1, beta) == 0.0;
+    if (b == 0.0 && settled && lg.at(k, col) < static_cast<double>(ph.size())) {
+      ++free_rows;
+      EXPECT_TRUE(std::isnan(lg.at(k, eps)) && std::isfinite(lg.at(k, s_free))) << k;
+    }
+  }
+  EXPECT_GT(con_rows, 8000);
+  EXPECT_GT(free_rows, 15000);
 }
 
 TEST(PhaseScenarios, TwoLinkIsDeterministic) {
@@ -85,8 +109,10 @@ TEST(PhaseScenarios, TwoLinkIsDeterministic) {
   ASSERT_EQ(again.result.log.numKeptRows(), twoLink().result.log.numKeptRows());
   const long cells = again.result.log.numKeptRows() * again.result.log.numColumns();
   long differing = 0;
-  for (long i = 0; i < cells; ++i)
-    differing += again.result.log.data()[i] != twoLink().result.log.data()[i];
+  for (long i = 0; i < cells; ++i) {
+    const double x = again.result.log.data()[i], y = twoLink().result.log.data()[i];
+    differing += !(x == y || (std::isnan(x) && std::isnan(y)));  // NaN: a law that did not run
+  }
   EXPECT_EQ(differing, 0);
 }
 
@@ -230,36 +256,47 @@ TEST(PhaseScenarios, IiwaWithTwoKilogramPayload) {
   print("iiwa14_approach_press_mujoco", s);
   const nlohmann::json& ev = s["events"];
   const nlohmann::json& press = *phase(s, "press");
-  // what holds on this arm: the sequence runs through, the estimate improves in free motion,
-  // contact is detected within 0..5 ms of MuJoCo's, no false detection before it (encoder model
-  // on), the impact peak below 3 lambda_d, the release within 10 ms, pressing for at least 8 s
+  // the goals (lambda_d = 10 N): the sequence runs through, the estimate improves in free
+  // motion, contact detected 0..5 ms after MuJoCo's, no detection while MuJoCo has no contact
+  // (encoder model on; before the contact and after the release alike), the impact peak below
+  // 3 lambda_d, max |lambda_mj - lambda_d| < 0.5 N over at least 8 s of pressing, the release
+  // within 10 ms, a deterministic rerun
   EXPECT_TRUE(ev["done"].get<bool>());
   EXPECT_FALSE(ev["aborted"].get<bool>());
-  EXPECT_LT((*phase(s, "excite"))["theta_hat_relative_error_at_end"].get<double>(),
-            ev["theta_hat_relative_error_at_start"].get<double>());
+  ASSERT_TRUE(ev["identification"]["done"].get<bool>());
+  const double th_start = ev["theta_hat_relative_error_at_start"].get<double>();
+  const double th_excite = (*phase(s, "excite"))["theta_hat_relative_error_at_end"].get<double>();
+  EXPECT_GT(th_start, 0.1);  // the unknown 2 kg
+  EXPECT_LT(th_excite, 0.5 * th_start);
+  // the least-squares estimate, blended in after the excitation: before the approach
+  const double th_hover =
+      (*phase(s, "hold_calibrate"))["theta_hat_relative_error_at_end"].get<double>();
+  EXPECT_LT(th_hover, 0.05);
+  EXPECT_LT((*phase(s, "hold_calibrate"))["theta_hat_torque_error_at_end"].get<double>(),
+            0.1 * ev["theta_hat_torque_error_at_start"].get<double>());
   const double latency = ev["detection_latency"].get<double>();
   EXPECT_GE(latency, 0.0);
   EXPECT_LE(latency, 5e-3 + 1e-9);
-  const double first = ev["first_contact_at"].get<double>();
-  int false_before = 0;
-  for (const auto& e : ev["log"])
-    false_before += e["event"] == "contact_detected" && !e["mujoco_contact"].get<bool>() &&
-                    e["t"].get<double>() < first;
-  EXPECT_EQ(false_before, 0);
+  EXPECT_EQ(ev["false_detections"].get<int>(), 0);
+  EXPECT_EQ(ev["false_releases"].get<int>(), 0);
   EXPECT_EQ(ev["missed_losses"].get<int>(), 0);
+  EXPECT_LT(ev["impact_peak_lambda_mujoco"].get<double>(), 3.0 * 10.0);
+  EXPECT_GE(press["end"].get<double>() - press["start"].get<double>(), 8.0);
+  EXPECT_LT(press["max_abs_lambda_minus_lambda_d"].get<double>(), 0.5);
   ASSERT_TRUE(ev["release_latency"].is_number());
   EXPECT_LE(std::abs(ev["release_latency"].get<double>()), 10e-3);
-  EXPECT_GE(press["end"].get<double>() - press["start"].get<double>(), 8.0);
-  EXPECT_LT(ev["impact_peak_lambda_mujoco"].get<double>(), 3.0 * 10.0);
+  // the whole-run windows of simulation.duration are not a phased run's: null, the phases' instead
+  EXPECT_TRUE(s["metrics"]["max_abs_lambda_minus_lambda_d_second_half"].is_null());
+  EXPECT_TRUE(s["mujoco"]["rms_lambda_mujoco_minus_lambda_d_second_half"].is_null());
+  EXPECT_TRUE(s["metrics"]["max_abs_tau"].is_number());
+  // the URDF's effort limits guard the phased loop too (none reached here)
+  EXPECT_TRUE(s["run"]["faults"]["torque_limits"].get<bool>());
+  EXPECT_EQ(s["run"]["faults"]["saturated_samples"].get<long>(), 0);
+  EXPECT_EQ(s["run"]["faults"]["late_samples"].get<long>(), 0);
   // the run is deterministic
   const RunOutput again = runScenario(*loadScenario(scenarioPath("iiwa14_approach_press_mujoco")));
   EXPECT_EQ(again.summary["events"], s["events"]);
   EXPECT_EQ(again.summary["phases"], s["phases"]);
-  // what does not hold (docs/contact-tasks.md): printed, not asserted
-  std::cout << "[ goal missed ] press max |lambda_mj - lambda_d| "
-            << press["max_abs_lambda_minus_lambda_d"] << " N (goal < 0.5 N), mean "
-            << press["mean_lambda_mujoco"] << " N for 10 N; false detections (all after the "
-            << "release) " << ev["false_detections"] << " (goal 0)\n";
 }
 
 }  // namespace

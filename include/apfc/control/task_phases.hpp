@@ -40,7 +40,9 @@
 
 #include "apfc/constraint/constraint.hpp"
 #include "apfc/control/free_space_controller.hpp"
+#include "apfc/control/task_guard.hpp"
 #include "apfc/estimation/contact_detector.hpp"
+#include "apfc/estimation/free_identification.hpp"
 #include "apfc/estimation/free_momentum_observer.hpp"
 #include "apfc/trajectory/fourier_excitation.hpp"
 #include "apfc/trajectory/normal_move.hpp"
@@ -75,6 +77,15 @@ struct TaskPhasesParams {
   // false: theta_hat is held in the constrained phases at its value at the switch (in contact the
   // weight along the normal cannot be told from the contact force, docs/contact-tasks.md)
   bool adapt_in_contact = true;
+  // Excite: least-squares identification over the phase (estimation/free_identification.hpp),
+  // its estimate written into the free-space law's theta_hat at the phase's end
+  bool identify = false;
+  FreeIdentificationParams identification;
+  // false: after that identification the free-space law's theta_hat is held (no more gradient
+  // adaptation, which drifts along what the motion after the excitation does not excite)
+  bool adapt_after_identification = true;
+  // the free-space law's theta_hat moves to the estimate smoothly over this time [s] (> 0)
+  double identification_blend = 0.2;
   NormalMoveParams approach_move;  // IK and smoothing of Approach (speed: the phase's)
   NormalMoveParams retract_move;   // IK and smoothing of Retract (speed, distance: phase's)
 };
@@ -83,6 +94,7 @@ struct TaskEvent {
   enum class Kind {
     PhaseStart,       // value: phase index
     Calibrated,       // value: the contact threshold [N]
+    Identified,       // value: the condition number of the least-squares regressor
     ContactDetected,  // value: lambda_hat - bias [N]
     ForceReached,     // value: lambda_hat [N]
     ContactReleased,  // value: lambda_hat - bias [N]
@@ -130,11 +142,17 @@ class TaskPhases {
   const Reference& constrainedReference() const { return con_ref_; }
   const ContactDetector& detector() const { return det_; }
   const FreeMomentumObserver& observer() const { return obs_; }
+  const FreeIdentification& identification() const { return ident_; }
+  bool identified() const { return identified_; }
   // The events so far, in time order (at most kMaxEvents kept; eventCount() counts all).
   static constexpr int kMaxEvents = 128;
   int eventCount() const { return n_events_; }
   const TaskEvent& event(int i) const { return events_[static_cast<size_t>(i)]; }
   const TaskPhasesParams& params() const { return p_; }
+  // The sample guard (control/task_guard.hpp): torque limits, safe torque, watchdog, as
+  // SampledController's. setGuard allocates and throws std::invalid_argument on bad options.
+  void setGuard(const SampleGuardOptions& options) { guard_.setOptions(options); }
+  const TaskGuard& guard() const { return guard_; }
 
  private:
   void log(double t, TaskEvent::Kind kind, double value = 0.0) noexcept;
@@ -155,18 +173,20 @@ class TaskPhases {
   ReferenceGenerator* path_;
   FreeMomentumObserver obs_;
   ContactDetector det_;
+  FreeIdentification ident_;
+  TaskGuard guard_;
   NormalMove approach_, retract_;
   int n_, r_;
-  Vector z_free_, zd_free_, z_con_, zd_con_, tau_free_, tau_con_, tau_prev_, theta_, q_from_, qv_,
-      qdv_, theta_switch_;
+  Vector z_free_, zd_free_, z_con_, zd_con_, z_free_keep_, z_con_keep_, tau_free_, tau_con_,
+      tau_prev_, theta_, q_from_, qv_, qdv_, theta_switch_, theta_ls_, theta_from_;
   Matrix J_;
   Reference free_ref_, con_ref_, path_ref_;
   int phase_ = 0;
   double t_phase_ = 0.0, t_press_ = -1.0, t_path_end_ = 0.0, lambda_from_ = 0.0,
          lambda_target_ = 0.0;
-  double t_blend_ = -1.0, beta_ = 0.0, lambda_det_ = 0.0;
+  double t_blend_ = -1.0, beta_ = 0.0, lambda_det_ = 0.0, t_ident_ = -1.0;
   bool con_active_ = false, blending_ = false, first_ = true, aborted_ = false;
-  bool force_reached_ = false, retract_stop_ = false;
+  bool force_reached_ = false, retract_stop_ = false, ident_start_ = false, identified_ = false;
   std::array<TaskEvent, kMaxEvents> events_{};
   int n_events_ = 0;
 };
