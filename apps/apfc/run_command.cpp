@@ -43,10 +43,30 @@ void report(const Scenario& sc, const RunOutput& run, const std::string& out, do
   std::printf("%s: %ld steps, simulation %.2f s wall (%.0fx real time)", sc.name.c_str(),
               run.result.steps, run.result.wall_time, sc.sim.duration / run.result.wall_time);
   if (figures_s >= 0.0) std::printf(", figures %.2f s", figures_s);
-  std::printf("\n  max|q - q_d| last quarter     %.3e rad\n", m.max_pos_err_last_quarter);
-  std::printf("  max|lambda - lambda_d| 2nd half %.4f N (mean lambda %.4f N)\n",
-              m.max_force_err_second_half, m.mean_lambda_second_half);
-  std::printf("  max|lambda - lambda_hat| 2nd half %.4f N\n", m.max_est_err_second_half);
+  std::printf("\n");
+  const auto phases = run.summary.find("phases");
+  if (phases != run.summary.end() && phases->is_array() && !phases->empty()) {
+    // a contact task: the whole-run windows straddle free space and contact, the phases do not
+    for (const auto& ph : *phases) {
+      std::printf("  phase %-15s %7.3f .. %7.3f s", ph.value("name", "?").c_str(),
+                  ph.value("start", 0.0), ph.value("end", 0.0));
+      const auto e = ph.find("max_abs_lambda_minus_lambda_d");
+      if (e != ph.end() && e->is_number())
+        std::printf("  max|lambda - lambda_d| %.4f N", e->get<double>());
+      std::printf("\n");
+    }
+    const auto ev = run.summary.find("events");
+    if (ev != run.summary.end() && ev->is_object())
+      for (const char* k : {"contact_detected_at", "release_detected_at", "false_detections"}) {
+        const auto v = ev->find(k);
+        if (v != ev->end() && v->is_number()) std::printf("  %-22s %g\n", k, v->get<double>());
+      }
+  } else {
+    std::printf("  max|q - q_d| last quarter     %.3e rad\n", m.max_pos_err_last_quarter);
+    std::printf("  max|lambda - lambda_d| 2nd half %.4f N (mean lambda %.4f N)\n",
+                m.max_force_err_second_half, m.mean_lambda_second_half);
+    std::printf("  max|lambda - lambda_hat| 2nd half %.4f N\n", m.max_est_err_second_half);
+  }
   std::printf("  final theta_hat               [");
   for (size_t i = 0; i < m.final_theta_hat.size(); ++i)
     std::printf("%s%.4f", i ? ", " : "", m.final_theta_hat[i]);
