@@ -28,7 +28,19 @@ if len(m.get("final_theta_hat_names", [])) != len(m["final_theta_hat"]):
     sys.exit("run_scenario: metrics.final_theta_hat_names does not name every final_theta_hat")
 if not isinstance(s.get("cartesian"), dict) or not s["cartesian"]["max_tool_error_mm"] >= 0:
     sys.exit("run_scenario: no cartesian metrics in summary.json")
-print(f"{s['scenario']['name']}: max|q - q_d| last quarter {s['metrics']['max_abs_q_error_last_quarter']:.3g} rad, "
-      f"max|lambda - lambda_d| 2nd half {s['metrics']['max_abs_lambda_minus_lambda_d_second_half']:.3g} N, "
-      f"real-time factor {s['run']['real_time_factor']:.3g}")
+name, m, rt = s["scenario"]["name"], s["metrics"], s["run"]["real_time_factor"]
+if s.get("phases"):
+    # a contact task: the whole-run windows are null, each phase carries its own metrics
+    if m.get("max_abs_lambda_minus_lambda_d_second_half") is not None:
+        sys.exit("run_scenario: a phased run with whole-run windowed metrics")
+    press = [p for p in s["phases"] if p.get("max_abs_lambda_minus_lambda_d") is not None]
+    if not press:
+        sys.exit("run_scenario: a phased run without a pressing phase's force metrics")
+    worst = max(p["max_abs_lambda_minus_lambda_d"] for p in press if p["name"] == "press")
+    print(f"{name}: {len(s['phases'])} phases, max|lambda - lambda_d| pressing {worst:.3g} N, "
+          f"real-time factor {rt:.3g}")
+else:
+    print(f"{name}: max|q - q_d| last quarter {m['max_abs_q_error_last_quarter']:.3g} rad, "
+          f"max|lambda - lambda_d| 2nd half {m['max_abs_lambda_minus_lambda_d_second_half']:.3g} N, "
+          f"real-time factor {rt:.3g}")
 PY
