@@ -3,16 +3,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "smooth_step.hpp"
+
 namespace apfc {
-namespace {
-
-// (1 - cos(pi x)) / 2 on [0, 1], clamped: a smooth 0 -> 1
-double smooth(double x) noexcept {
-  x = std::min(1.0, std::max(0.0, x));
-  return 0.5 * (1.0 - std::cos(M_PI * x));
-}
-
-}  // namespace
 
 const char* toString(TaskEvent::Kind k) noexcept {
   // in the order of TaskEvent::Kind
@@ -305,7 +298,7 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
   if (run_free) {
     // after the identification: theta_hat from the law's to the estimate, smoothly (no torque step)
     if (identified_ && t - t_ident_ < p_.identification_blend + p_.period) {
-      const double b = smooth((t - t_ident_) / p_.identification_blend);
+      const double b = smoothStep((t - t_ident_) / p_.identification_blend);
       theta_ = theta_from_ + b * (theta_ls_ - theta_from_);
       free_.setThetaHat(theta_, z_free_);
     }
@@ -328,7 +321,7 @@ Status TaskPhases::update(double t, const VectorCRef& q, const VectorCRef& qd,
   // 4. tau: (1 - beta) tau_from + beta tau_to over blend_time
   double w_con = con_active_ ? 1.0 : 0.0;
   if (blending_) {
-    const double b = smooth((t - t_blend_) / p_.blend_time);
+    const double b = smoothStep((t - t_blend_) / p_.blend_time);
     w_con = con_active_ ? b : 1.0 - b;
     if (t - t_blend_ + 1e-9 * p_.period >= p_.blend_time) blending_ = false;
   }

@@ -4,17 +4,9 @@
 #include <cmath>
 
 #include "apfc/control/task_phases.hpp"
+#include "smooth_step.hpp"
 
 namespace apfc {
-namespace {
-
-// (1 - cos(pi x)) / 2 on [0, 1], clamped: a smooth 0 -> 1
-double smooth(double x) noexcept {
-  x = std::min(1.0, std::max(0.0, x));
-  return 0.5 * (1.0 - std::cos(M_PI * x));
-}
-
-}  // namespace
 
 Status TaskPhases::freeReference(double t) noexcept {
   // the free-space law's reference: that of the last free phase, continued while blending out
@@ -55,7 +47,7 @@ Status TaskPhases::constrainedReference(double t) noexcept {
     const double x = (t - t_phase_) / ph.duration;
     switch (ph.kind) {
       case TaskPhase::Kind::Ramp:
-        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smooth(x);
+        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smoothStep(x);
         lambda_target_ = ph.lambda_d;
         break;
       case TaskPhase::Kind::Press:
@@ -64,7 +56,7 @@ Status TaskPhases::constrainedReference(double t) noexcept {
         break;
       case TaskPhase::Kind::Release:
         tp = t_path_end_;
-        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smooth(x);
+        lambda = lambda_from_ + (ph.lambda_d - lambda_from_) * smoothStep(x);
         break;
       default:
         tp = t_path_end_;
