@@ -106,6 +106,22 @@ int frictionJoint(const std::string& name, int n) {
   return k >= 0 && k < n ? k : -1;
 }
 
+// The scale of a joint term (joint_friction_model.hpp: fv, fc, ia of joint k) from its start
+// value and the physical rule r (a tenth of the joint's torque, that torque over the joint's
+// speed, or a tenth of the inertia the joint moves; see designGains). A nominal value (datasheet
+// friction, armature) is known to within a few times its size, unlike a link's mass: s =
+// kJointNominal |theta_hat0|, so the joint terms adapt kJointNominal^2 times faster relative to
+// their size than the links. The rule is for a zero start only (the gradient law's unknown
+// friction). As a floor under a nonzero start it let the Coulomb terms of the iiwa's
+// weight-bearing joints (s = 4.8 N m against 0.1 N m) take up the links' weight error within
+// 0.1 s, and under a placeholder start (1e-6) the natural law, whose rate grows with x^2 /
+// theta_hat0^2, diverged (docs/mujoco-plant.md, "Joint terms in the design").
+constexpr double kJointNominal = 6.0;
+
+double jointTermScale(double theta0, double rule) {
+  return theta0 != 0.0 ? kJointNominal * std::abs(theta0) : rule;
+}
+
 }  // namespace
 
 std::string TuningMargins::violation() const {
@@ -233,18 +249,17 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
   for (int j = 0; j < l; ++j) {
     const std::string& name = names[static_cast<std::size_t>(j)];
     const int joint = frictionJoint(name, n);
-    double rule = 0.0;
     if (joint >= 0) {
       const char kind = name[1];  // fv, fc, ia
-      rule = o.floor_fraction * (kind == 'a'   ? d.M0(joint, joint)
-                                 : kind == 'c' ? tau_joint(joint)
-                                               : tau_joint(joint) / speed(joint));
-    } else {
-      const double floor_kind = o.floor_fraction * group_max[groupOf(name)];
-      const double floor_torque = ycol(j) > 0.0 ? o.torque_floor * tau_max / ycol(j) : 0.0;
-      rule = std::max(floor_kind, floor_torque);
+      const double rule = o.floor_fraction * (kind == 'a'   ? d.M0(joint, joint)
+                                              : kind == 'c' ? tau_joint(joint)
+                                                            : tau_joint(joint) / speed(joint));
+      t.scale(j) = std::max(jointTermScale(p.theta_hat0(j), rule), 1e-12);
+      continue;
     }
-    t.scale(j) = std::max({std::abs(p.theta_hat0(j)), rule, 1e-12});
+    const double floor_kind = o.floor_fraction * group_max[groupOf(name)];
+    const double floor_torque = ycol(j) > 0.0 ? o.torque_floor * tau_max / ycol(j) : 0.0;
+    t.scale(j) = std::max({std::abs(p.theta_hat0(j)), floor_kind, floor_torque, 1e-12});
   }
 
   // Gamma1_j = Lambda / (omega_a^2 s_j^2), Lambda = max_path lambda_max(M^-1 Y S^2 Y^T): the
