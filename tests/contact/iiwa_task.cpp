@@ -34,16 +34,29 @@ TaskRun runIiwaTask(const TaskOptions& o) {
   TaskRun run;
   // the file's law before it got joint dynamics and the natural law (issue 11, item 7): composite
   // adaptation of the 43 base parameters with its per-parameter Gamma1, MuJoCo's MJCF joints
-  auto sc = loadScenario(
-      std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless_mujoco.yaml",
-      {"robot.urdf=../models/iiwa14.urdf", "robot.parameterization=base",
-       "robot.joint_dynamics=null", "robot.armature=null", "mujoco.joint_dynamics=null",
-       "mujoco.armature=null", "mujoco.solref=null", "controller.adaptation=composite",
-       "controller.natural.gamma=null", "controller.theta_hat0=null",
-       "controller.K_v=[40, 40, 20, 20, 4, 3, 0.2]", "controller.P=3", "controller.eps_min=1.0",
-       "controller.inertia_floor=2.0e-4", "controller.Gamma1=" + std::string(kOldGamma1),
-       "controller.theta_hat0_scale=1.0", "trajectory.path=line",
-       "trajectory.end=[0.65, 0.0, 0.30]", "simulation.duration=" + std::to_string(o.press_time)});
+  auto sc =
+      loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless_mujoco.yaml",
+                   {"robot.urdf=../models/iiwa14.urdf",
+                    "robot.parameterization=base",
+                    "robot.joint_dynamics=null",
+                    "robot.armature=null",
+                    "mujoco.joint_dynamics=null",
+                    "mujoco.armature=null",
+                    "mujoco.solref=null",
+                    "controller.adaptation=composite",
+                    "controller.natural.gamma=null",
+                    "controller.theta_hat0=null",
+                    "controller.K_v=[40, 40, 20, 20, 4, 3, 0.2]",
+                    "controller.P=3",
+                    "controller.eps_min=1.0",
+                    "controller.inertia_floor=2.0e-4",
+                    "controller.Gamma1=" + std::string(kOldGamma1),
+                    "controller.theta_hat0_scale=1.0",
+                    "controller.composite.gain=10",
+                    "controller.composite.filter_bandwidth=10",
+                    "trajectory.path=line",
+                    "trajectory.end=[0.65, 0.0, 0.30]",
+                    "simulation.duration=" + std::to_string(o.press_time)});
   const RobotModel& model = *sc->model;
   const HolonomicConstraint& table = *sc->constraint;
   auto constrained = sc->makeController();
