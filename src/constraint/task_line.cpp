@@ -40,4 +40,11 @@ void TaskLineConstraint::jdotQd(const VectorCRef& q, const VectorCRef& qd, Const
   out.noalias() = normals_ * pointJdotQd(q, qd, pointData(data));
 }
 
+bool TaskLineConstraint::directJacobianRate(const VectorCRef& q, const VectorCRef& qd,
+                                            ConstraintData& data, MatrixRef Jd) const {
+  assert(Jd.rows() == 2 && Jd.cols() == nq());
+  Jd.noalias() = normals_ * pointJacobianRate(q, qd, pointData(data));
+  return true;
+}
+
 }  // namespace apfc

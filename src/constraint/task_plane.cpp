@@ -34,4 +34,11 @@ void TaskPlaneConstraint::jdotQd(const VectorCRef& q, const VectorCRef& qd, Cons
   out(0) = normal_.dot(pointJdotQd(q, qd, pointData(data)));
 }
 
+bool TaskPlaneConstraint::directJacobianRate(const VectorCRef& q, const VectorCRef& qd,
+                                             ConstraintData& data, MatrixRef Jd) const {
+  assert(Jd.rows() == 1 && Jd.cols() == nq());
+  Jd.noalias() = normal_.transpose() * pointJacobianRate(q, qd, pointData(data));
+  return true;
+}
+
 }  // namespace apfc

@@ -42,4 +42,21 @@ void TaskSphereConstraint::jdotQd(const VectorCRef& q, const VectorCRef& qd, Con
   out(0) = u.dot(acc) + (pdot.squaredNorm() - radial * radial) / dist;
 }
 
+bool TaskSphereConstraint::directJacobianRate(const VectorCRef& q, const VectorCRef& qd,
+                                              ConstraintData& data, MatrixRef Jd) const {
+  assert(Jd.rows() == 1 && Jd.cols() == nq());
+  TaskPointData& d = pointData(data);
+  // J = u^T J_e, u = e / |e|: Jdot = u_dot^T J_e + u^T Jdot_e, u_dot = (e_d - u (u . e_d)) / |e|
+  const Matrix& Jde = pointJacobianRate(q, qd, d);
+  const auto Je = d.J6.topRows<3>();
+  const Eigen::Vector3d pdot = Je * qd;
+  const Eigen::Vector3d e = d.chain.oXtip.p - centre_;
+  const double dist = e.norm();
+  const Eigen::Vector3d u = e / dist;
+  const Eigen::Vector3d u_dot = (pdot - u * u.dot(pdot)) / dist;
+  Jd.noalias() = u_dot.transpose() * Je;
+  Jd.noalias() += u.transpose() * Jde;
+  return true;
+}
+
 }  // namespace apfc

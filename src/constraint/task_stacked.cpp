@@ -73,6 +73,21 @@ void StackedConstraint::jdotQd(const VectorCRef& q, const VectorCRef& qd, Constr
   }
 }
 
+bool StackedConstraint::directJacobianRate(const VectorCRef& q, const VectorCRef& qd,
+                                           ConstraintData& data, MatrixRef Jd) const {
+  assert(Jd.rows() == dim_ && Jd.cols() == nq_);
+  // direct when every member has its direct form
+  StackedConstraintData& d = stackedData(data);
+  Eigen::Index row = 0;
+  for (std::size_t k = 0; k < members_.size(); ++k) {
+    const int r = members_[k]->dim();
+    const auto* m = dynamic_cast<const JacobianRate*>(members_[k].get());
+    if (!m || !m->directJacobianRate(q, qd, *d.members[k], Jd.middleRows(row, r))) return false;
+    row += r;
+  }
+  return true;
+}
+
 int StackedConstraint::sensorDim() const {
   return sensor_member_ < 0 ? 0 : members_[static_cast<std::size_t>(sensor_member_)]->sensorDim();
 }

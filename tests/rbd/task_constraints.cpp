@@ -1,9 +1,11 @@
 // Task-space constraints on the tool point of every model: J against finite differences of Phi,
-// Jdot qd against finite differences of J along the motion, sensor Jacobian, stacking.
+// Jdot qd and the direct Jdot against finite differences of J along the motion, sensor Jacobian,
+// stacking.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
+#include "apfc/constraint/jacobian_rate.hpp"
 #include "apfc/constraint/task_line.hpp"
 #include "apfc/constraint/task_plane.hpp"
 #include "apfc/constraint/task_sphere.hpp"
@@ -119,6 +121,33 @@ TEST_P(TaskConstraints, JdotQdMatchesFiniteDifferencesOfJacobian) {
       const Eigen::VectorXd fd = (Jp - Jm) * qd / (2.0 * kFdStep);
       EXPECT_LT(relativeError(jdqd, fd, qd.squaredNorm()), kFdTolerance)
           << name << " trial " << trial;
+    }
+  }
+}
+
+TEST_P(TaskConstraints, JacobianRateIsThePolarizationOfJdotQd) {
+  // the direct Jdot (kinematics of q) against the 2 n-call polarization of Jdot qd (exact to
+  // rounding), against Jdot qd itself and against finite differences of J along qd; "mixed" has
+  // prismatic joints
+  const int n = model_.chain->nq();
+  rbd::test::StateSampler sample(*model_.chain, 84);
+  for (const auto& [name, c] : constraintsFor(model_.chain)) {
+    auto data = c->createData();
+    const int r = c->dim();
+    Eigen::MatrixXd Jd(r, n), Jpol(r, n), Jp(r, n), Jm(r, n);
+    Eigen::VectorXd v(n), hp(r), hm(r), jdqd(r);
+    for (int trial = 0; trial < 10; ++trial) {
+      const Eigen::VectorXd q = sample.position(), qd = sample.vector(2.0);
+      const auto* direct = dynamic_cast<const JacobianRate*>(c.get());
+      ASSERT_TRUE(direct != nullptr && direct->directJacobianRate(q, qd, *data, Jd)) << name;
+      jacobianRateByPolarization(*c, q, qd, *data, Jpol, v, hp, hm);
+      EXPECT_LT((Jd - Jpol).norm(), 1e-12 * (1.0 + Jpol.norm())) << name << " trial " << trial;
+      c->jdotQd(q, qd, *data, jdqd);
+      EXPECT_LT((Jd * qd - jdqd).norm(), 1e-12 * (1.0 + jdqd.norm())) << name;
+      c->jacobian(q + kFdStep * qd, *data, Jp);
+      c->jacobian(q - kFdStep * qd, *data, Jm);
+      const Eigen::MatrixXd fd = (Jp - Jm) / (2.0 * kFdStep);
+      EXPECT_LT((Jd - fd).norm(), kFdTolerance * (1.0 + fd.norm())) << name << " trial " << trial;
     }
   }
 }

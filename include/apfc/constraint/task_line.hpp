@@ -22,6 +22,8 @@ class TaskLineConstraint : public TaskPointConstraint {
   void jacobian(const VectorCRef& q, ConstraintData& data, MatrixRef J) const override;
   void jdotQd(const VectorCRef& q, const VectorCRef& qd, ConstraintData& data,
               VectorRef out) const override;
+  bool directJacobianRate(const VectorCRef& q, const VectorCRef& qd, ConstraintData& data,
+                          MatrixRef Jd) const override;
 
   const Eigen::Vector3d& origin() const { return origin_; }
   const Eigen::Vector3d& direction() const { return direction_; }

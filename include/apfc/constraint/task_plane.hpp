@@ -22,6 +22,8 @@ class TaskPlaneConstraint : public TaskPointConstraint {
   void jacobian(const VectorCRef& q, ConstraintData& data, MatrixRef J) const override;
   void jdotQd(const VectorCRef& q, const VectorCRef& qd, ConstraintData& data,
               VectorRef out) const override;
+  bool directJacobianRate(const VectorCRef& q, const VectorCRef& qd, ConstraintData& data,
+                          MatrixRef Jd) const override;
 
   const Eigen::Vector3d& normal() const { return normal_; }
   double offset() const { return offset_; }

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "apfc/constraint/constraint.hpp"
+#include "apfc/constraint/jacobian_rate.hpp"
 #include "apfc/model/rbd/chain.hpp"
 
 namespace apfc {
@@ -22,12 +23,13 @@ struct TaskPointData : ConstraintData {
   rbd::ChainData chain;  // kinematics workspace
   Matrix J6;             // tip Jacobian [linear; angular] (6 x n)
   Vector jdqd6;          // tip velocity product Jdot qd (6)
+  Matrix Jd3;            // rate of the tip's linear Jacobian, Jdot_e (3 x n)
   Vector q_poses;        // the q of chain.X, chain.oX, chain.oXtip (n)
   bool poses_valid = false;
   bool jacobian_valid = false;  // J6 is the Jacobian at q_poses
 };
 
-class TaskPointConstraint : public HolonomicConstraint {
+class TaskPointConstraint : public HolonomicConstraint, public JacobianRate {
  public:
   int nq() const override { return chain_->nq(); }
   std::unique_ptr<ConstraintData> createData() const override;
@@ -47,6 +49,9 @@ class TaskPointConstraint : public HolonomicConstraint {
                                                         TaskPointData& d) const;
   // Classical acceleration Jdot_e qd (3) of the tool point at qdd = 0, base frame.
   Eigen::Vector3d pointJdotQd(const VectorCRef& q, const VectorCRef& qd, TaskPointData& d) const;
+  // Fills d.Jd3 with Jdot_e(q, qd) (3 x n) from the poses and Jacobian at q; returns it.
+  const Matrix& pointJacobianRate(const VectorCRef& q, const VectorCRef& qd,
+                                  TaskPointData& d) const;
   static TaskPointData& pointData(ConstraintData& data);
   // The poses at q in d.chain: forwardKinematics() unless they are those of the same q (bitwise).
   void updatePoses(const VectorCRef& q, TaskPointData& d) const;

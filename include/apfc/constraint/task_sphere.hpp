@@ -23,6 +23,8 @@ class TaskSphereConstraint : public TaskPointConstraint {
   void jacobian(const VectorCRef& q, ConstraintData& data, MatrixRef J) const override;
   void jdotQd(const VectorCRef& q, const VectorCRef& qd, ConstraintData& data,
               VectorRef out) const override;
+  bool directJacobianRate(const VectorCRef& q, const VectorCRef& qd, ConstraintData& data,
+                          MatrixRef Jd) const override;
 
   const Eigen::Vector3d& centre() const { return centre_; }
   double radius() const { return radius_; }

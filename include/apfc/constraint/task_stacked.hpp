@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "apfc/constraint/constraint.hpp"
+#include "apfc/constraint/jacobian_rate.hpp"
 
 namespace apfc {
 
@@ -20,7 +21,7 @@ struct StackedConstraintData : ConstraintData {
   std::vector<std::unique_ptr<ConstraintData>> members;
 };
 
-class StackedConstraint : public HolonomicConstraint {
+class StackedConstraint : public HolonomicConstraint, public JacobianRate {
  public:
   // members: at least one, all with the same nq(). Throws std::invalid_argument otherwise.
   explicit StackedConstraint(std::vector<std::shared_ptr<const HolonomicConstraint>> members);
@@ -32,6 +33,8 @@ class StackedConstraint : public HolonomicConstraint {
   void jacobian(const VectorCRef& q, ConstraintData& data, MatrixRef J) const override;
   void jdotQd(const VectorCRef& q, const VectorCRef& qd, ConstraintData& data,
               VectorRef out) const override;
+  bool directJacobianRate(const VectorCRef& q, const VectorCRef& qd, ConstraintData& data,
+                          MatrixRef Jd) const override;
   int sensorDim() const override;
   void sensorJacobian(const VectorCRef& q, ConstraintData& data, MatrixRef Js) const override;
 
