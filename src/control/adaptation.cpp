@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "apfc/constraint/jacobian_rate.hpp"
+#include "apfc/control/projected_regressors.hpp"
 #include "apfc/model/joint_friction_model.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 
@@ -76,17 +78,9 @@ Status TangentPredictionFilter::kinematics(const VectorCRef& q, const VectorCRef
   N_.setIdentity();
   N_.noalias() -= Jp_ * J_;
 
-  // Jdot by polarization of the quadratic form Jdot(q, v) v: column j = (H(qd + s e_j) -
-  // H(qd - s e_j)) / (4 s), exact; s scales the probe to the velocity against cancellation
-  const double s = 1.0 + qd.cwiseAbs().maxCoeff();
-  for (int j = 0; j < n_; ++j) {
-    v_n_ = qd;
-    v_n_[j] += s;
-    constraint_.jdotQd(q, v_n_, *cdata_, jp_);
-    v_n_[j] -= 2.0 * s;
-    constraint_.jdotQd(q, v_n_, *cdata_, jm_);
-    Jd_.col(j) = (jp_ - jm_) / (4.0 * s);
-  }
+  // Jdot from the constraint's kinematics at q (task constraints), else by polarization of its
+  // Jdot qd, exact (constraint/jacobian_rate.hpp)
+  apfc::jacobianRate(constraint_, q, qd, *cdata_, Jd_, v_n_, jp_, jm_);
   // Adot = -A (Jdot J^T + J Jdot^T) A, Jp_dot = Jdot^T A + J^T Adot, Ndot = -(Jp_dot J + J^+ Jdot)
   rr_.noalias() = Jd_ * J_.transpose();
   Ad_ = rr_ + rr_.transpose();
@@ -155,15 +149,14 @@ Status TangentPredictionFilter::evaluate(const VectorCRef& q, const VectorCRef& 
   const Eigen::Map<const Matrix> Psi(x.data(), n_, l_);
   Eigen::Map<Matrix> Psi_dot(xdot.data(), n_, l_);
 
+  // N Phi and N Xi - Ndot Phi through J (r x n), O(r n l) (control/projected_regressors.hpp)
+  projectedRegressors(J_, Jd_, Jp_, Jpd_, N_, Nd_, Phi_, Xi_, NPhi_, Ytmp_);
   // Y_f = lambda_f N Phi + Psi, tau_f from the state
-  NPhi_.noalias() = N_ * Phi_;
   Yf = Psi;
   Yf += lf_ * NPhi_;
   tau_f = x.tail(n_);
 
   // Psi_dot = lambda_f (N Xi - Ndot Phi - lambda_f N Phi - Psi)
-  Ytmp_.noalias() = N_ * Xi_;
-  Ytmp_.noalias() -= Nd_ * Phi_;
   Ytmp_ -= lf_ * NPhi_;
   Ytmp_ -= Psi;
   Psi_dot = lf_ * Ytmp_;

@@ -8,6 +8,7 @@ set(apfc_estimation_tests
   model_multiplier
   momentum_observer
   adaptation
+  projected_regressors
   paper_default
   sensorless
   force_observability
