@@ -7,13 +7,14 @@
 #include <stdexcept>
 #include <string>
 
+#include "apfc/control/pseudo_inertia_step.hpp"
 #include "apfc/model/rbd/pseudo_inertia.hpp"
 
 namespace apfc {
 
 namespace {
 
-// largest |log| of an eigenvalue of a step's exponential (natural_adaptation.hpp's trust region)
+// largest |log| of a scalar step (natural_adaptation.hpp's trust region)
 constexpr double kMaxLog = 10.0;
 // smallest ratio of a pseudo-inertia's eigenvalues kept
 constexpr double kMinRatio = 1e-10;
@@ -100,6 +101,8 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
   tf_ = Vector::Zero(n_);
   pe_ = Vector::Zero(n_);
   g_ = Vector::Zero(l_);
+  J_last_.assign(links_, Eigen::Matrix4d::Zero());
+  stepped_.assign(links_, 0);
 }
 
 void NaturalAdaptationLaw::initialState(double, const JointStart& start, VectorRef x) {
@@ -140,37 +143,22 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
 
 void NaturalAdaptationLaw::advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept {
   // each link by the exponential map of the log-det metric along the held rate
-  double pi_min = std::numeric_limits<double>::infinity();
+  // (pseudo_inertia_step.hpp); its smallest eigenvalue, a logged signal, is computed in signals()
   for (int i = 0; i < links_; ++i) {
     const Eigen::Matrix4d J = rbd::pseudoInertia(x.segment<10>(10 * i));
     const Eigen::Matrix4d Jd = rbd::pseudoInertia(xdot.segment<10>(10 * i));
-    llt_.compute(J);
-    if (llt_.info() != Eigen::Success || !Jd.allFinite()) {
+    Eigen::Matrix4d Jp;
+    if (!pseudoInertiaStep(J, Jd, h, Jp)) {
       // an estimate that is not consistent (only reachable from outside the law): Euler
       x.segment<10>(10 * i) += h * xdot.segment<10>(10 * i);
+      stepped_[i] = 0;
       continue;
     }
-    const Eigen::Matrix4d L = llt_.matrixL();
-    // A = h L^-1 J_dot L^-T (symmetric)
-    Eigen::Matrix4d A = llt_.matrixL().solve(Jd);
-    A = llt_.matrixL().solve(A.transpose().eval()).eval();
-    A = (0.5 * h) * (A + A.transpose()).eval();
-    eig_.compute(A);
-    const Eigen::Vector4d ex = eig_.eigenvalues().array().max(-kMaxLog).min(kMaxLog).exp();
-    const Eigen::Matrix4d LV = L * eig_.eigenvectors();
-    Eigen::Matrix4d Jp = LV * ex.asDiagonal() * LV.transpose();
-    Jp = (0.5 * (Jp + Jp.transpose())).eval();
-    // keep the condition number below 1 / kMinRatio against round-off
-    eig_.compute(Jp);
-    const double floor = kMinRatio * eig_.eigenvalues()(3);
-    if (eig_.eigenvalues()(0) < floor) {
-      const Eigen::Matrix4d W = eig_.eigenvectors();
-      Jp = W * eig_.eigenvalues().cwiseMax(floor).asDiagonal() * W.transpose();
-    }
-    pi_min = std::min(pi_min, std::max(eig_.eigenvalues()(0), floor));
+    stepped_[i] = 1;
+    J_last_[i] = Jp;
     if (Jp.allFinite()) x.segment<10>(10 * i) = rbd::parametersFromPseudoInertia(Jp);
   }
-  pi_min_ = pi_min;
+  pi_stale_ = true;
   // each scalar multiplicatively: x+ = x exp(h x_dot / x)
   for (int j = 0; j < extra_; ++j) {
     const int k = 10 * links_ + j;
@@ -194,6 +182,17 @@ std::vector<std::string> NaturalAdaptationLaw::signalNames() const {
 }
 
 void NaturalAdaptationLaw::signals(VectorRef out) const noexcept {
+  if (pi_stale_) {
+    // the smallest eigenvalue of the pseudo-inertias the last step made (links it stepped)
+    pi_min_ = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < links_; ++i) {
+      if (!stepped_[i]) continue;
+      eig_.compute(J_last_[i]);
+      pi_min_ =
+          std::min(pi_min_, std::max(eig_.eigenvalues()(0), kMinRatio * eig_.eigenvalues()(3)));
+    }
+    pi_stale_ = false;
+  }
   out[0] = pi_min_;
   if (tpf_) out[1] = pe_.norm();
 }

@@ -14,6 +14,7 @@ add_executable(test_arm
   pseudo_inertia.cpp
   natural_adaptation.cpp
   natural_adaptation_law.cpp
+  pseudo_inertia_step.cpp
   tuning_auto.cpp
   joint_friction_model.cpp
   random_chain.cpp

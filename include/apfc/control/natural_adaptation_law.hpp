@@ -26,6 +26,7 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
 #include <memory>
+#include <vector>
 
 #include "apfc/control/parameter_adaptation.hpp"
 
@@ -73,7 +74,11 @@ class NaturalAdaptationLaw final : public ParameterAdaptation {
   Matrix Yf_;       // filtered regressor (n x l)
   Vector tf_, pe_;  // tau_f, prediction error (n)
   Vector g_;        // Euclidean gradient (l)
-  mutable Eigen::LLT<Eigen::Matrix4d> llt_;
+  // the pseudo-inertias of the last step and which links it stepped (the others by Euler), for
+  // pi_lambda_min, computed when the signals are read rather than in every step
+  mutable std::vector<Eigen::Matrix4d> J_last_;
+  mutable std::vector<char> stepped_;
+  mutable bool pi_stale_ = false;
   mutable Eigen::SelfAdjointEigenSolver<Eigen::Matrix4d> eig_;
   mutable double pi_min_ = 0.0;
 };
