@@ -28,7 +28,12 @@ CompositeAdaptation::CompositeAdaptation(const RobotModel& model,
       ytx_(Vector::Zero(l_)),
       tmp_l_(Vector::Zero(l_)),
       gram_(Matrix::Zero(l_, l_)),
-      gram_eig_(l_) {}
+      gram_eig_(l_) {
+  // a diagonal gain (the designed and the usual ones): its inverse applied entry by entry, the
+  // same bits as the dense product (the other terms are exact zeros)
+  diagonal_ = Gamma1_inv_.isDiagonal(0.0);
+  Gamma1_inv_diag_ = Gamma1_inv_.diagonal();
+}
 
 void CompositeAdaptation::initialState(double t0, const JointStart& start, VectorRef x) {
   x.head(l_) = theta_hat0_;
@@ -54,7 +59,11 @@ Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
   pe_ -= tf_;
   tmp_l_.noalias() = Yf_.transpose() * pe_;
   ytx_ += prm_.gain * tmp_l_;
-  xdot.head(l_).noalias() = -Gamma1_inv_ * ytx_;
+  if (diagonal_) {
+    xdot.head(l_) = -(Gamma1_inv_diag_.cwiseProduct(ytx_));
+  } else {
+    xdot.head(l_).noalias() = -Gamma1_inv_ * ytx_;
+  }
   if (p.t >= t_rec_ + kRecordPeriod) record(p.t);
   return Status::Ok;
 }
@@ -63,9 +72,13 @@ void CompositeAdaptation::record(double t) noexcept {
   gram_.selfadjointView<Eigen::Lower>().rankUpdate(Yf_.transpose(), t - t_rec_);
   gram_.triangularView<Eigen::StrictlyUpper>() = gram_.transpose();
   t_rec_ = t;
-  if (t < t_id_ + kSummaryPeriod) return;
-  // summary for the log: an l x l eigenvalue solve on a sized solver, every 0.1 s
-  t_id_ = t;
+}
+
+void CompositeAdaptation::summarise() const noexcept {
+  // summary for the log: an l x l eigenvalue solve on a sized solver, at most every 0.1 s of
+  // records, made when the signals are read rather than in the sample that records
+  if (t_rec_ < t_id_ + kSummaryPeriod) return;
+  t_id_ = t_rec_;
   gram_eig_.compute(gram_, Eigen::EigenvaluesOnly);
   const auto& ev = gram_eig_.eigenvalues();
   id_sigma_min_ = std::sqrt(std::max(0.0, ev.minCoeff()));
@@ -92,6 +105,7 @@ std::vector<std::string> CompositeAdaptation::signalNames() const {
 }
 
 void CompositeAdaptation::signals(VectorRef out) const noexcept {
+  summarise();
   out[0] = pe_.norm();
   out[1] = id_sigma_min_;
   out[2] = id_rank_;

@@ -6,7 +6,8 @@
 //
 // Identifiability record (diagnostic, not state): Gram = integral Y_f^T Y_f dt (l x l),
 // accumulated by the rectangle rule on a 10 ms grid of the evaluations (O(n l^2) once per grid
-// step, not per sample), its summary (sigma_min, rank) refreshed every 0.1 s for the log.
+// step, not per sample), its summary (sigma_min, rank, an l x l eigen-solve) refreshed every 0.1 s
+// of records when the log reads the signals, outside the controller's update.
 #pragma once
 
 #include "apfc/control/parameter_adaptation.hpp"
@@ -31,22 +32,26 @@ class CompositeAdaptation final : public ParameterAdaptation {
   Identifiability identifiability() const override { return apfc::identifiability(gram_); }
 
  private:
-  // gram += dt Y_f^T Y_f on the record grid, and its summary every 0.1 s
+  // gram += dt Y_f^T Y_f on the record grid
   void record(double t) noexcept;
+  // its summary (id_sigma_min, id_rank) when 0.1 s of records have passed since the last one
+  void summarise() const noexcept;
 
   int n_, l_;
   Vector theta_hat0_;
   Matrix Gamma1_inv_;
+  Vector Gamma1_inv_diag_;  // its diagonal, applied alone when it is diagonal_
+  bool diagonal_ = false;
   CompositeAdaptationParams prm_;
   TangentPredictionFilter tpf_;
-  Matrix Yf_;           // filtered regressor (n x l)
-  Vector tf_, pe_;      // tau_f, prediction error (n)
-  Vector ytx_, tmp_l_;  // (l)
-  Matrix gram_;         // identifiability record (l x l)
-  double t_rec_ = 0.0;  // time of the last record
-  double t_id_ = 0.0;   // time of the last summary
-  double id_sigma_min_ = 0.0, id_rank_ = 0.0;
-  Eigen::SelfAdjointEigenSolver<Matrix> gram_eig_;
+  Matrix Yf_;                  // filtered regressor (n x l)
+  Vector tf_, pe_;             // tau_f, prediction error (n)
+  Vector ytx_, tmp_l_;         // (l)
+  Matrix gram_;                // identifiability record (l x l)
+  double t_rec_ = 0.0;         // time of the last record
+  mutable double t_id_ = 0.0;  // record time of the last summary
+  mutable double id_sigma_min_ = 0.0, id_rank_ = 0.0;
+  mutable Eigen::SelfAdjointEigenSolver<Matrix> gram_eig_;
 };
 
 }  // namespace apfc
