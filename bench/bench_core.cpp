@@ -2,7 +2,11 @@
 // both modes, and the Taylor estimator's cost early and late in a run.
 #include <benchmark/benchmark.h>
 
+#include "apfc/constraint/jacobian_rate.hpp"
+#include "apfc/control/projected_regressors.hpp"
+#include "apfc/control/pseudo_inertia_step.hpp"
 #include "apfc/estimation/taylor_estimator.hpp"
+#include "apfc/model/rbd/pseudo_inertia.hpp"
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/scenario.hpp"
 #include "apfc/sim/analytic_plant.hpp"
@@ -50,13 +54,16 @@ BENCHMARK(BM_SampledUpdate_TwoLink)->Arg(0)->Arg(1)->ArgName("sensorless");
 
 #ifdef APFC_HAVE_URDF
 // One SampledController::update on the iiwa14 (scenarios/iiwa14_table.yaml: 7 joints, 43 base
-// parameters, a plane constraint), the paper's law (Arg 0) and the sensorless law (Arg 1:
-// scenarios/iiwa14_table_sensorless.yaml, model multiplier + composite adaptation + inertia floor,
-// the gains it runs with), at a state of the reference.
+// parameters, a plane constraint), the paper's law (Arg 0) and the sensorless law of
+// scenarios/iiwa14_table_sensorless.yaml (model multiplier, natural composite adaptation on the
+// full parameters, designed gains; Arg 1) and the composite law of
+// scenarios/iiwa14_table_sensorless_hand.yaml (43 base parameters, hand gains, inertia floor;
+// Arg 2), at a state of the reference.
 void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
-  const char* file =
-      st.range(0) == 0 ? "/scenarios/iiwa14_table.yaml" : "/scenarios/iiwa14_table_sensorless.yaml";
-  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + file, {});
+  static const char* const kFile[3] = {"/scenarios/iiwa14_table.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml",
+                                       "/scenarios/iiwa14_table_sensorless_hand.yaml"};
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + kFile[st.range(0)]);
   auto c = sc->makeController();
   auto refgen = sc->makeReference();
   SampledController s(*c, 1e-3);
@@ -72,9 +79,93 @@ void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
     benchmark::DoNotOptimize(tau.data());
     t += 1e-6;
   }
+  static const char* const kLabel[3] = {"paper law", "sensorless, natural composite",
+                                        "sensorless, composite (hand file)"};
+  st.SetLabel(kLabel[st.range(0)]);
 }
-BENCHMARK(BM_SampledUpdate_Iiwa14)->Arg(0)->Arg(1)->ArgName("sensorless");
+BENCHMARK(BM_SampledUpdate_Iiwa14)->Arg(0)->Arg(1)->Arg(2)->ArgName("sensorless");
+
+// The composite filter's Jdot (7 x 1 on the iiwa's table) at a state of the reference: the task
+// constraint's direct form from the kinematics of q (Arg 0) and the polarization of 14 Jdot qd
+// calls it replaced (Arg 1, the baseline).
+void BM_JacobianRate_Iiwa14(benchmark::State& st) {
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  refgen->evaluate(0.5, ref);
+  const HolonomicConstraint& c = *sc->constraint;
+  auto data = c.createData();
+  const int n = c.nq(), r = c.dim();
+  Eigen::MatrixXd Jd(r, n);
+  Eigen::VectorXd v(n), hp(r), hm(r);
+  const bool polar = st.range(0) == 1;
+  for (auto _ : st) {
+    if (polar) {
+      jacobianRateByPolarization(c, ref.q, ref.qd, *data, Jd, v, hp, hm);
+    } else {
+      jacobianRate(c, ref.q, ref.qd, *data, Jd, v, hp, hm);
+    }
+    benchmark::DoNotOptimize(Jd.data());
+  }
+  st.SetLabel(polar ? "polarization, 2n Jdot qd (baseline)" : "direct");
+}
+BENCHMARK(BM_JacobianRate_Iiwa14)->Arg(0)->Arg(1)->ArgName("polarization");
 #endif
+
+// The composite filter's projected regressors N Phi and N Xi - Ndot Phi at the iiwa's sizes
+// (n = 7, r = 1, l = 70, the full parameters): through J, O(r n l) (Arg 0), and the dense n x n
+// products they replaced (Arg 1, the baseline). Timing only: the inputs are random.
+void BM_ProjectedRegressors(benchmark::State& st) {
+  const int n = 7, r = 1, l = 70;
+  const Eigen::MatrixXd J = Eigen::MatrixXd::Random(r, n), Jd = Eigen::MatrixXd::Random(r, n),
+                        Jp = Eigen::MatrixXd::Random(n, r), Jpd = Eigen::MatrixXd::Random(n, r),
+                        N = Eigen::MatrixXd::Random(n, n), Nd = Eigen::MatrixXd::Random(n, n),
+                        Phi = Eigen::MatrixXd::Random(n, l), Xi = Eigen::MatrixXd::Random(n, l);
+  Eigen::MatrixXd NPhi(n, l), out(n, l);
+  const bool dense = st.range(0) == 1;
+  for (auto _ : st) {
+    if (dense) {
+      projectedRegressorsDense(N, Nd, Phi, Xi, NPhi, out);
+    } else {
+      projectedRegressors(J, Jd, Jp, Jpd, N, Nd, Phi, Xi, NPhi, out);
+    }
+    benchmark::DoNotOptimize(out.data());
+    benchmark::DoNotOptimize(NPhi.data());
+  }
+  st.SetLabel(dense ? "dense n x n products (baseline)" : "through J");
+}
+BENCHMARK(BM_ProjectedRegressors)->Arg(0)->Arg(1)->ArgName("dense");
+
+// The natural law's sampled step of one link's pseudo-inertia (pseudo_inertia_step.hpp): the
+// Taylor exponential with the conditioning bound (Arg 0) and the eigen-solve route it replaced
+// (Arg 1, the baseline), on an iiwa-sized link (4 kg, 0.1 m from the joint) and a rate of its size.
+void BM_PseudoInertiaStep(benchmark::State& st) {
+  // J = [Sigma, m c; m c^T, m], Sigma = m c c^T + diag(2, 3, 0.5) 1e-3
+  const double m = 4.0;
+  const Eigen::Vector3d c(0.0, 0.03, 0.1);
+  Eigen::Matrix4d J;
+  J.topLeftCorner<3, 3>() =
+      m * c * c.transpose() + Eigen::Vector3d(2e-3, 3e-3, 5e-4).asDiagonal().toDenseMatrix();
+  J.topRightCorner<3, 1>() = m * c;
+  J.bottomLeftCorner<1, 3>() = m * c.transpose();
+  J(3, 3) = m;
+  rbd::Vector10 rate;
+  rate << 0.3, 0.01, -0.02, 0.05, 0.004, 0.001, -0.002, 0.003, 0.001, 0.002;
+  Eigen::Matrix4d Jd = rbd::pseudoInertia(rate), Jp;
+  const bool eigen = st.range(0) == 1;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(Jd.data());
+    const bool ok =
+        eigen ? pseudoInertiaStepByEigen(J, Jd, 1e-3, Jp) : pseudoInertiaStep(J, Jd, 1e-3, Jp);
+    if (!ok) {
+      st.SkipWithError("the link is not consistent");
+      break;
+    }
+    benchmark::DoNotOptimize(Jp.data());
+  }
+  st.SetLabel(eigen ? "eigen-solves (baseline)" : "Taylor exponential");
+}
+BENCHMARK(BM_PseudoInertiaStep)->Arg(0)->Arg(1)->ArgName("eigen");
 
 // The reference generator (Newton completion of q2, velocity and acceleration), per sample.
 void BM_ConstrainedReference_TwoLink(benchmark::State& st) {
