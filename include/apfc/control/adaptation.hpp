@@ -11,9 +11,9 @@
 //   Y_f theta = tau_f,   Y_f = lambda_f N Phi + Psi,   tau_f = W[N tau],
 //   Psi = W[N Xi - Ndot Phi - lambda_f N Phi],   Psi(0) = -lambda_f N Phi(q0, qd0),
 // holds for all t, whatever lambda is. The prediction error e = Y_f theta_hat - tau_f = -Y_f
-// theta_tilde is then exactly linear in the parameter error. Ndot comes from Jdot, which the
-// polarization identity gives exactly from the constraint's Jdot qd:
-//   Jdot(q, qd) e_j = (Jdot qd|_{qd + e_j} - Jdot qd|_{qd - e_j}) / 4.
+// theta_tilde is then exactly linear in the parameter error. Ndot from Jdot: the task constraints'
+// direct form, else polarization of Jdot qd (constraint/jacobian_rate.hpp); N Phi, N Xi - Ndot Phi
+// through J (control/projected_regressors.hpp).
 // (The alternative, the model-corrected torque tau - J^T lambda_hat, would leave the term
 // J^T (lambda - lambda_hat(theta_hat)) in e, nonlinear in theta_tilde; see docs/sensorless.md.)
 //
