@@ -62,6 +62,7 @@ TangentPredictionFilter::TangentPredictionFilter(const RobotModel& model,
       v_n_(Vector::Zero(n_)),
       jp_(Vector::Zero(r_)),
       jm_(Vector::Zero(r_)),
+      ntau_rate_(Vector::Zero(n_)),
       JJt_llt_(r_) {}
 
 Status TangentPredictionFilter::kinematics(const VectorCRef& q, const VectorCRef& qd) noexcept {
@@ -142,7 +143,13 @@ Status TangentPredictionFilter::initialState(const VectorCRef& q0, const VectorC
   // Psi(0) = -lambda_f N Phi(q0, qd0), so that W[N p] starts at N p(0); tau_f(0) = 0
   Eigen::Map<Matrix> Psi(x.data(), n_, l_);
   Psi.noalias() = -lf_ * (N_ * Phi_);
-  x.tail(n_).setZero();
+  x.segment(n_ * l_, n_).setZero();
+  // U = Psi's input N Xi - Ndot Phi - lambda_f N Phi at (q0, qd0): the first step's slope is 0
+  Eigen::Map<Matrix> U(x.data() + n_ * l_ + n_, n_, l_);
+  U.noalias() = N_ * Xi_;
+  U.noalias() -= Nd_ * Phi_;
+  U.noalias() -= lf_ * (N_ * Phi_);
+  ntau_rate_.setZero();
   return Status::Ok;
 }
 
@@ -159,7 +166,7 @@ Status TangentPredictionFilter::evaluate(const VectorCRef& q, const VectorCRef& 
   NPhi_.noalias() = N_ * Phi_;
   Yf = Psi;
   Yf += lf_ * NPhi_;
-  tau_f = x.tail(n_);
+  tau_f = x.segment(n_ * l_, n_);
 
   // Psi_dot = lambda_f (N Xi - Ndot Phi - lambda_f N Phi - Psi)
   Ytmp_.noalias() = N_ * Xi_;
@@ -167,10 +174,27 @@ Status TangentPredictionFilter::evaluate(const VectorCRef& q, const VectorCRef& 
   Ytmp_ -= lf_ * NPhi_;
   Ytmp_ -= Psi;
   Psi_dot = lf_ * Ytmp_;
-  // tau_f_dot = lambda_f (N tau - tau_f)
+  // tau_f_dot = lambda_f (N tau - tau_f); the input's slope Ndot tau for advance(); U constant
   v_n_.noalias() = N_ * tau;
-  xdot.tail(n_) = lf_ * (v_n_ - x.tail(n_));
+  xdot.segment(n_ * l_, n_) = lf_ * (v_n_ - x.segment(n_ * l_, n_));
+  ntau_rate_.noalias() = Nd_ * tau;
+  xdot.tail(n_ * l_).setZero();
   return Status::Ok;
+}
+
+void TangentPredictionFilter::advance(double h, const VectorCRef& xdot,
+                                      VectorRef x) const noexcept {
+  const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
+  const double c = -std::expm1(-lf_ * h) / lf_, ramp = h - c;
+  // Psi's input u_k = Psi_dot / lambda_f + Psi, its slope (u_k - U) / h; then U = u_k
+  for (Eigen::Index i = 0; i < nl; ++i) {
+    const double u = xdot[i] / lf_ + x[i];
+    const double m = (u - x[nl + n_ + i]) / h;
+    x[i] += c * xdot[i] + ramp * m;
+    x[nl + n_ + i] = u;
+  }
+  x.segment(nl, n_).noalias() += c * xdot.segment(nl, n_);
+  x.segment(nl, n_).noalias() += ramp * ntau_rate_;
 }
 
 Identifiability identifiability(const MatrixCRef& gram) {

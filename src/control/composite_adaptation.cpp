@@ -79,11 +79,10 @@ void CompositeAdaptation::record(double t) noexcept {
 }
 
 void CompositeAdaptation::advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept {
-  // theta_hat by explicit Euler; the first-order filters exactly for a held input
+  // theta_hat by explicit Euler; the first-order filters exactly for a ramp input
   x.head(l_).noalias() += h * xdot.head(l_);
-  const double lf = prm_.filter_bandwidth;
   const int nx = tpf_.stateSize();
-  x.tail(nx).noalias() += (-std::expm1(-lf * h) / lf) * xdot.tail(nx);
+  tpf_.advance(h, xdot.tail(nx), x.tail(nx));
 }
 
 std::vector<std::string> CompositeAdaptation::signalNames() const {

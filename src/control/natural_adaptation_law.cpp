@@ -181,10 +181,10 @@ void NaturalAdaptationLaw::advance(double h, const VectorCRef& xdot, VectorRef x
       x(k) += h * xdot(k);
     }
   }
-  // the first-order filters exactly for a held input
+  // the first-order filters exactly for a ramp input
   if (tpf_) {
     const int nx = tpf_->stateSize();
-    x.tail(nx).noalias() += (-std::expm1(-lf_ * h) / lf_) * xdot.tail(nx);
+    tpf_->advance(h, xdot.tail(nx), x.tail(nx));
   }
 }
 

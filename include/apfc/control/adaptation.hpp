@@ -55,7 +55,8 @@ struct CompositeAdaptationParams {
 };
 
 // The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);
-// tau_f (n)]. Real-time safe after construction.
+// tau_f (n); U (n x l)], U the input of Psi's filter at the last sample (sampled mode).
+// Real-time safe after construction.
 class TangentPredictionFilter {
  public:
   // model and constraint must outlive the filter. Sizes every buffer (may allocate).
@@ -64,17 +65,28 @@ class TangentPredictionFilter {
 
   int nq() const { return n_; }
   int numParameters() const { return l_; }
-  // Length of the filter state: n l + n.
-  int stateSize() const { return n_ * l_ + n_; }
+  // Length of the filter state: 2 n l + n.
+  int stateSize() const { return 2 * n_ * l_ + n_; }
   double bandwidth() const { return lf_; }
 
-  // The state at a start from (q0, qd0): Psi = -lambda_f N Phi(q0, qd0), tau_f = 0.
+  // The state at a start from (q0, qd0): Psi = -lambda_f N Phi(q0, qd0), tau_f = 0, U = Psi's
+  // input at (q0, qd0).
   Status initialState(const VectorCRef& q0, const VectorCRef& qd0, VectorRef x) noexcept;
 
   // Y_f (n x l) and tau_f (n) from the state x, and the state's derivative xdot under the
   // applied torque tau (n). Ok, or SingularConstraint when J J^T is singular.
   Status evaluate(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
                   const VectorCRef& x, MatrixRef Yf, VectorRef tau_f, VectorRef xdot) noexcept;
+
+  // Sampled mode: advances x over a sample h after evaluate() at its start, with each filter's
+  // input as a ramp (first-order hold) instead of held: Psi's input u with the slope (u_k -
+  // U) / h of the last two samples, N tau (tau held by the plant, N moving) with the slope
+  // Ndot tau of evaluate(). For x' = lambda_f (u_k + s m - x), s in [0, h], exactly:
+  //   x+ = x + c x' + m (h - c),   c = (1 - exp(-lambda_f h)) / lambda_f.
+  // Holding the inputs instead delays both filters by h / 2 against the undelayed lambda_f N Phi
+  // of Y_f: at the true parameters a prediction error of order h/2 d/dt(N G) (0.0115 N m on
+  // random arm 6 with gravity at 1 kHz, linear in h), which the composite law then fits.
+  void advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept;
 
   // After evaluate(): N (n x n), Ndot (n x n), Jdot (r x n), the momentum regressor Phi (n x l)
   // and Xi (n x l). For tests and logs.
@@ -102,6 +114,7 @@ class TangentPredictionFilter {
   Matrix Ytmp_, NPhi_;    // scratch (n x l)
   Matrix rr_;             // scratch (r x r)
   Vector zero_n_, e_n_, v_n_, jp_, jm_;
+  Vector ntau_rate_;  // Ndot tau of the last evaluate() (n)
   Eigen::LLT<Matrix> JJt_llt_;
 };
 
