@@ -1,0 +1,62 @@
+// The composite law's prediction in sampled mode (adaptation.hpp, TangentPredictionFilter::
+// advance): at the true parameters the filtered tangent-space prediction error Y_f theta - tau_f
+// must vanish up to the sampling's second order, whatever the arm's weight. Holding the filters'
+// inputs over a sample (the former step) delayed them by h / 2 against the undelayed lambda_f N Phi
+// of Y_f and left, on random arm 6 with gravity at 1 kHz, 0.0115 N m at the true parameters
+// (halving with h), which the law fitted into the force: 0.07 N after 8 s from an exact start.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+
+#include "apfc/model/rbd/random_chain.hpp"
+#include "apfc/scenario/run.hpp"
+
+namespace apfc {
+namespace {
+
+// max pe_norm over t in [1, 2] s of random arm 6 (gravity on, full parameters, theta_hat0 =
+// theta, adaptation frozen by a huge natural.gamma) sampled at rate [Hz]; and the same run's
+// max |lambda - lambda_hat| over that window
+void frozenRun(double rate, double& pe_max, double& lambda_err) {
+  const rbd::RandomArm arm = rbd::randomArm(6);
+  const auto dir = std::filesystem::temp_directory_path() / "apfc_sampled_prediction";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "arm_6.urdf") << arm.urdf;
+  const std::string file = (dir / "arm_6.yaml").string();
+  std::ofstream(file) << arm.scenarioYaml("arm_6.urdf")
+                      << "  adaptation: natural_composite\n  theta_hat0_scale: 1.0\n"
+                         "  natural:\n    gamma: 1e12\ninitial:\n  from_reference: true\n"
+                         "simulation:\n  mode: sampled\n  control_rate: "
+                      << rate << "\n  duration: 2\n  output_dt: 0.002\n";
+  const auto sc = loadScenario(file, {"robot.parameterization=full"});
+  const RunOutput out = runScenario(*sc);
+  ASSERT_TRUE(out.result.ok()) << out.result.message;
+  const TrajectoryLog& log = out.result.log;
+  const int ct = log.column("t"), cp = log.column("pe_norm");
+  const int cl = log.column("lambda_1"), ch = log.column("lambda_hat_1");
+  ASSERT_GE(cp, 0);
+  pe_max = lambda_err = 0.0;
+  for (long k = 0; k < log.numKeptRows(); ++k) {
+    if (log.at(k, ct) < 1.0) continue;
+    pe_max = std::max(pe_max, log.at(k, cp));
+    lambda_err = std::max(lambda_err, std::abs(log.at(k, cl) - log.at(k, ch)));
+  }
+}
+
+TEST(SampledPrediction, VanishesAtTheTrueParametersToSecondOrder) {
+  double pe1 = 0.0, pe2 = 0.0, lam1 = 0.0, lam2 = 0.0;
+  frozenRun(1000.0, pe1, lam1);
+  frozenRun(2000.0, pe2, lam2);
+  std::printf(
+      "pe_norm at theta: %.3g N m (1 kHz), %.3g N m (2 kHz); |lambda - lambda_hat| %.3g N\n", pe1,
+      pe2, lam1);
+  // the held inputs gave 0.0115 N m at 1 kHz and 0.0057 at 2 kHz
+  EXPECT_LT(pe1, 1e-3);
+  EXPECT_LT(pe2, 0.35 * pe1) << "not second order in h";
+  EXPECT_LT(lam1, 1e-2) << "the model multiplier at the true parameters";
+}
+
+}  // namespace
+}  // namespace apfc
