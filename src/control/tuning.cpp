@@ -181,15 +181,26 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
   const double grow = 1.0 + p.param_error;
   TuningResult t;
 
-  // K_v = omega_v M_hat(q0): the velocity loop's poles at omega_v on every joint at the start;
-  // half the budget to K_v along the path
-  double c_path = 0.0, minv_path = 0.0;
+  // K_v = omega_v M_s, half the budget to K_v along the path. The shape M_s: M_hat(q0) (the
+  // velocity loop's poles at omega_v on every joint at the start), or the path's harmonic mean
+  // H = (mean_path M_hat^-1)^-1 when M_hat(q0) is below the cap and H allows more: an inertia with a small
+  // eigenvalue whose direction turns along the path (a thin wrist) makes lambda_max(M_hat^-1 M0)
+  // large (random arm 15: omega_v 0.84 rad/s), while H is small along every such direction
+  double c_path = 0.0, c_harm = 0.0, minv_path = 0.0;
+  Matrix Minv_mean = Matrix::Zero(n, n);
   for (const Matrix& M : d.M) {
     c_path = std::max(c_path, largestGeneralised(d.M0, M));
     minv_path = std::max(minv_path, largestGeneralised(Matrix::Identity(n, n), M));
+    Minv_mean += M.llt().solve(Matrix::Identity(n, n));
   }
-  t.omega_v = std::min(o.bandwidth_max, 0.5 * o.loop_budget / (grow * p.Ts * c_path));
-  t.K_v = t.omega_v * 0.5 * (d.M0 + d.M0.transpose());
+  Matrix H = (Minv_mean / static_cast<double>(d.M.size())).llt().solve(Matrix::Identity(n, n));
+  H = 0.5 * (H + H.transpose()).eval();
+  for (const Matrix& M : d.M) c_harm = std::max(c_harm, largestGeneralised(H, M));
+  const bool harmonic =
+      c_harm < c_path && 0.5 * o.loop_budget / (grow * p.Ts * c_path) < o.bandwidth_max;
+  const double c_shape = harmonic ? c_harm : c_path;
+  t.omega_v = std::min(o.bandwidth_max, 0.5 * o.loop_budget / (grow * p.Ts * c_shape));
+  t.K_v = t.omega_v * (harmonic ? H : Matrix(0.5 * (d.M0 + d.M0.transpose())));
 
   // P = p I, raised if needed to satisfy (46) with a factor 2: p lambda_min(K_v) >= 1/2
   const double kv_min =

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <memory>
 
@@ -90,6 +91,32 @@ TEST(Tuning, DesignedGainsKeepTheSampledLoopStableOnRandomArms) {
                                        Matrix(g.Gamma1.asDiagonal()), g.composite_gain);
     EXPECT_NEAR(c.bound, g.margins.bound, 1e-12);
   }
+}
+
+// Random arm 15: a wrist whose small inertia turns along the path makes lambda_max(M_hat^-1
+// M_hat(q0)) large, so K_v = omega_v M_hat(q0) would be held to a low bandwidth (0.84 rad/s in the
+// suite's scenario); the path's harmonic mean as K_v's shape keeps the budget at a higher one.
+TEST(Tuning, HarmonicMeanShapeLiftsTheBandwidthOfATurningWrist) {
+  const auto t = makeTask(15, 1e-3);
+  const TuningProblem& p = t->problem;
+  const int n = t->model->nq();
+  auto rd = t->model->createData();
+  Matrix M0(n, n), M(n, n);
+  t->model->mass(p.theta_hat0, p.q0, *rd, M0);
+  double c_path = 0.0;
+  for (const PathSample& s : p.path) {
+    t->model->mass(p.theta_hat0, s.q, *rd, M);
+    const Eigen::GeneralizedSelfAdjointEigenSolver<Matrix> es(M0, M, Eigen::EigenvaluesOnly);
+    c_path = std::max(c_path, es.eigenvalues().maxCoeff());
+  }
+  const double omega_m0 = 0.5 / ((1.0 + p.param_error) * p.Ts * c_path);
+  const TuningResult g = designGains(p);
+  std::printf("arm 15: omega_v %.3g rad/s with K_v = omega_v M_hat(q0), %.3g designed\n", omega_m0,
+              g.omega_v);
+  EXPECT_LT(omega_m0, 10.0);
+  EXPECT_GT(g.omega_v, 5.0 * omega_m0);
+  EXPECT_TRUE(g.margins.stable()) << g.margins.violation();
+  EXPECT_LE(g.margins.bound, 1.0 + 1e-9);
 }
 
 TEST(Tuning, ExplicitGainsThatViolateTheMarginAreDetected) {
