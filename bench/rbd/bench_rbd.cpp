@@ -17,6 +17,7 @@
 #include "apfc/model/rbd/regressor.hpp"
 #include "apfc/model/rbd/rnea.hpp"
 #include "apfc/urdf/urdf_loader.hpp"
+#include "regressor_previous.hpp"
 #include "rnea_previous.hpp"
 
 #ifdef APFC_BENCH_WITH_KDL
@@ -145,7 +146,18 @@ void runRneaPrevious(benchmark::State& state, Fixture& f) {
     s = (s + 1) % kStates;
   }
 }
-// the previous regressor (blockwise products with the full A_i), the baseline of runRegressor
+// the previous one-pass regressor (carried axes as Motion pairs, one row at a time), the baseline
+// of runRegressor
+void runRegressorPrevious(benchmark::State& state, Fixture& f) {
+  int s = 0;
+  for (auto _ : state) {
+    apfc::rbd::bench::jointTorqueRegressorPrevious(f.chain, f.data, f.q[s], f.qd[s], f.qr_d[s],
+                                                   f.qdd[s], f.gravity, f.Y);
+    benchmark::DoNotOptimize(f.Y.data());
+    s = (s + 1) % kStates;
+  }
+}
+// the regressor before that (blockwise products with the full A_i), a second baseline
 void runRegressorBlockwise(benchmark::State& state, Fixture& f) {
   int s = 0;
   for (auto _ : state) {
@@ -162,6 +174,9 @@ void BM_apfc_iiwa_rnea(benchmark::State& st) { runRnea(st, iiwa()); }
 void BM_apfc_iiwa_rnea_previous_baseline(benchmark::State& st) { runRneaPrevious(st, iiwa()); }
 void BM_apfc_iiwa_coriolis_matrix(benchmark::State& st) { runCoriolis(st, iiwa()); }
 void BM_apfc_iiwa_regressor(benchmark::State& st) { runRegressor(st, iiwa()); }
+void BM_apfc_iiwa_regressor_previous_baseline(benchmark::State& st) {
+  runRegressorPrevious(st, iiwa());
+}
 void BM_apfc_iiwa_regressor_blockwise_baseline(benchmark::State& st) {
   runRegressorBlockwise(st, iiwa());
 }
@@ -171,6 +186,7 @@ BENCHMARK(BM_apfc_iiwa_rnea);
 BENCHMARK(BM_apfc_iiwa_rnea_previous_baseline);
 BENCHMARK(BM_apfc_iiwa_coriolis_matrix);
 BENCHMARK(BM_apfc_iiwa_regressor);
+BENCHMARK(BM_apfc_iiwa_regressor_previous_baseline);
 BENCHMARK(BM_apfc_iiwa_regressor_blockwise_baseline);
 
 // the RobotModel interface in the base parameterisation (a controller's view)
@@ -365,10 +381,14 @@ void BM_apfc_planar_regressor(benchmark::State& st) {
 }
 BENCHMARK(BM_apfc_planar_rnea)->DenseRange(2, 12);
 BENCHMARK(BM_apfc_planar_crba)->DenseRange(2, 12);
+void BM_apfc_planar_regressor_previous_baseline(benchmark::State& st) {
+  runRegressorPrevious(st, planar(static_cast<int>(st.range(0))));
+}
 void BM_apfc_planar_regressor_blockwise_baseline(benchmark::State& st) {
   runRegressorBlockwise(st, planar(static_cast<int>(st.range(0))));
 }
 BENCHMARK(BM_apfc_planar_regressor)->DenseRange(2, 12);
+BENCHMARK(BM_apfc_planar_regressor_previous_baseline)->DenseRange(2, 12);
 BENCHMARK(BM_apfc_planar_regressor_blockwise_baseline)->DenseRange(2, 12);
 
 }  // namespace
