@@ -291,6 +291,7 @@ void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef&
       double* y = Y.data() + 10 * i * ys;
       Motion* sx = &data.Sx[ui * static_cast<std::size_t>(n)];
       carryAndContract(data.X[ui], A, s, std::min(i, k1) - k0, sx + k0, y + k0, ys);
+      if (k0 == 0) zeroRows(y, ys, i + 1, n);
       if (i >= k1) continue;
       const JointKinematics& k = model.kinematics(i);
       const int r = i - k0;
@@ -300,8 +301,6 @@ void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef&
       }
       sx[i] = k.S;
       contractOwnAxis(k, A, y + i, ys);
-      if (k0 > 0) continue;
-      zeroRows(y, ys, i + 1, n);
     }
   }
 }
