@@ -20,15 +20,6 @@ namespace {
 #define APFC_INDEPENDENT_ROWS
 #endif
 
-// L(x) (3 x 6) with I x = L(x) [Ixx, Ixy, Ixz, Iyy, Iyz, Izz]^T for symmetric I.
-Eigen::Matrix<double, 3, 6> inertiaProductMap(const Eigen::Vector3d& x) {
-  Eigen::Matrix<double, 3, 6> L;
-  L << x(0), x(1), x(2), 0.0, 0.0, 0.0,  //
-      0.0, x(0), 0.0, x(1), x(2), 0.0,   //
-      0.0, 0.0, x(0), 0.0, x(1), x(2);
-  return L;
-}
-
 // Rows (joints) whose carried axes one sweep of the kernel keeps in its structure-of-arrays
 // workspace on the stack; a longer chain is swept in blocks of this many rows, the bodies' force
 // blocks formed again for each block.
@@ -157,10 +148,35 @@ void carryAndContract(const Pose& X, const ForceBlocks& A, CarriedAxes& s, int c
   }
 }
 
+// A revolute joint about a coordinate axis, a = sign e_j (most arms: every iiwa joint turns
+// about its z): j in 0..2, or -1 for any other axis.
+struct CoordinateAxis {
+  explicit CoordinateAxis(const Eigen::Vector3d& a) {
+    for (int c = 0; c < 3; ++c) {
+      if ((a(c) == 1.0 || a(c) == -1.0) && a((c + 1) % 3) == 0.0 && a((c + 2) % 3) == 0.0) {
+        j = c;
+        sign = a(c);
+      }
+    }
+  }
+  int j = -1;
+  double sign = 1.0;
+};
+
 // Joint i's own row of its body's columns, S_i^T A_i, through the joint type: revolute S = (a, 0)
 // loads the moment rows only, prismatic S = (0, a) the force rows only.
 void contractOwnAxis(const JointKinematics& k, const ForceBlocks& A, double* y, std::ptrdiff_t ys) {
-  if (k.type == JointType::Revolute) {
+  const CoordinateAxis e(k.S.w);
+  if (k.type == JointType::Revolute && e.j >= 0) {
+    // a = sign e_j: a x n_h = sign (.., -n_h,j+2 at j+1, n_h,j+1 at j+2), a^T n_I = sign n_I row j
+    const int j1 = (e.j + 1) % 3, j2 = (e.j + 2) % 3;
+    double* y_h = y + ys;
+    y[0] = 0.0;
+    y_h[e.j * ys] = 0.0;
+    y_h[j1 * ys] = -e.sign * A.n_h[j2];
+    y_h[j2 * ys] = e.sign * A.n_h[j1];
+    for (int c = 0; c < 6; ++c) y[(4 + c) * ys] = e.sign * A.n_I[e.j][c];
+  } else if (k.type == JointType::Revolute) {
     const Eigen::Vector3d& a = k.S.w;
     y[0] = 0.0;
     y[ys] = a(1) * A.n_h[2] - a(2) * A.n_h[1];
@@ -242,32 +258,6 @@ void twoVelocityPass(const Chain& model, ChainData& data, const VectorCRef& qd,
 
 }  // namespace
 
-Eigen::Matrix<double, 6, 10> bodyForceRegressor(const Motion& a, const Motion& v, const Motion& w) {
-  // f = I a + (v x* I w + w x* I v) / 2 with I = (m, h, I_O), a = (alpha, a_v), v = (omega, v_l),
-  // w = (omega_w, v_w); the mass terms of the moment cancel (v_l x v_w + v_w x v_l = 0):
-  //   n = I_O alpha + h x a_v + (omega x I_O omega_w + omega_w x I_O omega
-  //       + omega x (h x v_w) + omega_w x (h x v_l) + v_l x (omega_w x h) + v_w x (omega x h)) / 2
-  //   f = m (a_v + (omega x v_w + omega_w x v_l) / 2) + alpha x h
-  //       + (omega x (omega_w x h) + omega_w x (omega x h)) / 2
-  Eigen::Matrix<double, 6, 10> A;
-  const Eigen::Matrix3d S_om = skew(v.w);
-  const Eigen::Matrix3d S_omw = skew(w.w);
-  // mass column
-  A.block<3, 1>(0, 0).setZero();
-  A.block<3, 1>(3, 0) = a.v + 0.5 * (v.w.cross(w.v) + w.w.cross(v.v));
-  // first-moment columns: with [a]x[b]x - [b]x[a]x = [a x b]x the moment part is
-  // -[a_v]x + [v_l x omega_w + v_w x omega]x / 2
-  A.block<3, 3>(0, 1) = 0.5 * skew(v.v.cross(w.w) + w.v.cross(v.w)) - skew(a.v);
-  A.block<3, 3>(3, 1).noalias() = 0.5 * (S_om * S_omw + S_omw * S_om);
-  A.block<3, 3>(3, 1) += skew(a.w);
-  // rotational-inertia columns: I_O alpha + (omega x I_O omega_w + omega_w x I_O omega) / 2
-  A.block<3, 6>(0, 4) = inertiaProductMap(a.w);
-  A.block<3, 6>(0, 4).noalias() += 0.5 * (S_om * inertiaProductMap(w.w));
-  A.block<3, 6>(0, 4).noalias() += 0.5 * (S_omw * inertiaProductMap(v.w));
-  A.block<3, 6>(3, 4).setZero();
-  return A;
-}
-
 void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef& q,
                           const VectorCRef& qd, const VectorCRef& qr_d, const VectorCRef& qr_dd,
                           const Eigen::Vector3d& gravity, MatrixRef Y) {
@@ -301,50 +291,6 @@ void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef&
       }
       sx[i] = k.S;
       contractOwnAxis(k, A, y + i, ys);
-    }
-  }
-}
-
-void jointTorqueRegressorBlockwise(const Chain& model, ChainData& data, const VectorCRef& q,
-                                   const VectorCRef& qd, const VectorCRef& qr_d,
-                                   const VectorCRef& qr_dd, const Eigen::Vector3d& gravity,
-                                   MatrixRef Y) {
-  const int n = model.nq();
-  assert(qd.size() == n && qr_d.size() == n && qr_dd.size() == n);
-  assert(Y.rows() == n && Y.cols() == 10 * n);
-  updateJointPlacements(model, data, q);
-  updateSubspacesInBodies(model, data);
-  Y.setZero();
-
-  // forward pass of the Slotine-Li recursion (as in slotineLiRnea), then the blocks of body i
-  Motion v_parent;
-  Motion w_parent;
-  Motion a_parent;
-  a_parent.v = -gravity;
-  Vector6 s;
-  for (int i = 0; i < n; ++i) {
-    const auto ui = static_cast<std::size_t>(i);
-    const Pose& X = data.X[ui];
-    const Motion& S = model.kinematics(i).S;
-    const Motion vJ = S * qd(i);
-    const Motion wJ = S * qr_d(i);
-    Motion& v = data.v[ui];
-    Motion& w = data.w[ui];
-    Motion& a = data.a[ui];
-    v = toChild(X, v_parent) + vJ;
-    w = toChild(X, w_parent) + wJ;
-    a = toChild(X, a_parent) + S * qr_dd(i) + (cross(v, wJ) + cross(w, vJ)) * 0.5;
-    v_parent = v;
-    w_parent = w;
-    a_parent = a;
-
-    const Eigen::Matrix<double, 6, 10> A = bodyForceRegressor(a, v, w);
-    const std::size_t row = ui * static_cast<std::size_t>(n);
-    for (int k = 0; k <= i; ++k) {
-      const Motion& Sk = data.Sx[row + static_cast<std::size_t>(k)];
-      s.head<3>() = Sk.w;
-      s.tail<3>() = Sk.v;
-      Y.block<1, 10>(k, 10 * i).noalias() = s.transpose() * A;
     }
   }
 }
