@@ -67,6 +67,10 @@ task:
   excitation: {amplitude: 0.35, period: 4.0, cycles: 3, clearance: 0.1}
   approach: {accel_time: 0.2}
   retract: {accel_time: 0.02, stop_time: 0.3}
+  # two samples above the threshold for a contact: with one, the retract's 0.02 s acceleration
+  # right after the release crossed it for a single sample (0.894 against 0.879 N at 24.927 s, a
+  # false detection); two cost 1 ms of latency (4.9 ms against 3.9 ms, goal 5 ms)
+  detector: {on_samples: 2}
 phases:
   - {kind: excite, name: excite}
   - {kind: move, name: move_to_hover, height: 0.05, duration: 2.0, calibrate: true, settle: 0.2}
