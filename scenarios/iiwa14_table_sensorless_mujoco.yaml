@@ -16,9 +16,9 @@
 #  - mujoco.solref: contact time constant 5 ms (the MJCF's 20 ms is MuJoCo's default, a soft
 #    table on which the rigid-constraint model of the estimate no longer holds; 5 ms is 50 MuJoCo
 #    steps).
-# Measured (tests/mujoco/joint_dynamics_task.cpp): second-half max |lambda_mj - lambda_d| 0.64 N;
-# the same file on the analytic plant 0.51 N; floor 0.10 N, so floor + 0.05 lambda_d = 0.60 N:
-# met on the analytic plant, missed by 0.03 N on MuJoCo, whose dry friction costs 0.25 N (0.38 N
+# Measured (tests/mujoco/joint_dynamics_task.cpp): second-half max |lambda_mj - lambda_d| 0.73 N;
+# the same file on the analytic plant 0.46 N; floor 0.10 N, so floor + 0.05 lambda_d = 0.60 N:
+# met on the analytic plant, missed by 0.12 N on MuJoCo, whose dry friction costs 0.23 N (0.49 N
 # with frictionloss 0). The hand gains this file named before reached 0.47 N with the joint terms
 # at their URDF values, 1.60 N with them 20 % low as well.
 name: iiwa14_table_sensorless_mujoco

@@ -202,7 +202,7 @@ TEST(PhaseScenarios, TheLoaderRefusesBadPhases) {
                                             "{kind: approach, name: approach, speed: 0.05",
                                             "{kind: approach, name: approach, speed: -0.05"));
   EXPECT_NE(e1.find("_phase_test_"), std::string::npos);
-  EXPECT_NE(e1.find(":74: phases[4].speed: expected a number > 0"), std::string::npos) << e1;
+  EXPECT_NE(e1.find(":78: phases[4].speed: expected a number > 0"), std::string::npos) << e1;
   EXPECT_EQ(e1.find('\n'), std::string::npos);
   const std::string e2 =
       loadError(withText("paper_2link_approach_mujoco", "{kind: ramp,", "{kind: rampp,"));
