@@ -33,6 +33,11 @@ CompositeAdaptation::CompositeAdaptation(const RobotModel& model,
   // same bits as the dense product (the other terms are exact zeros)
   diagonal_ = Gamma1_inv_.isDiagonal(0.0);
   Gamma1_inv_diag_ = Gamma1_inv_.diagonal();
+  if (prm_.least_squares && prm_.gain > 0.0) {
+    metric_ =
+        std::make_unique<CompositeMetric>(l_, prm_.filter_bandwidth, prm_.forgetting, prm_.cutoff);
+    De_ = (prm_.filter_bandwidth / prm_.gain) * Gamma1;
+  }
 }
 
 void CompositeAdaptation::initialState(double t0, const JointStart& start, VectorRef x) {
@@ -45,6 +50,7 @@ void CompositeAdaptation::initialState(double t0, const JointStart& start, Vecto
   t_rec_ = t_id_ = t0;
   id_sigma_min_ = id_rank_ = 0.0;
   pe_.setZero();
+  if (metric_) metric_->reset(t0);
 }
 
 Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
@@ -58,12 +64,22 @@ Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
   pe_.noalias() = Yf_ * x.head(l_);
   pe_ -= tf_;
   tmp_l_.noalias() = Yf_.transpose() * pe_;
-  ytx_ += prm_.gain * tmp_l_;
+  // the least-squares metric: - lambda_f P Y_f^T e beside the tracking term, else k_e in Gamma1's
+  if (metric_) {
+    if (metric_->due(p.t)) {
+      metric_->record(p.t, Yf_);
+      metric_->refresh(De_);
+    }
+    metric_->apply(tmp_l_);
+  } else {
+    ytx_ += prm_.gain * tmp_l_;
+  }
   if (diagonal_) {
     xdot.head(l_) = -(Gamma1_inv_diag_.cwiseProduct(ytx_));
   } else {
     xdot.head(l_).noalias() = -Gamma1_inv_ * ytx_;
   }
+  if (metric_) xdot.head(l_) -= tmp_l_;
   if (p.t >= t_rec_ + kRecordPeriod) record(p.t);
   return Status::Ok;
 }

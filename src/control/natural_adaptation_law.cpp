@@ -96,7 +96,13 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
     k_e_ = composite->gain;
     lf_ = composite->filter_bandwidth;
     tpf_ = std::make_unique<TangentPredictionFilter>(model, constraint, lf_);
+    if (composite->least_squares && k_e_ > 0.0) {
+      metric_ =
+          std::make_unique<CompositeMetric>(l_, lf_, composite->forgetting, composite->cutoff);
+      De_ = Matrix::Zero(l_, l_);
+    }
   }
+  gc_ = Vector::Zero(l_);
   Yf_ = Matrix::Zero(n_, l_);
   tf_ = Vector::Zero(n_);
   pe_ = Vector::Zero(n_);
@@ -105,13 +111,26 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
   stepped_.assign(links_, 0);
 }
 
-void NaturalAdaptationLaw::initialState(double, const JointStart& start, VectorRef x) {
+void NaturalAdaptationLaw::initialState(double t0, const JointStart& start, VectorRef x) {
   x.head(l_) = theta_hat0_;
   if (tpf_) {
     auto xf = x.tail(tpf_->stateSize());
     if (!start.known || tpf_->initialState(start.q0, start.qd0, xf) != Status::Ok) xf.setZero();
   }
   pe_.setZero();
+  if (metric_) metric_->reset(t0);
+}
+
+void NaturalAdaptationLaw::plainMetric(const VectorCRef& x) noexcept {
+  // lambda_f / k_e times the natural law's metric: gamma_i tr(J^-1 A J^-1 B) per link,
+  // gamma_j / x_j^2 per scalar (the rate -gamma^-1 metric^-1 g of the tracking form)
+  const double c = lf_ / k_e_;
+  for (int i = 0; i < links_; ++i)
+    De_.block<10, 10>(10 * i, 10 * i) = (c * gamma_(i)) * rbd::logDetMetric(x.segment<10>(10 * i));
+  for (int j = 0; j < extra_; ++j) {
+    const int k = 10 * links_ + j;
+    De_(k, k) = c * gamma_(links_ + j) / (x(k) * x(k));
+  }
 }
 
 Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
@@ -124,7 +143,19 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
     if (st != Status::Ok) return st;
     pe_.noalias() = Yf_ * x.head(l_);
     pe_ -= tf_;
-    g_.noalias() += k_e_ * (Yf_.transpose() * pe_);
+    if (metric_) {
+      // normalised per direction: its rate lambda_f P Y_f^T e, added after the tracking term's
+      gc_.noalias() = Yf_.transpose() * pe_;
+      if (metric_->due(p.t)) {
+        metric_->record(p.t, Yf_);
+        plainMetric(x.head(l_));
+        metric_->refresh(De_);
+      }
+      metric_->apply(gc_);
+      if (!gc_.allFinite()) return Status::NonFinite;
+    } else {
+      g_.noalias() += k_e_ * (Yf_.transpose() * pe_);
+    }
   }
   if (!g_.allFinite()) return Status::NonFinite;
   // the natural gradient: J_dot = -gamma^-1 J G J per link, x_dot = -x^2 g / gamma per scalar
@@ -138,6 +169,7 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
     const int k = 10 * links_ + j;
     xdot(k) = -x(k) * x(k) * g_(k) / gamma_(links_ + j);
   }
+  if (metric_) xdot.head(l_) -= gc_;
   return Status::Ok;
 }
 

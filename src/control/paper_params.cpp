@@ -66,6 +66,16 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
        "composite: prediction-error weight k_e."},
       {"composite.filter_bandwidth", "number", defaultText(d.composite.filter_bandwidth), "1/s",
        "> 0", "composite: bandwidth of the torque/regressor filter."},
+      {"composite.metric", "string", "(least_squares when composite.gain is designed, else plain)",
+       "", "plain, least_squares",
+       "composite: the prediction-error term's metric; least_squares normalises it per direction "
+       "(P^-1 a forgetting average of Y_f^T Y_f, docs/tuning.md) so that every direction above "
+       "composite.cutoff converges at composite.filter_bandwidth."},
+      {"composite.forgetting", "number", defaultText(d.composite.forgetting), "1/s", "[0, 1e3]",
+       "composite, least_squares: forgetting rate of the Gram average (0: since the start)."},
+      {"composite.cutoff", "number", defaultText(d.composite.cutoff), "", "(0, 1e6]",
+       "composite, least_squares: the relative eigenvalue below which a direction keeps the "
+       "plain law's pace."},
       {"natural.gamma", "vector", "(from Gamma1)", "", "> 0",
        "natural: weight of each link's divergence, then of each extra parameter (L + E; a "
        "scalar: all); default Gamma1_mm theta_hat0_m^2 per link (its mass entry)."},
@@ -155,6 +165,8 @@ std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) 
   noteRange(bad, "momentum_observer.gain", momentum_observer.gain);
   noteRange(bad, "composite.gain", composite.gain);
   noteRange(bad, "composite.filter_bandwidth", composite.filter_bandwidth);
+  noteRange(bad, "composite.forgetting", composite.forgetting);
+  noteRange(bad, "composite.cutoff", composite.cutoff);
   noteRange(bad, "inertia_floor", inertia_floor);
   if (theta_min.size() != 0 || theta_max.size() != 0) {
     if (theta_min.size() != l) note(bad, "theta_min", "expected " + std::to_string(l) + " entries");

@@ -155,6 +155,18 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
   } else {
     p.composite.filter_bandwidth = rd.unchecked("controller.composite.filter_bandwidth");
   }
+  // the composite term's metric: normalised per direction when its gain is designed, the plain
+  // term when the file names the gain (its results stay as they were)
+  if (composite) {
+    const std::string metric =
+        rd.has("controller.composite.metric")
+            ? rd.choice("controller.composite.metric", {"plain", "least_squares"})
+            : (is_filled("composite.gain") ? "least_squares" : "plain");
+    rd.record("controller.composite.metric", metric);
+    p.composite.least_squares = metric == "least_squares";
+    p.composite.forgetting = rd.unchecked("controller.composite.forgetting");
+    p.composite.cutoff = rd.unchecked("controller.composite.cutoff");
+  }
   if (!have_problem) return;
 
   // the margins of the gains in effect; a violation of explicit gains is warned about

@@ -52,6 +52,19 @@ struct CompositeAdaptationParams {
   // the filters are advanced exactly for a held input, so any lambda_f h is stable.
   // Scenario key composite.filter_bandwidth.
   double filter_bandwidth = 10.0;
+  // The prediction-error term's metric (composite_metric.hpp): false, the plain -k_e Gamma1^-1
+  // Y_f^T e; true, normalised per direction, -lambda_f P Y_f^T e with P^-1 a forgetting average
+  // of Y_f^T Y_f plus cutoff times the plain law's metric, so that every direction above the
+  // cutoff converges at lambda_f (the design's omega_a). The designed default (controller.tuning:
+  // auto with composite.gain designed). Scenario key composite.metric: plain | least_squares.
+  bool least_squares = false;
+  // Its forgetting rate beta [1/s], finite, >= 0 (0: the average since the start). Scenario key
+  // composite.forgetting.
+  double forgetting = 0.05;
+  // Its cutoff rho, finite, > 0: the generalised eigenvalue (against the plain law's metric, the
+  // strongest direction at about 1) below which a direction stays at the plain law's pace.
+  // Scenario key composite.cutoff.
+  double cutoff = 1e-3;
 };
 
 // The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);

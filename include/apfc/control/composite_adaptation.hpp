@@ -2,7 +2,9 @@
 // term plus the tangent-space prediction error e = Y_f theta_hat - tau_f,
 //   theta_hat_dot = -Gamma1^-1 (Y^T xb2 + k_e Y_f^T e),
 // with Y_f, tau_f from the TangentPredictionFilter. Block x = [theta_hat (l); Psi (n l); tau_f (n)];
-// the filters advance exactly for a held input.
+// the filters advance exactly for a held input. With params.least_squares the prediction-error
+// term is normalised per direction (composite_metric.hpp): theta_hat_dot = -Gamma1^-1 Y^T xb2 -
+// lambda_f P Y_f^T e, P^-1 = G_bar + rho D_e, D_e = lambda_f Gamma1 / k_e.
 //
 // Identifiability record (diagnostic, not state): Gram = integral Y_f^T Y_f dt (l x l),
 // accumulated by the rectangle rule on a 10 ms grid of the evaluations (O(n l^2) once per grid
@@ -10,6 +12,9 @@
 // of records when the log reads the signals, outside the controller's update.
 #pragma once
 
+#include <memory>
+
+#include "apfc/control/composite_metric.hpp"
 #include "apfc/control/parameter_adaptation.hpp"
 
 namespace apfc {
@@ -44,12 +49,14 @@ class CompositeAdaptation final : public ParameterAdaptation {
   bool diagonal_ = false;
   CompositeAdaptationParams prm_;
   TangentPredictionFilter tpf_;
-  Matrix Yf_;                  // filtered regressor (n x l)
-  Vector tf_, pe_;             // tau_f, prediction error (n)
-  Vector ytx_, tmp_l_;         // (l)
-  Matrix gram_;                // identifiability record (l x l)
-  double t_rec_ = 0.0;         // time of the last record
-  mutable double t_id_ = 0.0;  // record time of the last summary
+  Matrix Yf_;                                // filtered regressor (n x l)
+  Vector tf_, pe_;                           // tau_f, prediction error (n)
+  Vector ytx_, tmp_l_;                       // (l)
+  Matrix gram_;                              // identifiability record (l x l)
+  std::unique_ptr<CompositeMetric> metric_;  // the least-squares metric (least_squares)
+  Matrix De_;                                // its plain-law metric lambda_f Gamma1 / k_e
+  double t_rec_ = 0.0;                       // time of the last record
+  mutable double t_id_ = 0.0;                // record time of the last summary
   mutable double id_sigma_min_ = 0.0, id_rank_ = 0.0;
   mutable Eigen::SelfAdjointEigenSolver<Matrix> gram_eig_;
 };

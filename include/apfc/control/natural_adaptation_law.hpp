@@ -19,6 +19,14 @@
 // each pseudo-inertia stays consistent, so M(theta_hat) stays positive definite without an
 // inertia floor. Works on the rate it is given, so a projector's change is followed too.
 //
+// Composite term normalised per direction (composite->least_squares; composite_metric.hpp): the
+// prediction-error part of the rate is -lambda_f P Y_f^T e instead of -k_e (gamma metric)^-1 Y_f^T
+// e, P^-1 = G_bar + rho D_e with D_e = lambda_f / k_e blockdiag(gamma_i metric(J_hat_i),
+// gamma_j / x_j^2), the same law's metric at theta_hat (refreshed with P on the 10 ms grid): in
+// the directions the data do not resolve the natural law's composite term, in the others the
+// least-squares rate lambda_f. Its rate is added to the tracking term's before the step, so the
+// exponential map keeps every pseudo-inertia positive definite as before.
+//
 // Block x = [theta_hat (l)] (tracking) or [theta_hat (l); Psi (n l); tau_f (n)] (composite).
 // Real-time safe after construction.
 #pragma once
@@ -28,6 +36,7 @@
 #include <memory>
 #include <vector>
 
+#include "apfc/control/composite_metric.hpp"
 #include "apfc/control/parameter_adaptation.hpp"
 
 namespace apfc {
@@ -71,9 +80,14 @@ class NaturalAdaptationLaw final : public ParameterAdaptation {
   Vector theta_hat0_, gamma_;
   double k_e_ = 0.0, lf_ = 0.0;
   std::unique_ptr<TangentPredictionFilter> tpf_;
-  Matrix Yf_;       // filtered regressor (n x l)
-  Vector tf_, pe_;  // tau_f, prediction error (n)
-  Vector g_;        // Euclidean gradient (l)
+  Matrix Yf_;                                // filtered regressor (n x l)
+  Vector tf_, pe_;                           // tau_f, prediction error (n)
+  Vector g_;                                 // Euclidean gradient (l)
+  std::unique_ptr<CompositeMetric> metric_;  // the least-squares metric (least_squares)
+  Matrix De_;                                // its plain-law metric at theta_hat (l x l)
+  Vector gc_;                                // composite gradient, then its rate (l)
+  // D_e at the parameters x (l)
+  void plainMetric(const VectorCRef& x) noexcept;
   // the pseudo-inertias of the last step and which links it stepped (the others by Euler), for
   // pi_lambda_min, computed when the signals are read rather than in every step
   mutable std::vector<Eigen::Matrix4d> J_last_;
