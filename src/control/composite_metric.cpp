@@ -33,7 +33,7 @@ void CompositeMetric::record(double t, const MatrixCRef& Yf) noexcept {
   R_ *= decay;
   R_.selfadjointView<Eigen::Lower>().rankUpdate(Yf.transpose(), kGrid);
   w_ = decay * w_ + kGrid;
-  w0_ *= decay;
+  w0_ *= std::exp(-rate_ * kGrid);
   t_next_ = t + kGrid;
 }
 
