@@ -1,5 +1,6 @@
 // Real-time safety of the per-sample calls of the arm building blocks: the natural adaptation's
-// gradient, rate and step, the natural law of the controller (composite form), and the joint friction model's M, bias and regressor make no heap
+// gradient, rate and step, the natural law of the controller (composite form, plain and normalised), the
+// normalised composite law, and the joint friction model's M, bias and regressor make no heap
 // allocation after construction (counting operator new, and Eigen's EIGEN_RUNTIME_NO_MALLOC guard
 // in a copy of the core built for it; tests/estimation/CMakeLists.txt).
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 #include <memory>
 
 #include "apfc/constraint/task_plane.hpp"
+#include "apfc/control/composite_adaptation.hpp"
 #include "apfc/control/natural_adaptation.hpp"
 #include "apfc/control/natural_adaptation_law.hpp"
 #include "apfc/model/joint_friction_model.hpp"
@@ -79,7 +81,11 @@ TEST(ArmRealtime, NaturalAdaptationAndFrictionModelDoNotAllocate) {
   EXPECT_GT(law.minEigenvalue(z), 0.0);
 }
 
-TEST(ArmRealtime, NaturalAdaptationLawDoesNotAllocate) {
+class ArmRealtimeLaw : public ::testing::TestWithParam<bool> {};
+
+// the natural law (composite form) with the plain and with the normalised composite term, whose
+// record and factorisation run every 10 samples
+TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   const rbd::RandomArm arm = rbd::randomArm(2);
   auto chain = std::make_shared<const rbd::Chain>(arm.chain);
   rbd::ChainRobotModelOptions opt;
@@ -89,6 +95,7 @@ TEST(ArmRealtime, NaturalAdaptationLawDoesNotAllocate) {
   const int n = model.nq(), l = model.numParameters();
   CompositeAdaptationParams cp;
   cp.gain = 1.0;
+  cp.least_squares = GetParam();
   const Vector theta0 = 0.8 * model.parameters();
   NaturalAdaptationLaw law(model, plane, theta0, Vector::Ones(n), &cp);
   Vector x(law.stateSize()), xdot(law.stateSize()), q = arm.q0, qd = Vector::Constant(n, 0.3);
@@ -103,7 +110,43 @@ TEST(ArmRealtime, NaturalAdaptationLawDoesNotAllocate) {
     if (pass == 1) guard = std::make_unique<NoAllocScope>();
     for (int k = 0; k < 100; ++k) {
       const VectorCRef qr(q), qdr(qd), taur(tau);
-      const AdaptationPoint ap{1e-3 * k, qr, qdr, Y, xb2, taur};
+      const AdaptationPoint ap{1e-3 * (k + 100 * pass), qr, qdr, Y, xb2, taur};
+      ASSERT_EQ(law.rate(ap, x, xdot), Status::Ok);
+      law.advance(1e-3, xdot, x);
+    }
+    if (guard) {
+      EXPECT_EQ(guard->news(), 0);
+      EXPECT_EQ(guard->eigenFailures(), 0) << g_first_eigen_failure;
+    }
+  }
+  EXPECT_TRUE(x.allFinite());
+}
+
+INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Bool());
+
+TEST(ArmRealtime, NormalisedCompositeLawDoesNotAllocate) {
+  const rbd::RandomArm arm = rbd::randomArm(2);
+  auto chain = std::make_shared<const rbd::Chain>(arm.chain);
+  const rbd::ChainRobotModel model(chain, Eigen::Vector3d(0, 0, -9.81));
+  const TaskPlaneConstraint plane(chain, Eigen::Vector3d(0, 0, -1), arm.plane_offset);
+  const int n = model.nq(), l = model.numParameters();
+  CompositeAdaptationParams cp;
+  cp.gain = 1.0;
+  cp.least_squares = true;
+  const Vector theta0 = 0.8 * model.parameters();
+  CompositeAdaptation law(model, plane, theta0, Matrix::Identity(l, l), cp);
+  Vector x(law.stateSize()), xdot(law.stateSize()), q = arm.q0, qd = Vector::Constant(n, 0.3);
+  const Vector tau = Vector::Constant(n, 0.5), xb2 = Vector::Constant(n, 0.01);
+  Matrix Y(n, l);
+  auto data = model.createData();
+  model.regressor(q, qd, qd, qd, *data, Y);
+  law.initialState(0.0, JointStart{theta0, q, qd, true}, x);
+  for (int pass = 0; pass < 2; ++pass) {
+    std::unique_ptr<NoAllocScope> guard;
+    if (pass == 1) guard = std::make_unique<NoAllocScope>();
+    for (int k = 0; k < 100; ++k) {
+      const VectorCRef qr(q), qdr(qd), taur(tau);
+      const AdaptationPoint ap{1e-3 * (k + 100 * pass), qr, qdr, Y, xb2, taur};
       ASSERT_EQ(law.rate(ap, x, xdot), Status::Ok);
       law.advance(1e-3, xdot, x);
     }

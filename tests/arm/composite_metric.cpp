@@ -1,0 +1,156 @@
+// The composite term normalised per direction (control/composite_metric.hpp): on a linear
+// regression whose singular values spread over 1e3, every direction's error decays at the designed
+// rate omega_a where the plain composite term leaves the weak one still; P^-1 stays symmetric
+// positive definite and between its bounds; in the natural law the pseudo-inertias stay positive
+// definite with the normalised term.
+#include "apfc/control/composite_metric.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+
+#include "apfc/constraint/task_plane.hpp"
+#include "apfc/control/natural_adaptation_law.hpp"
+#include "apfc/model/rbd/chain_robot_model.hpp"
+#include "apfc/model/rbd/pseudo_inertia.hpp"
+#include "apfc/model/rbd/random_chain.hpp"
+
+namespace apfc {
+namespace {
+
+constexpr double kRate = 2.0;  // omega_a [1/s]
+constexpr double kH = 1e-3;    // sample [s]
+
+// W(t) (1 x 3): three sines of amplitudes sigma, so that the Gram average is diag(sigma^2 / 2)
+Matrix regressor(double t, const Eigen::Vector3d& sigma) {
+  Matrix W(1, 3);
+  W << sigma(0) * std::sin(23.0 * t), sigma(1) * std::sin(37.0 * t + 0.4),
+      sigma(2) * std::sin(51.0 * t + 1.1);
+  return W;
+}
+
+// theta_tilde after T of theta_tilde_dot = -rate(W^T W theta_tilde), sampled at kH, from ones;
+// normalised: the metric's omega_a P, else the plain law omega_a D_e^-1 with D_e = sigma_0^2 / 2
+Eigen::Vector3d run(bool normalised, const Eigen::Vector3d& sigma, double T) {
+  CompositeMetric metric(3, kRate, 0.0, 1e-8);
+  const Matrix De = 0.5 * sigma(0) * sigma(0) * Matrix::Identity(3, 3);
+  metric.reset(0.0);
+  Vector x = Vector::Ones(3), g(3);
+  for (int k = 0; k * kH < T; ++k) {
+    const double t = k * kH;
+    const Matrix W = regressor(t, sigma);
+    g = W.transpose() * (W * x);
+    if (normalised) {
+      if (metric.due(t)) {
+        metric.record(t, W);
+        EXPECT_TRUE(metric.refresh(De));
+      }
+      EXPECT_TRUE(metric.apply(g));
+    } else {
+      g = kRate * De.inverse() * g;
+    }
+    x -= kH * g;
+  }
+  return x;
+}
+
+TEST(CompositeMetric, EveryDirectionConvergesAtTheDesignedRate) {
+  const Eigen::Vector3d sigma(1.0, 0.0316, 1e-3);  // singular values spread over 1e3
+  const double T = 3.0;
+  const Eigen::Vector3d ls = run(true, sigma, T), plain = run(false, sigma, T);
+  for (int i = 0; i < 3; ++i) {
+    // the error along each direction decays at omega_a within a factor 1.5 (after the record's
+    // first filter time constants): e^(-T omega_a / 1.5) .. e^(-1.5 T omega_a)
+    const double rate = -std::log(std::abs(ls(i))) / T;
+    EXPECT_GT(rate, kRate / 1.5) << "direction " << i << ": " << ls.transpose();
+    EXPECT_LT(rate, 1.5 * kRate) << "direction " << i << ": " << ls.transpose();
+  }
+  // the plain term: the strongest direction at omega_a, the weakest 1e-6 times slower
+  EXPECT_LT(std::abs(plain(0)), std::exp(-kRate * T / 1.5));
+  EXPECT_GT(std::abs(plain(2)), 0.999);
+  EXPECT_GT(std::abs(plain(1)), 0.99);
+}
+
+TEST(CompositeMetric, InverseGainStaysSymmetricPositiveDefiniteAndBounded) {
+  const int l = 4;
+  const double rho = 1e-3;
+  CompositeMetric metric(l, 30.0, 0.5, rho);
+  const Matrix De = Matrix::Identity(l, l);
+  metric.reset(0.0);
+  double wmax = 0.0;
+  for (int k = 0; k < 3000; ++k) {
+    const double t = 1e-3 * k;
+    // a rank-2 regressor that turns, with bursts 100 times the plain metric's size
+    Matrix W(2, l);
+    const double a = (k / 500) % 2 == 0 ? 1.0 : 10.0;
+    W << a * std::cos(3.0 * t), a * std::sin(3.0 * t), 0.0, 0.0, 0.0, 0.0, std::sin(7.0 * t), 0.0;
+    if (!metric.due(t)) continue;
+    metric.record(t, W);
+    wmax = std::max(wmax, (W.transpose() * W).eval().norm());
+    ASSERT_TRUE(metric.refresh(De));
+    const Matrix A = metric.inverseGain().selfadjointView<Eigen::Lower>();
+    const Eigen::SelfAdjointEigenSolver<Matrix> eig(A);
+    // rho D_e <= P^-1 <= (max(1, lambda_max(W^T W)) + rho) D_e
+    EXPECT_GE(eig.eigenvalues().minCoeff(), rho * (1.0 - 1e-9)) << "t " << t;
+    EXPECT_LE(eig.eigenvalues().maxCoeff(), std::max(1.0, wmax) + rho) << "t " << t;
+    // the direction no data reach keeps the floor rho, plus the forgotten start term
+    EXPECT_LT(A(3, 3), rho + std::exp(-30.0 * t) / (30.0 * (t + 1e-2)) + 1e-12);
+  }
+  // P = A^-1 applied: omega_a A^-1 v
+  const Matrix A = metric.inverseGain().selfadjointView<Eigen::Lower>();
+  Vector v = Vector::Ones(l);
+  const Vector expect = 30.0 * A.ldlt().solve(v);
+  ASSERT_TRUE(metric.apply(v));
+  EXPECT_LT((v - expect).norm(), 1e-9 * expect.norm());
+  // a metric that is not positive definite is refused and the last P kept
+  ASSERT_FALSE(metric.refresh(-De));
+  Vector w = Vector::Ones(l);
+  ASSERT_TRUE(metric.apply(w));
+  EXPECT_LT((w - expect).norm(), 1e-9 * expect.norm());
+}
+
+TEST(CompositeMetric, NaturalLawKeepsThePseudoInertiasPositiveDefinite) {
+  // random arm 2 with the normalised composite term, a far-off start and a large gain: every
+  // step's pseudo-inertias stay positive definite (the exponential map of the combined rate)
+  const rbd::RandomArm arm = rbd::randomArm(2);
+  auto chain = std::make_shared<const rbd::Chain>(arm.chain);
+  rbd::ChainRobotModelOptions opt;
+  opt.parameterisation = rbd::Parameterisation::Full;
+  const rbd::ChainRobotModel model(chain, Eigen::Vector3d(0, 0, -9.81), opt);
+  const TaskPlaneConstraint plane(chain, Eigen::Vector3d(0, 0, -1), arm.plane_offset);
+  const int n = model.nq(), l = model.numParameters();
+  CompositeAdaptationParams cp;
+  cp.gain = 10.0;
+  cp.filter_bandwidth = 30.0;
+  cp.least_squares = true;
+  cp.cutoff = 1e-6;
+  const Vector theta0 = 0.3 * model.parameters();
+  NaturalAdaptationLaw law(model, plane, theta0, Vector::Ones(n), &cp);
+  Vector x(law.stateSize()), xdot(law.stateSize()), q = arm.q0, qd(n);
+  auto data = model.createData();
+  Matrix Y(n, l);
+  const JointStart start{theta0, q, Vector::Zero(n), true};
+  law.initialState(0.0, start, x);
+  const Vector xb2 = Vector::Constant(n, 0.01), q0 = arm.q0;
+  for (int k = 0; k < 2000; ++k) {
+    const double t = 1e-3 * k;
+    for (int j = 0; j < n; ++j) {
+      q(j) = q0(j) + 0.3 * std::sin((1.0 + 0.3 * j) * t);
+      qd(j) = 0.3 * (1.0 + 0.3 * j) * std::cos((1.0 + 0.3 * j) * t);
+    }
+    model.regressor(q, qd, qd, qd, *data, Y);
+    const Vector tau = Y * model.parameters();  // the torque of the true parameters
+    const VectorCRef qr(q), qdr(qd), taur(tau);
+    const AdaptationPoint ap{t, qr, qdr, Y, xb2, taur};
+    ASSERT_EQ(law.rate(ap, x, xdot), Status::Ok) << "t " << t;
+    law.advance(1e-3, xdot, x);
+    for (int i = 0; i < n; ++i)
+      ASSERT_GT(rbd::pseudoInertiaMinEigenvalue(x.segment<10>(10 * i)), 0.0)
+          << "link " << i + 1 << " at t " << t;
+  }
+  EXPECT_TRUE(x.allFinite());
+}
+
+}  // namespace
+}  // namespace apfc
