@@ -17,6 +17,8 @@ CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double c
       rho_(cutoff),
       R_(Matrix::Zero(l, l)),
       A_(Matrix::Zero(l, l)),
+      P_(Matrix::Zero(l, l)),
+      pv_(Vector::Zero(l)),
       llt_{Eigen::LLT<Matrix>(l), Eigen::LLT<Matrix>(l)} {}
 
 void CompositeMetric::reset(double t0) noexcept {
@@ -45,14 +47,17 @@ bool CompositeMetric::refresh(const MatrixCRef& De) noexcept {
   llt_[next].compute(A_);
   if (llt_[next].info() != Eigen::Success) return false;
   cur_ = next;
+  // P itself, so that each sample is one matrix-vector product
+  P_.setIdentity();
+  llt_[cur_].solveInPlace(P_);
   have_ = true;
   return true;
 }
 
-bool CompositeMetric::apply(VectorRef v) const noexcept {
+bool CompositeMetric::apply(VectorRef v) noexcept {
   if (!have_) return false;
-  llt_[cur_].solveInPlace(v);
-  v *= rate_;
+  pv_.noalias() = P_ * v;
+  v = rate_ * pv_;
   return true;
 }
 
