@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "apfc/constraint/jacobian_rate.hpp"
+#include "apfc/control/paper_controller.hpp"
 #include "apfc/control/projected_regressors.hpp"
 #include "apfc/control/pseudo_inertia_step.hpp"
 #include "apfc/estimation/taylor_estimator.hpp"
@@ -21,13 +22,16 @@ std::unique_ptr<Scenario> paper(const std::vector<std::string>& sets = {}) {
 
 // One SampledController::update on the two-link (state and reference fixed): the paper's law
 // (Arg 0, scenarios/paper_2link.yaml) and the sensorless law (Arg 1, paper_2link_sensorless.yaml:
-// model multiplier + composite adaptation).
+// model multiplier + composite adaptation), with the paper controller's fixed-size path (second
+// Arg 1; the sensorless parts have none) or its dynamic-size parts (0, the baseline).
 void BM_SampledUpdate_TwoLink(benchmark::State& st) {
   auto sc = st.range(0) == 0
                 ? paper()
                 : loadScenario(
                       std::string(APFC_SOURCE_DIR) + "/scenarios/paper_2link_sensorless.yaml", {});
   auto c = sc->makeController();
+  auto* pc = dynamic_cast<PaperController*>(c.get());
+  if (pc) pc->setFixedSize(st.range(1) == 1);
   auto refgen = sc->makeReference();
   SampledController s(*c, 1e-3);
   Reference ref = sc->ref_template;
@@ -49,8 +53,13 @@ void BM_SampledUpdate_TwoLink(benchmark::State& st) {
     benchmark::DoNotOptimize(tau.data());
     t += 1e-6;  // stay inside one Taylor interval
   }
+  st.SetLabel(pc && pc->fixedSize() ? "fixed-size path" : "dynamic-size (baseline)");
 }
-BENCHMARK(BM_SampledUpdate_TwoLink)->Arg(0)->Arg(1)->ArgName("sensorless");
+BENCHMARK(BM_SampledUpdate_TwoLink)
+    ->Args({0, 1})
+    ->Args({0, 0})
+    ->Args({1, 1})
+    ->ArgNames({"sensorless", "fixed"});
 
 #ifdef APFC_HAVE_URDF
 // One SampledController::update on the iiwa14 (scenarios/iiwa14_table.yaml: 7 joints, 43 base

@@ -53,6 +53,38 @@ std::unique_ptr<MultiplierSource> source(const RobotModel& model,
 
 }  // namespace
 
+// The fixed-size path: the law's fixed-size workspace and the parts' gains and scratch at fixed
+// maximum sizes (all below 8: products written out inline), run by the same kernels as the
+// dynamic parts (paper_law.hpp, taylorRate, gradientRate).
+struct PaperController::FixedPath {
+  template <int R, int C>
+  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, R, C>;
+  template <int R>
+  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, R, 1>;
+  static constexpr int kMaxRp = 7;  // r p, the Taylor coefficients
+
+  FixedPath(const PaperLaw& law, TaylorSource& source, const GradientAdaptation& gradient)
+      : work(law),
+        taylor(source),
+        K_f(source.gainKf()),
+        Gamma3_inv(source.inverseGamma3()),
+        Gamma1_inv(gradient.inverseGamma1()),
+        Kfxb2(Vec<7>::Zero(law.nq())),
+        s(Vec<3>::Zero(law.numMultipliers())),
+        wts(Vec<kMaxRp>::Zero(source.stateSize())),
+        ytx(Vec<7>::Zero(law.numParameters())) {}
+
+  PaperLawFixedData work;
+  TaylorSource& taylor;
+  Mat<7, 7> K_f;                   // K_f (n x n, eq. 33)
+  Mat<kMaxRp, kMaxRp> Gamma3_inv;  // Gamma3^-1 (r p x r p, eq. 33)
+  Mat<7, 7> Gamma1_inv;            // Gamma1^-1 (l x l, eq. 31)
+  Vec<7> Kfxb2;                    // K_f xb2 (n)
+  Vec<3> s;                        // J K_f xb2 (r)
+  Vec<kMaxRp> wts;                 // W_lambda^T s (r p)
+  Vec<7> ytx;                      // Y^T xb2 (l)
+};
+
 std::unique_ptr<MultiplierSource> makeMultiplierSource(const RobotModel& model,
                                                        const HolonomicConstraint& constraint,
                                                        const PaperControllerParams& p) {
@@ -125,9 +157,35 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
   n_adapt_signals_ = static_cast<int>(adaptation_->signalNames().size());
   for (const auto& p : projectors_)
     n_proj_signals_.push_back(static_cast<int>(p->signalNames().size()));
+  setFixedSize(true);
 }
 
 PaperController::~PaperController() = default;
+
+void PaperController::setFixedSize(bool on) {
+  fixed_.reset();
+  fixed_on_ = false;
+  // the paper's parts only: the Taylor source, the gradient law, no projection
+  auto* taylor = dynamic_cast<TaylorSource*>(source_.get());
+  const auto* gradient = dynamic_cast<const GradientAdaptation*>(adaptation_.get());
+  if (!on || !taylor || !gradient || !projectors_.empty() || !law_.fitsFixedSize() ||
+      taylor->stateSize() > FixedPath::kMaxRp)
+    return;
+  fixed_ = std::make_unique<FixedPath>(law_, *taylor, *gradient);
+  fixed_on_ = true;
+}
+
+const Vector& PaperController::lambdaHat() const {
+  return fixed_ ? fixed_->work.lambda_hat : data_.lambda_hat;
+}
+
+const Vector& PaperController::lambdaDesired() const {
+  return fixed_ ? fixed_->work.desired.lambdaD() : data_.desired.lambdaD();
+}
+
+const Vector& PaperController::actuatorTorque() const {
+  return fixed_ ? fixed_->work.Gamma : data_.Gamma;
+}
 
 void PaperController::setInitialJointState(const Vector& q0, const Vector& qd0) {
   const int n = nq();
@@ -178,13 +236,16 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   // real-time safe: preallocated workspace, no exceptions, no I/O
   Status st = pending_;
   pending_ = Status::Ok;
-  if (st == Status::Ok) st = evaluateParts(t, q, qd, ref, z, tau, zdot);
+  if (st == Status::Ok)
+    st = fixed_ ? evaluateFixed(t, q, qd, ref, z, tau, zdot)
+                : evaluateParts(t, q, qd, ref, z, tau, zdot);
   if (st == Status::Ok && !(tau.allFinite() && zdot.allFinite())) st = Status::NonFinite;
   if (st != Status::Ok) {
     // a defined output on failure: no torque, no change of state
     tau.setZero();
     zdot.setZero();
     data_.Gamma.setZero();
+    if (fixed_) fixed_->work.Gamma.setZero();
   }
   return st;
 }
@@ -223,9 +284,37 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
   return st;
 }
 
+Status PaperController::evaluateFixed(double t, const VectorCRef& q, const VectorCRef& qd,
+                                      const Reference& ref, const VectorCRef& z, VectorRef tau,
+                                      VectorRef zdot) noexcept {
+  // evaluateParts() on the fixed-size workspaces, the parts' kernels called directly
+  FixedPath& f = *fixed_;
+  const int l = numParameters();
+  const VectorCRef xs = z.segment(source_blk_.offset, source_blk_.size);
+  const VectorCRef theta_hat = z.head(l);
+  const double eps = z[eps_blk_.offset];
+  last_q_ = q;
+  last_theta_ = theta_hat;
+  last_eps_ = eps;
+
+  // lambda_hat = W_lambda psi_hat (eq. 10), then the torque of eq. 30
+  Status st = f.taylor.estimate(t, q, qd, theta_hat, xs, f.work.a, f.work.B_tau);
+  if (st == Status::Ok) st = law_.update(q, qd, ref, theta_hat, eps, false, f.work, tau);
+  if (st != Status::Ok) return st;
+
+  // theta_hat_dot (eq. 31); psi_hat_dot (eq. 33); eps_dot (eq. 35)
+  gradientRate(f.Gamma1_inv, f.work.Y, f.work.xb2, f.ytx, zdot.segment(adapt_blk_.offset, l));
+  taylorRate(f.taylor.series(), t, f.K_f, f.work.J, f.work.xb2, f.Kfxb2, f.s, f.wts, f.Gamma3_inv,
+             zdot.segment(source_blk_.offset, source_blk_.size));
+  zdot[eps_blk_.offset] = law_.epsRate(eps);
+  return Status::Ok;
+}
+
 Status PaperController::explainFailure(double Ts, std::string& why) const {
-  const FailureCause c = explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_,
-                                             last_eps_, data_.rho, data_.xb2.norm(), Ts);
+  const FailureCause c =
+      explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_, last_eps_,
+                          fixed_ ? fixed_->work.rho : data_.rho,
+                          fixed_ ? fixed_->work.xb2.norm() : data_.xb2.norm(), Ts);
   why = c.what;
   return c.status;
 }
@@ -241,13 +330,26 @@ std::vector<std::string> PaperController::signalNames() const {
   return names;
 }
 
+namespace {
+
+// the law's columns of signals(): eps, rho, |xb2|, |du|, J xb2 (r)
+template <class Work>
+void lawSignals(const Work& d, int r, VectorRef out) {
+  out[0] = d.eps;
+  out[1] = d.rho;
+  out[2] = d.xb2.norm();
+  out[3] = d.du.norm();
+  out.segment(4, r) = d.Jxb2;
+}
+
+}  // namespace
+
 void PaperController::signals(VectorRef out) const noexcept {
   const int r = numMultipliers();
-  out[0] = data_.eps;
-  out[1] = data_.rho;
-  out[2] = data_.xb2.norm();
-  out[3] = data_.du.norm();
-  out.segment(4, r) = data_.Jxb2;
+  if (fixed_)
+    lawSignals(fixed_->work, r, out);
+  else
+    lawSignals(data_, r, out);
   int k = 4 + r;
   source_->signals(out.segment(k, n_src_signals_));
   k += n_src_signals_;

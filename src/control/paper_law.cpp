@@ -39,33 +39,55 @@ PaperLaw::PaperLaw(const RobotModel& model, const HolonomicConstraint& constrain
 
 // the factorisations are constructed sized in place: assigning a sized-but-not-computed Eigen
 // solver would copy its uninitialised info field
-PaperLawData::PaperLawData(const PaperLaw& law)
+template <int MaxN, int MaxR, int MaxL>
+PaperLawWork<MaxN, MaxR, MaxL>::PaperLawWork(const PaperLaw& law)
     : rdata(law.model_.createData()),
       cdata(law.constraint_.createData()),
-      xb1(Vector::Zero(law.n_)),
-      xb2(Vector::Zero(law.n_)),
-      qr_d(Vector::Zero(law.n_)),
-      qr_dd(Vector::Zero(law.n_)),
-      tmp_n(Vector::Zero(law.n_)),
-      du(Vector::Zero(law.n_)),
-      Y(Matrix::Zero(law.n_, law.l_)),
-      J(Matrix::Zero(law.r_, law.n_)),
-      Y2(Matrix::Zero(law.n_, law.r_)),
-      Y2tY2(Matrix::Zero(law.r_, law.r_)),
-      a(Vector::Zero(law.r_)),
-      B_tau(Matrix::Zero(law.r_, law.n_)),
-      loop(Matrix::Zero(law.r_, law.r_)),
+      xb1(VecN::Zero(law.n_)),
+      xb2(VecN::Zero(law.n_)),
+      qr_d(VecN::Zero(law.n_)),
+      qr_dd(VecN::Zero(law.n_)),
+      tmp_n(VecN::Zero(law.n_)),
+      du(VecN::Zero(law.n_)),
+      Y(MatNL::Zero(law.n_, law.l_)),
+      J(MatRN::Zero(law.r_, law.n_)),
+      J_dyn(kDynamic ? Matrix() : Matrix::Zero(law.r_, law.n_)),
+      Y2(MatNR::Zero(law.n_, law.r_)),
+      Y2tY2(MatRR::Zero(law.r_, law.r_)),
+      a(VecR::Zero(law.r_)),
+      B_tau(MatRN::Zero(law.r_, law.n_)),
+      loop(MatRR::Zero(law.r_, law.r_)),
       loop_lu(law.r_),
-      dlambda(Vector::Zero(law.r_)),
+      dlambda(VecR::Zero(law.r_)),
       lambda_hat(Vector::Zero(law.r_)),
-      Jxb2(Vector::Zero(law.r_)),
+      Jxb2(VecR::Zero(law.r_)),
       Gamma(Vector::Zero(law.n_)),
       desired(law.n_, law.r_, law.constraint_.sensorDim()),
-      eig(law.r_) {}
+      eig(law.r_) {
+  if (!kDynamic && !law.fitsFixedSize())
+    throw std::invalid_argument("the paper law's sizes exceed its fixed-size workspace");
+}
 
+namespace {
+
+// The Jacobian as the Matrix DesiredForce takes: the workspace's own when it is dynamic, else a
+// copy (no allocation: sized at construction).
+template <class Work>
+const Matrix& dynamicJacobian(Work& d) {
+  if constexpr (Work::kDynamic) {
+    return d.J;
+  } else {
+    d.J_dyn = d.J;
+    return d.J_dyn;
+  }
+}
+
+}  // namespace
+
+template <class Work>
 Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
-                        const VectorCRef& theta_hat, double eps, bool torque_dependent,
-                        PaperLawData& d, VectorRef tau) const noexcept {
+                        const VectorCRef& theta_hat, double eps, bool torque_dependent, Work& d,
+                        VectorRef tau) const noexcept {
   // real-time safe: preallocated workspace, no exceptions, no I/O
   d.eps = eps;
   tau.setZero();
@@ -99,7 +121,8 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   d.tmp_n.noalias() -= d.Y2 * d.a;
 
   // desired force f_d (eq. 37): + (I + K_f) f_d; - K_v xb2 (eq. 30)
-  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, d.J, ref); s != Status::Ok)
+  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, dynamicJacobian(d), ref);
+      s != Status::Ok)
     return s;
   if (diagonal_gains_) {
     d.tmp_n.array() += IpKf_d_.array() * d.desired.fD().array();
@@ -152,9 +175,22 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   return Status::Ok;
 }
 
-double PaperLaw::advanceEps(double h, double eps) const {
-  // eps_dot = -eps / k_eps over h exactly (eq. 35)
-  return eps * std::exp(-h / prm_.k_eps);
+double PaperLaw::advanceEps(double h, double eps) const noexcept {
+  // eps_dot = -eps / k_eps over h exactly (eq. 35); the factor of the last h kept
+  if (h != exp_h_) {
+    exp_h_ = h;
+    exp_factor_ = std::exp(-h / prm_.k_eps);
+  }
+  return eps * exp_factor_;
 }
+
+template struct PaperLawWork<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>;
+template struct PaperLawWork<7, 3, 7>;
+template Status PaperLaw::update(const VectorCRef&, const VectorCRef&, const Reference&,
+                                 const VectorCRef&, double, bool, PaperLawData&,
+                                 VectorRef) const noexcept;
+template Status PaperLaw::update(const VectorCRef&, const VectorCRef&, const Reference&,
+                                 const VectorCRef&, double, bool, PaperLawFixedData&,
+                                 VectorRef) const noexcept;
 
 }  // namespace apfc

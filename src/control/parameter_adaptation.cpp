@@ -14,8 +14,7 @@ void GradientAdaptation::initialState(double, const JointStart&, VectorRef x) { 
 Status GradientAdaptation::rate(const AdaptationPoint& p, const VectorCRef&,
                                 VectorRef xdot) noexcept {
   // theta_hat_dot = -Gamma1^-1 Y^T xb2 (eq. 31)
-  ytx_.noalias() = p.Y.transpose() * p.xb2;
-  xdot.noalias() = -Gamma1_inv_ * ytx_;
+  gradientRate(Gamma1_inv_, p.Y, p.xb2, ytx_, xdot);
   return Status::Ok;
 }
 

@@ -31,10 +31,7 @@ Status TaylorSource::estimate(double t, const VectorCRef& /*q*/, const VectorCRe
 Status TaylorSource::derivative(const LawPoint& p, const VectorCRef& /*x*/,
                                 VectorRef xdot) noexcept {
   // psi_hat_dot = Gamma3^-1 W_lambda^T (J K_f xb2) (eq. 33)
-  Kfxb2_.noalias() = K_f_ * p.xb2;
-  s_.noalias() = p.J * Kfxb2_;
-  taylor_.regressorTransposeTimes(p.t, s_, wts_);
-  xdot.noalias() = Gamma3_inv_ * wts_;
+  taylorRate(taylor_, p.t, K_f_, p.J, p.xb2, Kfxb2_, s_, wts_, Gamma3_inv_, xdot);
   return Status::Ok;
 }
 

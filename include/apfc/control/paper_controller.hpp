@@ -68,12 +68,12 @@ class PaperController final : public Controller {
   bool usesForceMeasurement() const override { return source_->usesForceMeasurement(); }
   void setForceMeasurement(const VectorCRef& lambda_meas) noexcept override;
 
-  const Vector& lambdaHat() const override { return data_.lambda_hat; }
-  const Vector& lambdaDesired() const override { return data_.desired.lambdaD(); }
+  const Vector& lambdaHat() const override;
+  const Vector& lambdaDesired() const override;
   void thetaHat(const VectorCRef& z, VectorRef theta_hat) const override {
     theta_hat = z.head(numParameters());
   }
-  const Vector& actuatorTorque() const override { return data_.Gamma; }
+  const Vector& actuatorTorque() const override;
   std::vector<std::string> signalNames() const override;
   void signals(VectorRef out) const noexcept override;
   // M_hat indefinite, the sampled margin exceeded, J M_hat^-1 J^T singular
@@ -81,6 +81,11 @@ class PaperController final : public Controller {
   Status explainFailure(double Ts, std::string& why) const override;
 
   const PaperControllerParams& params() const { return law_.params(); }
+  // The fixed-size path (paper_law.hpp's PaperLawFixedData) runs the paper's parts (Taylor source,
+  // gradient law, no projection) when n, r, l and r p fit it; on by default. false: the dynamic-size
+  // parts (the baseline). Configuration time.
+  void setFixedSize(bool on);
+  bool fixedSize() const { return fixed_on_; }
   // Identifiability of theta on the constrained motion so far (composite law's record; rank 0
   // otherwise). Allocates; not for the loop.
   Identifiability identifiability() const { return adaptation_->identifiability(); }
@@ -93,6 +98,9 @@ class PaperController final : public Controller {
 
   Status evaluateParts(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                        const VectorCRef& z, VectorRef tau, VectorRef zdot) noexcept;
+  Status evaluateFixed(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
+                       const VectorCRef& z, VectorRef tau, VectorRef zdot) noexcept;
+  struct FixedPath;
 
   PaperLaw law_;
   PaperLawData data_;
@@ -103,6 +111,8 @@ class PaperController final : public Controller {
   int nz_ = 0;
   int n_src_signals_ = 0, n_adapt_signals_ = 0;
   std::vector<int> n_proj_signals_;
+  std::unique_ptr<FixedPath> fixed_;  // null when the sizes or the parts do not fit
+  bool fixed_on_ = false;
   bool have_q0_ = false;
   Vector q0_, qd0_;
   Status pending_ = Status::Ok;

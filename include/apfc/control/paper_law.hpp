@@ -36,31 +36,53 @@ namespace apfc {
 
 class PaperLaw;
 
-// Workspace of a PaperLaw; after update() it holds the law's signals.
-struct PaperLawData {
-  explicit PaperLawData(const PaperLaw& law);
+// Workspace of a PaperLaw; after update() it holds the law's signals. The sizes are bounded at
+// compile time by MaxN, MaxR, MaxL (n, r, l; Eigen's fixed maximum sizes: no heap, and products
+// small enough to be written out inline) or dynamic (PaperLawData, any size): the same law runs
+// on either (PaperLaw::update is a template on the workspace).
+template <int MaxN, int MaxR, int MaxL>
+struct PaperLawWork {
+  static constexpr int kDyn = Eigen::Dynamic;
+  using VecN = Eigen::Matrix<double, kDyn, 1, 0, MaxN, 1>;
+  using VecR = Eigen::Matrix<double, kDyn, 1, 0, MaxR, 1>;
+  using MatNL = Eigen::Matrix<double, kDyn, kDyn, 0, MaxN, MaxL>;
+  using MatRN = Eigen::Matrix<double, kDyn, kDyn, 0, MaxR, MaxN>;
+  using MatNR = Eigen::Matrix<double, kDyn, kDyn, 0, MaxN, MaxR>;
+  using MatRR = Eigen::Matrix<double, kDyn, kDyn, 0, MaxR, MaxR>;
+  static constexpr bool kDynamic = MaxN == kDyn;
+
+  explicit PaperLawWork(const PaperLaw& law);
 
   std::unique_ptr<RobotData> rdata;
   std::unique_ptr<ConstraintData> cdata;
-  Vector xb1, xb2;     // tracking errors (n, eq. 24)
-  Vector qr_d, qr_dd;  // reference velocity and acceleration of eq. 26 (n)
-  Vector tmp_n, du;    // scratch, robust term (n, eq. 32)
-  Matrix Y;            // regressor Y = -Y1 (n x l, eq. 26)
-  Matrix J;            // constraint Jacobian (r x n)
-  Matrix Y2, Y2tY2;    // K_f J^T (n x r, eq. 27), its Gram (r x r)
-  Vector a;            // the estimate at zero torque (r), filled by the source
-  Matrix B_tau;        // its torque map (r x n), filled by a torque-dependent source
-  Matrix loop;         // I + B_tau Y2 (r x r)
-  Eigen::PartialPivLU<Matrix> loop_lu;
-  Vector dlambda;        // lambda_hat - a (r)
+  VecN xb1, xb2;     // tracking errors (n, eq. 24)
+  VecN qr_d, qr_dd;  // reference velocity and acceleration of eq. 26 (n)
+  VecN tmp_n, du;    // scratch, robust term (n, eq. 32)
+  MatNL Y;           // regressor Y = -Y1 (n x l, eq. 26)
+  MatRN J;           // constraint Jacobian (r x n)
+  Matrix J_dyn;      // a dynamic-size copy for DesiredForce (fixed sizes only; r x n)
+  MatNR Y2;          // K_f J^T (n x r, eq. 27)
+  MatRR Y2tY2;       // its Gram (r x r)
+  VecR a;            // the estimate at zero torque (r), filled by the source
+  MatRN B_tau;       // its torque map (r x n), filled by a torque-dependent source
+  MatRR loop;        // I + B_tau Y2 (r x r)
+  Eigen::PartialPivLU<MatRR> loop_lu;
+  VecR dlambda;          // lambda_hat - a (r)
   Vector lambda_hat;     // the estimate eq. 30 used (r)
-  Vector Jxb2;           // J xb2 (r)
+  VecR Jxb2;             // J xb2 (r)
   Vector Gamma;          // actuator torques B^-1 tau (n, eq. 15)
   DesiredForce desired;  // lambda_d (r) and f_d (n), eq. 37
-  Eigen::SelfAdjointEigenSolver<Matrix> eig;
+  Eigen::SelfAdjointEigenSolver<MatRR> eig;
   double rho = 0.0;  // eq. 34
   double eps = 0.0;  // eq. 35
 };
+
+// Any size (the baseline of the fixed-size path, and every model that does not fit it).
+using PaperLawData = PaperLawWork<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>;
+// The fixed-size path: n <= 7 joints, r <= 3 multipliers, l <= 7 parameters (the two-link and
+// small planar arms; see PaperLaw::fitsFixedSize). Every bound below 8, Eigen's threshold for its
+// general matrix-vector kernel: the products are written out inline.
+using PaperLawFixedData = PaperLawWork<7, 3, 7>;
 
 class PaperLaw {
  public:
@@ -78,17 +100,22 @@ class PaperLaw {
   // tau (n) of eq. 30 at (q, qd) for the reference ref, theta_hat (l), eps, and the estimate
   // lambda_hat = d.a + d.B_tau tau (d.B_tau read only when torque_dependent); d.lambda_hat is the
   // estimate used. On failure tau is zero. Real-time safe.
+  // Instantiated for PaperLawData and PaperLawFixedData.
+  template <class Work>
   Status update(const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
-                const VectorCRef& theta_hat, double eps, bool torque_dependent, PaperLawData& d,
+                const VectorCRef& theta_hat, double eps, bool torque_dependent, Work& d,
                 VectorRef tau) const noexcept;
+  // n, r and l within PaperLawFixedData's bounds.
+  bool fitsFixedSize() const { return n_ <= 7 && r_ <= 3 && l_ <= 7; }
 
   // eps_dot (eq. 35), zero at the floor eps_min; its exact advance over h; the floor.
   double epsRate(double eps) const { return eps > prm_.eps_min ? -eps / prm_.k_eps : 0.0; }
-  double advanceEps(double h, double eps) const;
+  double advanceEps(double h, double eps) const noexcept;
   double clampEps(double eps) const { return eps < prm_.eps_min ? prm_.eps_min : eps; }
 
  private:
-  friend struct PaperLawData;
+  template <int, int, int>
+  friend struct PaperLawWork;
   const RobotModel& model_;
   const HolonomicConstraint& constraint_;
   PaperControllerParams prm_;
@@ -100,6 +127,8 @@ class PaperLaw {
   Vector P_d_, Kv_d_, Kf_d_, IpKf_d_;  // the diagonals (n)
   Eigen::PartialPivLU<Matrix> B_lu_;
   bool B_identity_;
+  // exp(-h / k_eps) of the last h (eq. 35): a sampled run advances by the same h every sample
+  mutable double exp_h_ = 0.0, exp_factor_ = 1.0;
 };
 
 }  // namespace apfc

@@ -55,6 +55,14 @@ class ParameterAdaptation {
   virtual Identifiability identifiability() const { return Identifiability{}; }
 };
 
+// theta_hat_dot = -Gamma1^-1 Y^T xb2 (eq. 31) for workspaces of any sizes (GradientAdaptation and
+// the paper controller's fixed-size path); ytx (l) is scratch.
+template <class MG, class MY, class VX, class VL, class Out>
+void gradientRate(const MG& Gamma1_inv, const MY& Y, const VX& xb2, VL& ytx, Out&& xdot) noexcept {
+  ytx.noalias() = Y.transpose() * xb2;
+  xdot.noalias() = -Gamma1_inv * ytx;
+}
+
 // The paper's gradient law: theta_hat_dot = Gamma1^-1 Y1^T xb2 = -Gamma1^-1 Y^T xb2 (eq. 31; the
 // paper prints theta_hat without the dot). Block x = theta_hat (l).
 class GradientAdaptation final : public ParameterAdaptation {
@@ -65,6 +73,7 @@ class GradientAdaptation final : public ParameterAdaptation {
   int stateSize() const override { return numParameters(); }
   void initialState(double t0, const JointStart& start, VectorRef x) override;
   Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
+  const Matrix& inverseGamma1() const { return Gamma1_inv_; }  // Gamma1^-1 (l x l)
 
  private:
   Vector theta_hat0_;

@@ -9,6 +9,19 @@
 
 namespace apfc {
 
+// psi_hat_dot = Gamma3^-1 W_lambda(t)^T (J K_f xb2) (eq. 29, 33) for workspaces of any sizes (the
+// dynamic TaylorSource and the paper controller's fixed-size path): Kfxb2 (n), s (r) and wts
+// (r p) are scratch, xdot (r p) the rate.
+template <class MKf, class MJ, class VX, class VN, class VR, class VW, class MG, class Out>
+void taylorRate(const TaylorSeriesEstimator& series, double t, const MKf& K_f, const MJ& J,
+                const VX& xb2, VN& Kfxb2, VR& s, VW& wts, const MG& Gamma3_inv,
+                Out&& xdot) noexcept {
+  Kfxb2.noalias() = K_f * xb2;
+  s.noalias() = J * Kfxb2;
+  series.regressorTransposeTimes(t, s, wts);
+  xdot.noalias() = Gamma3_inv * wts;
+}
+
 class TaylorSource final : public MultiplierSource {
  public:
   // r multipliers; K_f (n x n, diagonal) and Gamma3 (r p x r p, SPD) of eq. 33.
@@ -24,6 +37,8 @@ class TaylorSource final : public MultiplierSource {
   void applyEvent(VectorRef x) noexcept override { taylor_.startNextInterval(x); }
 
   const TaylorSeriesEstimator& series() const { return taylor_; }
+  const Matrix& gainKf() const { return K_f_; }                // K_f (n x n)
+  const Matrix& inverseGamma3() const { return Gamma3_inv_; }  // Gamma3^-1 (r p x r p)
 
  private:
   TaylorSeriesEstimator taylor_;

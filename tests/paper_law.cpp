@@ -1,0 +1,79 @@
+// The paper law's two instantiations (paper_law.hpp): the fixed-size path of PaperController
+// (PaperLawFixedData with the Taylor and gradient kernels called directly) against its dynamic-size
+// parts, on the paper scenario, sample by sample: the same operations on the sizes of the two-link,
+// so the same bits.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "apfc/control/paper_controller.hpp"
+#include "apfc/scenario/scenario.hpp"
+
+using namespace apfc;
+
+namespace {
+
+std::unique_ptr<Scenario> paperScenario(const std::vector<std::string>& sets = {}) {
+  return loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/paper_2link.yaml", sets);
+}
+
+}  // namespace
+
+TEST(PaperLaw, FixedSizePathIsChosenWhenTheSizesAndPartsFit) {
+  auto sc = paperScenario();
+  auto c = sc->makeController();
+  auto* pc = dynamic_cast<PaperController*>(c.get());
+  ASSERT_NE(pc, nullptr);
+  EXPECT_TRUE(pc->fixedSize());
+  pc->setFixedSize(false);
+  EXPECT_FALSE(pc->fixedSize());
+  // the model multiplier and the composite law have no fixed-size path
+  auto sens = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/paper_2link_sensorless.yaml");
+  auto cs = sens->makeController();
+  auto* ps = dynamic_cast<PaperController*>(cs.get());
+  ASSERT_NE(ps, nullptr);
+  EXPECT_FALSE(ps->fixedSize());
+}
+
+TEST(PaperLaw, FixedSizePathGivesTheDynamicSizeBits) {
+  // both paths on the same measured states: 2.5 s of samples off the reference (three Taylor
+  // intervals, the adaptation moving), states chosen so that the law's terms are all active
+  auto sc = paperScenario();
+  auto cf = sc->makeController(), cd = sc->makeController();
+  auto& pf = dynamic_cast<PaperController&>(*cf);
+  auto& pd = dynamic_cast<PaperController&>(*cd);
+  pd.setFixedSize(false);
+  ASSERT_TRUE(pf.fixedSize());
+  ASSERT_FALSE(pd.fixedSize());
+  const double h = 1e-3;
+  SampledController sf(pf, h), sd(pd, h);
+  sf.reset(0.0);
+  sd.reset(0.0);
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  Eigen::VectorXd q(2), qd(2), tf(2), td(2);
+  Eigen::VectorXd sigf(pf.signalNames().size()), sigd(pd.signalNames().size());
+  ASSERT_EQ(sigf.size(), sigd.size());
+  int compared = 0;
+  for (int k = 0; k < 2500; ++k) {
+    const double t = k * h;
+    refgen->evaluate(t, ref);
+    q = ref.q + 0.01 * Eigen::Vector2d(std::sin(3.0 * t), std::cos(2.0 * t));
+    qd = ref.qd + 0.05 * Eigen::Vector2d(std::cos(5.0 * t), -std::sin(4.0 * t));
+    const Status a = sf.update(t, q, qd, ref, tf);
+    const Status b = sd.update(t, q, qd, ref, td);
+    ASSERT_EQ(a, Status::Ok);
+    ASSERT_EQ(b, Status::Ok);
+    ASSERT_EQ(tf, td) << "tau at sample " << k;
+    ASSERT_EQ(sf.state(), sd.state()) << "z at sample " << k;
+    ASSERT_EQ(pf.lambdaHat(), pd.lambdaHat()) << k;
+    ASSERT_EQ(pf.actuatorTorque(), pd.actuatorTorque()) << k;
+    pf.signals(sigf);
+    pd.signals(sigd);
+    ASSERT_EQ(sigf, sigd) << "signals at sample " << k;
+    ++compared;
+  }
+  EXPECT_EQ(compared, 2500);
+  // the run moved the estimates: the comparison covered an adapting law
+  EXPECT_GT((sf.state().head(pf.numParameters()) - sc->paper.theta_hat0).norm(), 1e-6);
+}
