@@ -152,3 +152,22 @@ TEST(TwoLinkModel, ParameterisationsAgree) {
     EXPECT_LT((Ym * masses.parameters() - Yb * base.parameters()).norm(), 1e-12);
   }
 }
+
+TEST(TwoLinkModel, MassAndBiasInOneCallGiveTheBitsOfMassAndBias) {
+  test::Rng rng(11);
+  for (const auto& c : cases()) {
+    TwoLinkModel model(c.p, c.kind);
+    auto data = model.createData();
+    for (int k = 0; k < 200; ++k) {
+      const Eigen::VectorXd q = rng.vec(2, M_PI), qd = rng.vec(2, 2);
+      const Eigen::VectorXd theta = model.parameters() + rng.vec(model.numParameters(), 0.1);
+      Eigen::MatrixXd M(2, 2), M1(2, 2);
+      Eigen::VectorXd h(2), h1(2);
+      model.mass(theta, q, *data, M);
+      model.bias(theta, q, qd, *data, h);
+      model.massAndBias(theta, q, qd, M1, h1);
+      EXPECT_EQ(M1, M);
+      EXPECT_EQ(h1, h);
+    }
+  }
+}

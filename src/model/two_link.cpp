@@ -91,6 +91,24 @@ void TwoLinkModel::bias(const VectorCRef& theta, const VectorCRef& q, const Vect
   h[1] += p_.g * pi[4] * c12;
 }
 
+void TwoLinkModel::massAndBias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
+                               MatrixRef M, VectorRef h) const {
+  // mass() then bias() (eq. 60) with pi, sin q2 and cos q2 shared
+  const auto pi = baseParameters(theta);
+  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  M(0, 0) = pi[0] + pi[2] + 2.0 * pi[1] * c2;
+  M(0, 1) = pi[2] + pi[1] * c2;
+  M(1, 0) = M(0, 1);
+  M(1, 1) = pi[2];
+  const double hh = pi[1] * s2;
+  h[0] = -hh * (2.0 * qd[0] + qd[1]) * qd[1];
+  h[1] = hh * qd[0] * qd[0];
+  if (p_.g == 0.0) return;
+  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
+  h[0] += p_.g * (pi[3] * c1 + pi[4] * c12);
+  h[1] += p_.g * pi[4] * c12;
+}
+
 void TwoLinkModel::regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& v,
                              const VectorCRef& a, RobotData&, MatrixRef Y) const {
   // columns of the base regressor: M a + C(q, qd) v + G = Yb pi

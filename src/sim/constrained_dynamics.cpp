@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "apfc/model/two_link.hpp"
+
 namespace apfc {
 
 // The solve's interface; one implementation, SizedKernel, for two workspace types.
@@ -24,6 +26,7 @@ struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
   using VecR = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, MaxR, 1>;
 
   const ConstrainedDynamics& d;
+  const TwoLinkModel* two_link;  // the two-link's M and C qd + G in one call (else null)
   std::unique_ptr<RobotData> rdata;
   std::unique_ptr<ConstraintData> cdata;
   MatN M;                   // mass matrix (n x n)
@@ -43,6 +46,7 @@ struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
 
   explicit SizedKernel(const ConstrainedDynamics& dyn)
       : d(dyn),
+        two_link(dynamic_cast<const TwoLinkModel*>(&dyn.model_)),
         rdata(dyn.model_.createData()),
         cdata(dyn.constraint_.createData()),
         M(dyn.n_, dyn.n_),
@@ -140,8 +144,12 @@ struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
   Status unconstrained(double t, const VectorCRef& q, const VectorCRef& qd,
                        const VectorCRef& tau) noexcept {
     // M a_free = tau - C qd - G - T_d
-    d.model_.mass(d.theta_, q, *rdata, M);
-    d.model_.bias(d.theta_, q, qd, *rdata, h);
+    if (two_link != nullptr) {
+      two_link->massAndBias(d.theta_, q, qd, M, h);
+    } else {
+      d.model_.mass(d.theta_, q, *rdata, M);
+      d.model_.bias(d.theta_, q, qd, *rdata, h);
+    }
     rhs = tau - h;
     if (d.dist_ != nullptr && d.dist_->active()) {
       d.dist_->torque(t, q, qd, Td);

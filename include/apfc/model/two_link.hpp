@@ -51,6 +51,11 @@ class TwoLinkModel final : public RobotModel {
   void bias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd, RobotData& data,
             VectorRef h) const override;
 
+  // mass() and bias() at one q in one call: the base parameters and the sine and cosine of q2
+  // once, every entry by the same operations (so the same bits); the plant's right-hand side.
+  void massAndBias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd, MatrixRef M,
+                   VectorRef h) const;
+
   const TwoLinkParams& params() const { return p_; }
   TwoLinkParameterization parameterization() const { return kind_; }
 
