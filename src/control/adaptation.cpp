@@ -64,7 +64,7 @@ TangentPredictionFilter::TangentPredictionFilter(const RobotModel& model,
       v_n_(Vector::Zero(n_)),
       jp_(Vector::Zero(r_)),
       jm_(Vector::Zero(r_)),
-      ntau_rate_(Vector::Zero(n_)),
+      tau_k_(Vector::Zero(n_)),
       JJt_llt_(r_) {}
 
 Status TangentPredictionFilter::kinematics(const VectorCRef& q, const VectorCRef& qd) noexcept {
@@ -134,16 +134,14 @@ Status TangentPredictionFilter::initialState(const VectorCRef& q0, const VectorC
                                              VectorRef x) noexcept {
   const Status st = kinematics(q0, qd0);
   if (st != Status::Ok) return st;
-  // Psi(0) = -lambda_f N Phi(q0, qd0), so that W[N p] starts at N p(0); tau_f(0) = 0
+  const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
+  // Psi(0) = -lambda_f N Phi(q0, qd0), so that W[N p] starts at N p(0); tau_f(0) = 0; P = N Phi;
+  // T = 0 and h_s = 0: no sample taken yet
+  x.setZero();
   Eigen::Map<Matrix> Psi(x.data(), n_, l_);
-  Psi.noalias() = -lf_ * (N_ * Phi_);
-  x.segment(n_ * l_, n_).setZero();
-  // U = Psi's input N Xi - Ndot Phi - lambda_f N Phi at (q0, qd0): the first step's slope is 0
-  Eigen::Map<Matrix> U(x.data() + n_ * l_ + n_, n_, l_);
-  U.noalias() = N_ * Xi_;
-  U.noalias() -= Nd_ * Phi_;
-  U.noalias() -= lf_ * (N_ * Phi_);
-  ntau_rate_.setZero();
+  Eigen::Map<Matrix> P(x.data() + nl + n_, n_, l_);
+  P.noalias() = N_ * Phi_;
+  Psi = -lf_ * P;
   return Status::Ok;
 }
 
@@ -153,41 +151,53 @@ Status TangentPredictionFilter::evaluate(const VectorCRef& q, const VectorCRef& 
   // real-time safe: preallocated workspace, no exceptions, no I/O
   const Status st = kinematics(q, qd);
   if (st != Status::Ok) return st;
+  const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
   const Eigen::Map<const Matrix> Psi(x.data(), n_, l_);
+  const Eigen::Map<const Matrix> P(x.data() + nl + n_, n_, l_);
+  const auto T = x.segment(2 * nl + n_, n_);
+  const bool sampled = x[2 * nl + 2 * n_] > 0.0;
   Eigen::Map<Matrix> Psi_dot(xdot.data(), n_, l_);
 
   // N Phi and N Xi - Ndot Phi through J (r x n), O(r n l) (control/projected_regressors.hpp)
   projectedRegressors(J_, Jd_, Jp_, Jpd_, N_, Nd_, Phi_, Xi_, NPhi_, Ytmp_);
-  // Y_f = lambda_f N Phi + Psi, tau_f from the state
+  // Y_f = lambda_f N Phi + Psi, tau_f from the state; after a sampled step N Phi at t_k - h / 2,
+  // the mean of the last two samples, as the held inputs delay Psi and tau_f (advance())
   Yf = Psi;
-  Yf += lf_ * NPhi_;
-  tau_f = x.segment(n_ * l_, n_);
+  if (sampled) {
+    Yf += (0.5 * lf_) * NPhi_;
+    Yf += (0.5 * lf_) * P;
+  } else {
+    Yf += lf_ * NPhi_;
+  }
+  tau_f = x.segment(nl, n_);
 
   // Psi_dot = lambda_f (N Xi - Ndot Phi - lambda_f N Phi - Psi)
   Ytmp_ -= lf_ * NPhi_;
   Ytmp_ -= Psi;
   Psi_dot = lf_ * Ytmp_;
-  // tau_f_dot = lambda_f (N tau - tau_f); the input's slope Ndot tau for advance(); U constant
-  v_n_.noalias() = N_ * tau;
-  xdot.segment(n_ * l_, n_) = lf_ * (v_n_ - x.segment(n_ * l_, n_));
-  ntau_rate_.noalias() = Nd_ * tau;
-  xdot.tail(n_ * l_).setZero();
+  // tau_f_dot = lambda_f (N tau - tau_f), with tau the mean of the last two torques after a
+  // sampled step; P, T, h_s constant
+  if (sampled) {
+    v_n_ = 0.5 * (tau + T);
+    e_n_.noalias() = N_ * v_n_;
+  } else {
+    e_n_.noalias() = N_ * tau;
+  }
+  xdot.segment(nl, n_) = lf_ * (e_n_ - x.segment(nl, n_));
+  xdot.tail(nl + n_ + 1).setZero();
+  tau_k_ = tau;
   return Status::Ok;
 }
 
 void TangentPredictionFilter::advance(double h, const VectorCRef& xdot,
                                       VectorRef x) const noexcept {
+  // Psi and tau_f exactly for their inputs held over the sample; then the sample's N Phi and tau
   const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
-  const double c = -std::expm1(-lf_ * h) / lf_, ramp = h - c;
-  // Psi's input u_k = Psi_dot / lambda_f + Psi, its slope (u_k - U) / h; then U = u_k
-  for (Eigen::Index i = 0; i < nl; ++i) {
-    const double u = xdot[i] / lf_ + x[i];
-    const double m = (u - x[nl + n_ + i]) / h;
-    x[i] += c * xdot[i] + ramp * m;
-    x[nl + n_ + i] = u;
-  }
-  x.segment(nl, n_).noalias() += c * xdot.segment(nl, n_);
-  x.segment(nl, n_).noalias() += ramp * ntau_rate_;
+  const double c = -std::expm1(-lf_ * h) / lf_;
+  x.head(nl + n_).noalias() += c * xdot.head(nl + n_);
+  Eigen::Map<Matrix>(x.data() + nl + n_, n_, l_) = NPhi_;
+  x.segment(2 * nl + n_, n_) = tau_k_;
+  x[2 * nl + 2 * n_] = h;
 }
 
 Identifiability identifiability(const MatrixCRef& gram) {

@@ -55,7 +55,8 @@ struct CompositeAdaptationParams {
 };
 
 // The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);
-// tau_f (n); U (n x l)], U the input of Psi's filter at the last sample (sampled mode).
+// tau_f (n); P (n x l); T (n); h_s (1)]: P = N Phi and T = tau at the last sample, h_s the length
+// of the last sample (0 until the first sampled step, and always in continuous mode).
 // Real-time safe after construction.
 class TangentPredictionFilter {
  public:
@@ -65,27 +66,32 @@ class TangentPredictionFilter {
 
   int nq() const { return n_; }
   int numParameters() const { return l_; }
-  // Length of the filter state: 2 n l + n.
-  int stateSize() const { return 2 * n_ * l_ + n_; }
+  // Length of the filter state: 2 n l + 2 n + 1.
+  int stateSize() const { return 2 * n_ * l_ + 2 * n_ + 1; }
   double bandwidth() const { return lf_; }
 
-  // The state at a start from (q0, qd0): Psi = -lambda_f N Phi(q0, qd0), tau_f = 0, U = Psi's
-  // input at (q0, qd0).
+  // The state at a start from (q0, qd0): Psi = -lambda_f N Phi(q0, qd0), tau_f = 0, P = N Phi(q0,
+  // qd0), T = 0, h_s = 0.
   Status initialState(const VectorCRef& q0, const VectorCRef& qd0, VectorRef x) noexcept;
 
   // Y_f (n x l) and tau_f (n) from the state x, and the state's derivative xdot under the
-  // applied torque tau (n). Ok, or SingularConstraint when J J^T is singular.
+  // applied torque tau (n). Ok, or SingularConstraint when J J^T is singular. After a sampled
+  // step (h_s > 0) the undelayed term is the mean of the last two samples and tau_f's torque input
+  // the mean of the last two torques (advance()).
   Status evaluate(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
                   const VectorCRef& x, MatrixRef Yf, VectorRef tau_f, VectorRef xdot) noexcept;
 
-  // Sampled mode: advances x over a sample h after evaluate() at its start, with each filter's
-  // input as a ramp (first-order hold) instead of held: Psi's input u with the slope (u_k -
-  // U) / h of the last two samples, N tau (tau held by the plant, N moving) with the slope
-  // Ndot tau of evaluate(). For x' = lambda_f (u_k + s m - x), s in [0, h], exactly:
-  //   x+ = x + c x' + m (h - c),   c = (1 - exp(-lambda_f h)) / lambda_f.
-  // Holding the inputs instead delays both filters by h / 2 against the undelayed lambda_f N Phi
-  // of Y_f: at the true parameters a prediction error of order h/2 d/dt(N G) (0.0115 N m on
-  // random arm 6 with gravity at 1 kHz, linear in h), which the composite law then fits.
+  // Sampled mode: advances x over a sample h after evaluate() at its start, each filter's input
+  // held (exact for a held input), then P = N Phi, T = tau and h_s = h of that evaluate().
+  // Consistent discretisation: a held input delays a filter by h / 2 to O(h^2), W_h[u](t_k) =
+  // W[u](t_k - h / 2), so Y_f and tau_f are all taken at t_k - h / 2:
+  //   Y_f = lambda_f N (Phi_k + Phi_k-1) / 2 + Psi,   tau_f's input N_k (tau_k + tau_k-1) / 2
+  // (the plant holds tau_j over [t_j, t_j+1], so the window of width h centred on t_k sees
+  // tau_k-1 and tau_k for half of it each). At the true parameters Y_f theta - tau_f is O(h^2).
+  // Against undelayed lambda_f N Phi_k (the filters' inputs held, former step) it was of order
+  // h/2 d/dt(N G) (0.0155 N m on random arm 6 with gravity at 1 kHz, linear in h); the means use
+  // only samples already taken, where ramps over the coming sample extrapolated a signal built on
+  // measured velocities (tests/arm/sampled_prediction.cpp, docs/tuning.md).
   void advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept;
 
   // After evaluate(): N (n x n), Ndot (n x n), Jdot (r x n), the momentum regressor Phi (n x l)
@@ -114,7 +120,7 @@ class TangentPredictionFilter {
   Matrix Ytmp_, NPhi_;    // scratch (n x l)
   Matrix rr_;             // scratch (r x r)
   Vector zero_n_, e_n_, v_n_, jp_, jm_;
-  Vector ntau_rate_;  // Ndot tau of the last evaluate() (n)
+  Vector tau_k_;  // tau of the last evaluate() (n)
   Eigen::LLT<Matrix> JJt_llt_;
 };
 
