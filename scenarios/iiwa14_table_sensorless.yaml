@@ -12,6 +12,10 @@
 #    budget: (1 + delta) T_s lambda_max(M_hat^-1 (K_v + rho^2/eps^2 I)) <= 1 along the path
 #    (reported 0.92, worst on joint 7). A uniform K_v = 30 breaks it there (46.8 of the limit 2,
 #    sampled at 1 kHz, joint 7), and so does eps_min = 0.1 (153).
+#  - Sampled at 1 kHz, the rate the gains are designed for (issue 11, item 5) and the MuJoCo
+#    file's: second-half max |lambda - lambda_d| 0.43 N, floor 0.086 N, so floor + 0.05 lambda_d =
+#    0.586 N is met (tests/mujoco/joint_dynamics_task.cpp). The same file in continuous mode (rk4,
+#    1e-4 s; the composite filter then needs no discretisation) reaches 0.64 N.
 name: iiwa14_table_sensorless
 description: "iiwa14 on the table without a force sensor: model multiplier and natural composite adaptation, designed gains"
 robot:
@@ -45,8 +49,7 @@ controller:
   adaptation: natural_composite
   theta_hat0_scale: 0.8
 simulation:
-  mode: continuous
+  mode: sampled
+  control_rate: 1000
   duration: 8.0
   output_dt: 0.001
-  integrator: rk4
-  dt: 1.0e-4

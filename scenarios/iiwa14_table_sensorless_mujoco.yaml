@@ -13,14 +13,15 @@
 #    parameters, no inertia floor). controller.tuning: auto designs K_v = omega_v M_hat(q0)
 #    (armature included), P, eps_min, Gamma1 (natural.gamma) and the composite gain and filter;
 #    each joint term's scale is 6 times its start (docs/tuning.md; `apfc tune` prints them).
-#  - mujoco.solref: contact time constant 5 ms (the MJCF's 20 ms is MuJoCo's default, a soft
-#    table on which the rigid-constraint model of the estimate no longer holds; 5 ms is 50 MuJoCo
-#    steps).
-# Measured (tests/mujoco/joint_dynamics_task.cpp): second-half max |lambda_mj - lambda_d| 0.73 N;
-# the same file on the analytic plant 0.46 N; floor 0.10 N, so floor + 0.05 lambda_d = 0.60 N:
-# met on the analytic plant, missed by 0.12 N on MuJoCo, whose dry friction costs 0.23 N (0.49 N
-# with frictionloss 0). The hand gains this file named before reached 0.47 N with the joint terms
-# at their URDF values, 1.60 N with them 20 % low as well.
+#  - mujoco.solref: contact time constant 2 ms (20 MuJoCo steps). The estimate assumes the rigid
+#    constraint (no normal acceleration); a softer table breaks it in proportion. Second-half max
+#    error by time constant: 1 / 2 / 3 / 4 / 5 ms: 0.44 / 0.43 / 0.42 / 0.54 / 0.71 N (the MJCF's
+#    20 ms, MuJoCo's default, is softer still), so 5 ms cost 0.28 N against 2 ms.
+# Measured (tests/mujoco/joint_dynamics_task.cpp): second-half max |lambda_mj - lambda_d| 0.43 N;
+# the same file on the analytic plant 0.44 N; floor 0.10 N, so floor + 0.05 lambda_d = 0.60 N: met
+# on both plants. MuJoCo's dry friction costs 0.04 N (0.39 N with frictionloss 0). The hand gains
+# this file named before reached 0.47 N with the joint terms at their URDF values, 1.60 N with them
+# 20 % low as well (both with the 5 ms table).
 name: iiwa14_table_sensorless_mujoco
 description: "iiwa14 without a force sensor on MuJoCo's table, joint friction and armature, 1 kHz"
 plant: mujoco
@@ -29,7 +30,7 @@ mujoco:
   timestep: 1.0e-4
   integrator: euler
   contact_loss_timeout: 0.25
-  solref: [0.005, 1.0]
+  solref: [0.002, 1.0]
   joint_dynamics: urdf            # damping and frictionloss from robot.urdf's <dynamics>
   armature: [0.01, 0.01, 0.01, 0.01, 0.002, 0.002, 0.002]
 robot:

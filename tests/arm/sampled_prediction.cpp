@@ -1,14 +1,19 @@
 // The composite law's prediction in sampled mode (adaptation.hpp, TangentPredictionFilter::
 // advance): at the true parameters the filtered tangent-space prediction error Y_f theta - tau_f
 // must vanish up to the sampling's second order, whatever the arm's weight. Holding the filters'
-// inputs over a sample (the former step) delayed them by h / 2 against the undelayed lambda_f N Phi
-// of Y_f and left, on random arm 6 with gravity at 1 kHz, 0.0115 N m at the true parameters
-// (halving with h), which the law fitted into the force: 0.07 N after 8 s from an exact start.
+// inputs over a sample delays them by h / 2; against the undelayed lambda_f N Phi of Y_f that left,
+// on random arm 6 with gravity at 1 kHz, 0.0155 N m at the true parameters (0.0078 at 2 kHz:
+// first order), which the law fitted into the force. With lambda_f N Phi delayed alike (the mean
+// of its last two samples) but the torque held, 0.0054 N m (the plant's held torque straddles the
+// delayed window); with the torque's input the mean of the last two torques as well (the step
+// kept), 7.5e-5 N m at 1 kHz and 1.9e-5 N m at 2 kHz.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "apfc/model/rbd/random_chain.hpp"
 #include "apfc/scenario/run.hpp"
@@ -52,10 +57,25 @@ TEST(SampledPrediction, VanishesAtTheTrueParametersToSecondOrder) {
   std::printf(
       "pe_norm at theta: %.3g N m (1 kHz), %.3g N m (2 kHz); |lambda - lambda_hat| %.3g N\n", pe1,
       pe2, lam1);
-  // the held inputs gave 0.0115 N m at 1 kHz and 0.0057 at 2 kHz
+  // second order: halving h divides the error by ~4 (measured 0.25; a first-order error by 2)
   EXPECT_LT(pe1, 1e-3);
-  EXPECT_LT(pe2, 0.35 * pe1) << "not second order in h";
+  EXPECT_LT(pe2, 0.3 * pe1) << "not second order in h";
   EXPECT_LT(lam1, 1e-2) << "the model multiplier at the true parameters";
+}
+
+TEST(SampledPrediction, TheDesignedIiwaFileHoldsTheFloorGoal) {
+  // scenarios/iiwa14_table_sensorless.yaml (no gain named, sampled at 1 kHz): measured 0.43 N
+  // against floor + 0.05 lambda_d = 0.586 N (0.63 N with the inputs as ramps over the coming
+  // sample, 0.84 N held with lambda_f N Phi undelayed)
+  const auto sc =
+      loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  const RunOutput out = runScenario(*sc);
+  ASSERT_TRUE(out.result.ok()) << out.result.message;
+  const double floor = out.summary["metrics"]["force_error_floor"].get<double>();
+  std::printf("iiwa14 designed, 1 kHz: force %.4g N, floor %.3g N, tracking %.3g rad\n",
+              out.metrics.max_force_err_second_half, floor, out.metrics.max_pos_err_last_quarter);
+  EXPECT_LE(out.metrics.max_force_err_second_half, floor + 0.05 * 10.0);
+  EXPECT_LT(out.metrics.max_pos_err_last_quarter, 1e-3);
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 // scenarios/iiwa14_table_sensorless_mujoco.yaml (no gain named, every parameter 20 % low, the
 // joint terms included) with joint damping, dry friction and armature in MuJoCo and the same terms
 // in the controller's model (issue 11, items 3 and 7): its second-half force error comes within
-// 0.3 N of the same file on the analytic plant, which holds the observability floor + 5 % of
-// lambda_d; on MuJoCo that goal is missed by 0.03 N (a known miss, bounded here). MuJoCo's dry
-// friction (frictionloss, set-valued at rest) costs 0.25 N against the same run without it, whose
-// Coulomb start of 1e-6 (a placeholder) diverged under the design's former joint-term rule.
+// 0.3 N of the same file on the analytic plant, and both hold the observability floor + 5 % of
+// lambda_d. MuJoCo's dry friction (frictionloss, set-valued at rest) costs 0.04 N against the same
+// run without it, whose Coulomb start of 1e-6 (a placeholder) diverged under the design's former
+// joint-term rule.
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -80,17 +80,12 @@ TEST(MujocoJointDynamicsTask, ForceErrorMatchesTheAnalyticPlantAndTheFloor) {
             << mj.floor << " N; tracking " << mj.tracking << " / " << an.tracking
             << " rad; MuJoCo without dry friction " << dry0.max_second_half << " N (it costs "
             << mj.max_second_half - dry0.max_second_half << " N)\n";
-  // measured: MuJoCo 0.727 N, analytic 0.462 N, floor 0.1045 N, tracking 2.8e-4 / 1.4e-4 rad;
-  // without dry friction 0.494 N, so dry friction costs 0.233 N (with the composite filter's
-  // inputs held over a sample, before they were ramps: 0.639 / 0.509 / 0.384 N)
-  const double goal = mj.floor + 0.05 * 10.0;
+  // measured: MuJoCo 0.430 N, analytic 0.444 N, floor 0.1045 N, tracking 1.9e-4 / 1.4e-4 rad;
+  // without dry friction 0.392 N, so dry friction costs 0.038 N (with the 5 ms table and the
+  // composite filter's inputs as ramps over the coming sample: 0.727 / 0.462 / 0.494 N)
   EXPECT_LE(std::abs(mj.max_second_half - an.max_second_half), 0.3);
   EXPECT_LE(an.max_second_half, an.floor + 0.05 * 10.0);
-  // the known miss on MuJoCo: 0.122 N above floor + 0.05 lambda_d (docs/mujoco-plant.md)
-  if (mj.max_second_half > goal)
-    std::cout << "[ info ] MuJoCo misses floor + 0.05 lambda_d = " << goal << " N by "
-              << mj.max_second_half - goal << " N\n";
-  EXPECT_LE(mj.max_second_half, goal + 0.15);
+  EXPECT_LE(mj.max_second_half, mj.floor + 0.05 * 10.0);
   EXPECT_LT(mj.tracking, 1e-3);
   EXPECT_LT(an.tracking, 1e-3);
   EXPECT_LE(dry0.max_second_half, dry0.floor + 0.05 * 10.0);
