@@ -56,7 +56,7 @@ TEST(MujocoScenarios, SensorlessEstimateMatchesTheMeasuredContactForce) {
             << est << " N (RMS 2nd half " << est_rms << "), max |lambda_mj - lambda_d| " << err
             << " N (RMS " << err_rms << "); theta_hat [" << theta[0] << ", " << theta[1]
             << "]; max |q - q_d| last quarter " << o.metrics.max_pos_err_last_quarter << " rad\n";
-  // measured: 3.2e-3 N and 1.1e-2 N; theta_hat [1.0000, 0.9999] (the soft contact is not the
+  // measured: 1.3e-2 N and 1.5e-2 N; theta_hat [1.0002, 0.9998] (the soft contact is not the
   // rigid model the estimate assumes, and MuJoCo's arm is not apfc's: still within 1%)
   EXPECT_LT(est, 0.02);
   EXPECT_LT(err, 0.05);
