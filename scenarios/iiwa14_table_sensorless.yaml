@@ -14,7 +14,7 @@
 #    sampled at 1 kHz, joint 7), and so does eps_min = 0.1 (153).
 #  - Sampled at 1 kHz, the rate the gains are designed for (issue 11, item 5) and the MuJoCo
 #    file's: second-half max |lambda - lambda_d| 0.43 N, floor 0.086 N, so floor + 0.05 lambda_d =
-#    0.586 N is met (tests/mujoco/joint_dynamics_task.cpp). The same file in continuous mode (rk4,
+#    0.586 N is met (tests/arm/sampled_prediction.cpp). The same file in continuous mode (rk4,
 #    1e-4 s; the composite filter then needs no discretisation) reaches 0.64 N.
 name: iiwa14_table_sensorless
 description: "iiwa14 on the table without a force sensor: model multiplier and natural composite adaptation, designed gains"
