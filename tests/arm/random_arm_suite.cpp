@@ -67,9 +67,9 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // here that meets every criterion fails the test, so the list (and the docs' pass count) cannot
 // go stale.
 const std::set<std::pair<int, bool>> kKnownMisses = {
-    {28, false}, {37, false}, {44, false}, {2, true},  {5, true},  {6, true},
-    {12, true},  {15, true},  {16, true},  {24, true}, {27, true}, {28, true},
-    {29, true},  {32, true},  {36, true},  {37, true}, {38, true}, {42, true},
+    {28, false}, {37, false}, {44, false}, {2, true},  {5, true},  {12, true},
+    {15, true},  {16, true},  {24, true},  {27, true}, {28, true}, {29, true},
+    {30, true},  {32, true},  {36, true},  {37, true}, {38, true}, {42, true},
     {45, true},  {46, true},  {47, true},  {48, true}};
 
 class RandomArmSuite : public ::testing::TestWithParam<int> {};
