@@ -8,7 +8,7 @@ endif()
 find_package(benchmark REQUIRED)
 get_filename_component(apfc_rbd_models_dir "${CMAKE_CURRENT_SOURCE_DIR}/../../models" ABSOLUTE)
 
-add_executable(bench_rbd bench_rbd.cpp)
+add_executable(bench_rbd bench_rbd.cpp bench_filter_kernels.cpp)
 target_link_libraries(bench_rbd PRIVATE apfc apfc_urdf benchmark::benchmark)
 target_compile_definitions(bench_rbd PRIVATE APFC_MODELS_DIR="${apfc_rbd_models_dir}")
 
