@@ -10,6 +10,7 @@
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/scenario.hpp"
 #include "apfc/sim/analytic_plant.hpp"
+#include "pseudo_inertia_step_previous.hpp"
 
 using namespace apfc;
 
@@ -137,8 +138,12 @@ void BM_ProjectedRegressors(benchmark::State& st) {
 BENCHMARK(BM_ProjectedRegressors)->Arg(0)->Arg(1)->ArgName("dense");
 
 // The natural law's sampled step of one link's pseudo-inertia (pseudo_inertia_step.hpp): the
-// Taylor exponential with the conditioning bound (Arg 0) and the eigen-solve route it replaced
-// (Arg 1, the baseline), on an iiwa-sized link (4 kg, 0.1 m from the joint) and a rate of its size.
+// Paterson-Stockmeyer exponential with the conditioning bound from L^-1 (Arg 0), the eigen-solve
+// route (Arg 1, the first baseline) and the Horner exponential with kappa_1 through the inverse
+// (Arg 2, the previous route, bench/pseudo_inertia_step_previous.hpp), on an iiwa-sized link (4 kg,
+// 0.1 m from the joint) and a rate of its size (second Arg 1: |A|_1 = 0.012, degree 6) or 30 times
+// that (30: |A|_1 = 0.35, degree 11 and one squaring, as in BM_SampledUpdate_Iiwa14's drift; a run
+// of iiwa14_table_sensorless.yaml sampled stays below |A|_1 = 0.0075, degree 2 to 3).
 void BM_PseudoInertiaStep(benchmark::State& st) {
   // J = [Sigma, m c; m c^T, m], Sigma = m c c^T + diag(2, 3, 0.5) 1e-3
   const double m = 4.0;
@@ -151,21 +156,26 @@ void BM_PseudoInertiaStep(benchmark::State& st) {
   J(3, 3) = m;
   rbd::Vector10 rate;
   rate << 0.3, 0.01, -0.02, 0.05, 0.004, 0.001, -0.002, 0.003, 0.001, 0.002;
+  rate *= static_cast<double>(st.range(1));
   Eigen::Matrix4d Jd = rbd::pseudoInertia(rate), Jp;
-  const bool eigen = st.range(0) == 1;
+  const int route = static_cast<int>(st.range(0));
   for (auto _ : st) {
     benchmark::DoNotOptimize(Jd.data());
-    const bool ok =
-        eigen ? pseudoInertiaStepByEigen(J, Jd, 1e-3, Jp) : pseudoInertiaStep(J, Jd, 1e-3, Jp);
+    const bool ok = route == 1   ? pseudoInertiaStepByEigen(J, Jd, 1e-3, Jp)
+                    : route == 2 ? bench::pseudoInertiaStepPrevious(J, Jd, 1e-3, Jp)
+                                 : pseudoInertiaStep(J, Jd, 1e-3, Jp);
     if (!ok) {
       st.SkipWithError("the link is not consistent");
       break;
     }
     benchmark::DoNotOptimize(Jp.data());
   }
-  st.SetLabel(eigen ? "eigen-solves (baseline)" : "Taylor exponential");
+  static const char* const kLabel[3] = {"Paterson-Stockmeyer, bound from L^-1",
+                                        "eigen-solves (baseline)",
+                                        "Horner, kappa_1 by the inverse (previous)"};
+  st.SetLabel(kLabel[route]);
 }
-BENCHMARK(BM_PseudoInertiaStep)->Arg(0)->Arg(1)->ArgName("eigen");
+BENCHMARK(BM_PseudoInertiaStep)->ArgsProduct({{0, 1, 2}, {1, 30}})->ArgNames({"route", "rate"});
 
 // The reference generator (Newton completion of q2, velocity and acceleration), per sample.
 void BM_ConstrainedReference_TwoLink(benchmark::State& st) {

@@ -6,11 +6,14 @@
 //
 // pseudoInertiaStep() is the per-sample route. When |A|_1 <= 10 no eigenvalue of A reaches the
 // clip (|lambda| <= |A|_1), and exp(A) is the Taylor polynomial after scaling and squaring (degree
-// chosen for a remainder below the double's rounding, a few 4 x 4 products); the floor is skipped
-// when kappa_1(J+) = |J+|_1 |J+^-1|_1 <= 1e10, which bounds the 2-norm condition number from
-// above, so the floor cannot be active. Otherwise, and always in pseudoInertiaStepByEigen() (the
-// previous route, kept as the benchmark's baseline), A and J+ go through symmetric eigen-solves.
-// Both give J+ to rounding (tests/arm/pseudo_inertia_step.cpp). No allocation, no exceptions.
+// chosen for a remainder below the double's rounding), evaluated by Paterson-Stockmeyer (about
+// 2 sqrt(m) 4 x 4 products for degree m). The floor is skipped when kappa_2(J+) is at most
+// 1 / 1e-10: first through the bound kappa_2(J+) <= |J+|_1 |L^-1|_F^2 exp(|A|_1) (J+^-1 =
+// L^-T exp(-A) L^-1), else through kappa_1(J+) = |J+|_1 |J+^-1|_1 >= kappa_2. Otherwise, and
+// always in pseudoInertiaStepByEigen() (the route before the Taylor one, kept as the benchmark's
+// baseline with bench/pseudo_inertia_step_previous.hpp), A and J+ go through symmetric
+// eigen-solves. All give J+ to rounding (tests/arm/pseudo_inertia_step.cpp). No allocation, no
+// exceptions.
 #pragma once
 
 #include <Eigen/Core>
@@ -27,7 +30,8 @@ bool pseudoInertiaStepByEigen(const Eigen::Matrix4d& J, const Eigen::Matrix4d& J
                               Eigen::Matrix4d& Jp, double* lambda_min = nullptr) noexcept;
 
 // exp(A) of a symmetric 4 x 4 A with |A|_1 finite: Taylor polynomial of A / 2^s, |A / 2^s|_1 <=
-// 1/4, its degree the first whose next term is below 2^-54, then s squarings.
+// 1/4, its degree the first whose next term is below 2^-54 (Paterson-Stockmeyer), then s
+// squarings.
 Eigen::Matrix4d expSymmetric4(const Eigen::Matrix4d& A) noexcept;
 
 }  // namespace apfc
