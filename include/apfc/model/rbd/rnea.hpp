@@ -7,8 +7,9 @@
 // same chain evaluates the true dynamics (chain.inertialParameters()) or any estimate; nothing
 // requires pi to be physically consistent. gravity (3) is the gravitational acceleration in the
 // base frame, e.g. (0, 0, -9.81) m/s^2; it enters as a fictitious base acceleration -gravity.
-// O(n), no allocation; fills data.X, data.v, data.a, data.f, data.inertia. rnea() runs a pass
-// specialised on the joint type (revolute / prismatic subspace), the others the generic one.
+// O(n), no allocation; fills data.X, data.v, data.a, data.f, data.inertia. rnea(), and through it
+// nonLinearEffects() and generalizedGravity(), runs a pass specialised on the joint type (revolute
+// / prismatic subspace); slotineLiRnea() the generic one.
 #pragma once
 
 #include "apfc/model/rbd/chain.hpp"
