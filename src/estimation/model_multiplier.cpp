@@ -44,6 +44,7 @@ ModelMultiplierEstimator::ModelMultiplierEstimator(const RobotModel& model,
       b_(Vector::Zero(r_)),
       jdqd_(Vector::Zero(r_)),
       zero_n_(Vector::Zero(n_)),
+      w_(Vector::Zero(n_)),
       Mllt_(n_),
       Sllt_(r_),
       Alu_(r_) {}
@@ -67,13 +68,54 @@ Status ModelMultiplierEstimator::prepare(const VectorCRef& theta, const VectorCR
   constraint_.jdotQd(q, qd, *cdata_, jdqd_);
   b_.noalias() = J_ * a_;
   b_ += jdqd_;
+  minvjt_valid_ = true;
   return Status::Ok;
+}
+
+Status ModelMultiplierEstimator::prepareOne(const VectorCRef& theta, const VectorCRef& q,
+                                            const VectorCRef& qd, const VectorCRef& tau) noexcept {
+  // M_hat = L L^T
+  model_.mass(theta, q, *rdata_, M_);
+  Mllt_.compute(M_);
+  if (Mllt_.info() != Eigen::Success) return Status::IndefiniteInertia;
+  model_.bias(theta, q, qd, *rdata_, h_);
+  // w = L^-1 J^T, z = L^-1 (tau - h_hat): S_hat = w . w, J M_hat^-1 (tau - h_hat) = w . z
+  constraint_.jacobian(q, *cdata_, J_);
+  w_ = J_.row(0).transpose();
+  Mllt_.matrixL().solveInPlace(w_);
+  a_ = tau - h_;
+  Mllt_.matrixL().solveInPlace(a_);
+  S_(0, 0) = w_.squaredNorm();
+  // b = J M_hat^-1 (tau - h_hat) + Jdot qd
+  constraint_.jdotQd(q, qd, *cdata_, jdqd_);
+  b_(0) = w_.dot(a_) + jdqd_(0);
+  minvjt_valid_ = false;
+  return Status::Ok;
+}
+
+const Matrix& ModelMultiplierEstimator::minvJt() noexcept {
+  if (!minvjt_valid_) {
+    // M_hat^-1 J^T = L^-T w
+    MinvJt_.col(0) = w_;
+    Mllt_.matrixU().solveInPlace(MinvJt_.col(0));
+    minvjt_valid_ = true;
+  }
+  return MinvJt_;
 }
 
 Status ModelMultiplierEstimator::estimate(const VectorCRef& theta, const VectorCRef& q,
                                           const VectorCRef& qd, const VectorCRef& tau,
                                           VectorRef lambda_hat) noexcept {
   // real-time safe: preallocated workspace, no exceptions, no I/O
+  if (r_ == 1) {
+    // closed form: lambda_hat = b / S_hat (S_hat's factor has rcond 1 when S_hat > 0)
+    const Status st = prepareOne(theta, q, qd, tau);
+    if (st != Status::Ok) return st;
+    if (!(S_(0, 0) > 0.0)) return Status::SingularConstraint;
+    lambda_hat(0) = b_(0) / S_(0, 0);
+    if (!lambda_hat.allFinite()) return Status::NonFinite;
+    return Status::Ok;
+  }
   const Status st = prepare(theta, q, qd, tau);
   if (st != Status::Ok) return st;
   Sllt_.compute(S_);
@@ -107,6 +149,23 @@ Status ModelMultiplierEstimator::estimateFixedPoint(const VectorCRef& theta, con
 Status ModelMultiplierEstimator::affine(const VectorCRef& theta, const VectorCRef& q,
                                         const VectorCRef& qd, VectorRef a, MatrixRef L) noexcept {
   // real-time safe: preallocated workspace, no exceptions, no I/O
+  if (r_ != 1) return affineGeneral(theta, q, qd, a, L);
+  // closed form: a = b / S_hat at zero torque, L = (M_hat^-1 J^T)^T / S_hat
+  zero_n_.setZero();
+  const Status st = prepareOne(theta, q, qd, zero_n_);
+  if (st != Status::Ok) return st;
+  const double S = S_(0, 0);
+  if (!(S > 0.0)) return Status::SingularConstraint;
+  a(0) = b_(0) / S;
+  L = minvJt().transpose() / S;
+  if (!a.allFinite() || !L.allFinite()) return Status::NonFinite;
+  return Status::Ok;
+}
+
+Status ModelMultiplierEstimator::affineGeneral(const VectorCRef& theta, const VectorCRef& q,
+                                               const VectorCRef& qd, VectorRef a,
+                                               MatrixRef L) noexcept {
+  // real-time safe: preallocated workspace, no exceptions, no I/O
   // the estimate at zero torque, a = S_hat^-1 (Jdot qd - J M_hat^-1 h_hat), and the torque map
   zero_n_.setZero();
   const Status st = prepare(theta, q, qd, zero_n_);
@@ -125,7 +184,7 @@ Status ModelMultiplierEstimator::affine(const VectorCRef& theta, const VectorCRe
 const Matrix& ModelMultiplierEstimator::torqueMap() noexcept {
   // L = S^-1 (M^-1 J^T)^T = S^-1 J M^-1 (M symmetric), from the last call's factors
   Sllt_.compute(S_);
-  L_ = MinvJt_.transpose();
+  L_ = minvJt().transpose();
   Sllt_.solveInPlace(L_);
   return L_;
 }

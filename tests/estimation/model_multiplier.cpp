@@ -101,6 +101,34 @@ TEST(ModelMultiplier, ExactParametersGiveThePlantMultiplier) {
   }
 }
 
+TEST(ModelMultiplier, OneConstraintClosedFormIsTheGeneralRoute) {
+  // r = 1 (the two-link's table): affine() and estimate() in closed form against affineGeneral()
+  // (M_hat^-1 J^T and S_hat's factor), at parameters off the true ones, to rounding
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (auto& c : cases()) {
+    const int n = c.model->nq(), r = c.constraint->dim();
+    if (r != 1) continue;
+    ModelMultiplierEstimator est(*c.model, *c.constraint);
+    const Vector theta = 1.3 * c.model->parameters();
+    for (int trial = 0; trial < 50; ++trial) {
+      Vector q, qd;
+      randomConstrainedState(*c.constraint, c.q_c, 0.3, 2.0, rng, q, qd);
+      Vector a(1), a_ref(1), tau(n), lam(1);
+      Matrix L(1, n), L_ref(1, n);
+      for (int i = 0; i < n; ++i) tau[i] = 10.0 * U(rng);
+      ASSERT_EQ(est.affineGeneral(theta, q, qd, a_ref, L_ref), Status::Ok);
+      ASSERT_EQ(est.affine(theta, q, qd, a, L), Status::Ok);
+      EXPECT_LT(std::abs(a(0) - a_ref(0)), tol(std::abs(a_ref(0))));
+      EXPECT_LT((L - L_ref).norm(), tol(L_ref.norm()));
+      // the current torque's estimate is the affine map at tau, and the torque map after it is L
+      ASSERT_EQ(est.estimate(theta, q, qd, tau, lam), Status::Ok);
+      EXPECT_LT(std::abs(lam(0) - (a_ref + L_ref * tau)(0)), tol(std::abs(lam(0))));
+      EXPECT_LT((est.torqueMap() - L_ref).norm(), tol(L_ref.norm()));
+    }
+  }
+}
+
 TEST(ModelMultiplier, FixedPointResolvesTheForceFeedbackLoop) {
   // tau = tau0 - K_f J^T lambda_hat with a non-scalar diagonal K_f: the closed-form fixed point is
   // the plant's multiplier under the torque it implies

@@ -17,6 +17,12 @@
 // (1 + k) S_hat, symmetric positive definite; for a general diagonal K_f it is checked by its
 // reciprocal condition number.
 //
+// One constraint (r = 1) in closed form: with M_hat = L L^T, w = L^-1 J^T and z = L^-1 (tau -
+// h_hat), S_hat = w . w and J M_hat^-1 (tau - h_hat) = w . z, so lambda_hat = (w . z + Jdot qd) /
+// S_hat from two triangular solves of vectors, and the torque map L = (L^-T w)^T / S_hat from a
+// third (estimate() and affine(); affineGeneral() keeps the route through M_hat^-1 J^T and the
+// r x r Cholesky factor of S_hat for any r, the benchmark's baseline).
+//
 // n joints, r constraints; every call is real-time safe after construction.
 #pragma once
 
@@ -64,6 +70,10 @@ class ModelMultiplierEstimator {
   // at zero torque, and L = S_hat^-1 J M_hat^-1 (r x n). Same statuses as estimate().
   Status affine(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd, VectorRef a,
                 MatrixRef L) noexcept;
+  // affine() through M_hat^-1 J^T and S_hat's Cholesky factor for any r (the route before the
+  // r = 1 closed form). The same values to rounding.
+  Status affineGeneral(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
+                       VectorRef a, MatrixRef L) noexcept;
 
   // After a call: the torque-to-multiplier map L = S_hat^-1 J M_hat^-1 (r x n), so that a torque
   // change d tau moves the estimate by L d tau (the one-sample lag of the held-torque variant is
@@ -74,24 +84,32 @@ class ModelMultiplierEstimator {
   // M, its factor, J, M^-1 J^T, S and the right-hand side for torque tau
   Status prepare(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
                  const VectorCRef& tau) noexcept;
+  // r = 1: M, its factor, J, w = L^-1 J^T, S = w . w and b = w . L^-1 (tau - h) + Jdot qd;
+  // M_hat^-1 J^T is left for minvJt()
+  Status prepareOne(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
+                    const VectorCRef& tau) noexcept;
+  // M_hat^-1 J^T of the last prepareOne() (L^-T w), or of prepare()
+  const Matrix& minvJt() noexcept;
 
   const RobotModel& model_;
   const HolonomicConstraint& constraint_;
   int n_, r_;
   std::unique_ptr<RobotData> rdata_;
   std::unique_ptr<ConstraintData> cdata_;
-  Matrix M_;       // inertia M_hat (n x n)
-  Matrix J_;       // constraint Jacobian (r x n)
-  Matrix MinvJt_;  // M_hat^-1 J^T (n x r)
-  Matrix S_;       // J M_hat^-1 J^T (r x r)
-  Matrix MinvF_;   // M_hat^-1 F (n x r)
-  Matrix A_;       // fixed-point matrix J M_hat^-1 (J^T + F) (r x r)
-  Matrix L_;       // S^-1 J M_hat^-1 (r x n)
-  Vector h_;       // C_hat qd + G_hat (n)
-  Vector a_;       // M_hat^-1 (tau - h_hat) (n)
-  Vector b_;       // J a + Jdot qd (r)
-  Vector jdqd_;    // Jdot qd (r)
-  Vector zero_n_;  // zero torque (n)
+  Matrix M_;                   // inertia M_hat (n x n)
+  Matrix J_;                   // constraint Jacobian (r x n)
+  Matrix MinvJt_;              // M_hat^-1 J^T (n x r)
+  Matrix S_;                   // J M_hat^-1 J^T (r x r)
+  Matrix MinvF_;               // M_hat^-1 F (n x r)
+  Matrix A_;                   // fixed-point matrix J M_hat^-1 (J^T + F) (r x r)
+  Matrix L_;                   // S^-1 J M_hat^-1 (r x n)
+  Vector h_;                   // C_hat qd + G_hat (n)
+  Vector a_;                   // M_hat^-1 (tau - h_hat) (n)
+  Vector b_;                   // J a + Jdot qd (r)
+  Vector jdqd_;                // Jdot qd (r)
+  Vector zero_n_;              // zero torque (n)
+  Vector w_;                   // L^-1 J^T for r = 1 (n)
+  bool minvjt_valid_ = false;  // MinvJt_ is M_hat^-1 J^T of the last call
   Eigen::LLT<Matrix> Mllt_, Sllt_;
   Eigen::PartialPivLU<Matrix> Alu_;
 };
