@@ -5,6 +5,7 @@
 #include "apfc/constraint/jacobian_rate.hpp"
 #include "apfc/control/projected_regressors.hpp"
 #include "apfc/control/pseudo_inertia_step.hpp"
+#include "apfc/estimation/model_multiplier.hpp"
 #include "apfc/estimation/taylor_estimator.hpp"
 #include "apfc/model/rbd/pseudo_inertia.hpp"
 #include "apfc/scenario/run.hpp"
@@ -111,6 +112,33 @@ void BM_JacobianRate_Iiwa14(benchmark::State& st) {
   st.SetLabel(polar ? "polarization, 2n Jdot qd (baseline)" : "direct");
 }
 BENCHMARK(BM_JacobianRate_Iiwa14)->Arg(0)->Arg(1)->ArgName("polarization");
+
+// The model multiplier's affine estimate lambda_hat = a + L tau on the iiwa's table (r = 1, the
+// designed file's full parameters at 0.8 of the true ones) at a state of the reference: the
+// closed form of one constraint (Arg 0) and the route through M_hat^-1 J^T and S_hat's Cholesky
+// factor (Arg 1, the baseline).
+void BM_ModelMultiplierAffine_Iiwa14(benchmark::State& st) {
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  refgen->evaluate(0.5, ref);
+  ModelMultiplierEstimator mm(*sc->model, *sc->constraint);
+  const Eigen::VectorXd theta = 0.8 * sc->model->parameters();
+  Eigen::VectorXd a(1);
+  Eigen::MatrixXd L(1, sc->model->nq());
+  const bool general = st.range(0) == 1;
+  for (auto _ : st) {
+    const Status s = general ? mm.affineGeneral(theta, ref.q, ref.qd, a, L)
+                             : mm.affine(theta, ref.q, ref.qd, a, L);
+    if (s != Status::Ok) {
+      st.SkipWithError("the estimate failed");
+      break;
+    }
+    benchmark::DoNotOptimize(L.data());
+  }
+  st.SetLabel(general ? "M^-1 J^T and S's factor (baseline)" : "r = 1 closed form");
+}
+BENCHMARK(BM_ModelMultiplierAffine_Iiwa14)->Arg(0)->Arg(1)->ArgName("general");
 #endif
 
 // The composite filter's projected regressors N Phi and N Xi - Ndot Phi at the iiwa's sizes

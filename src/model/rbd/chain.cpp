@@ -119,6 +119,7 @@ ChainData::ChainData(const Chain& model) {
   inertia.resize(n);
   Sx.resize(n * n);
   zero = Vector::Zero(model.nq());
+  q_X = Vector::Zero(model.nq());
 }
 
 }  // namespace apfc::rbd

@@ -2,12 +2,17 @@
 
 #include <cassert>
 #include <cmath>
+#include <cstring>
 
 namespace apfc::rbd {
 
 void updateJointPlacements(const Chain& model, ChainData& data, const VectorCRef& q) {
   assert(q.size() == model.nq());
   const int n = model.nq();
+  // the placements of the same q (bitwise) are kept: the kernels called at one q (the mass
+  // matrix and the bias of one estimate) share one evaluation of the sines and cosines
+  const std::size_t bytes = static_cast<std::size_t>(n) * sizeof(double);
+  if (data.X_valid && std::memcmp(q.data(), data.q_X.data(), bytes) == 0) return;
   for (int i = 0; i < n; ++i) {
     const JointKinematics& k = model.kinematics(i);
     Pose& X = data.X[static_cast<std::size_t>(i)];
@@ -22,6 +27,8 @@ void updateJointPlacements(const Chain& model, ChainData& data, const VectorCRef
       X.p = k.p0 + q(i) * k.Ra;
     }
   }
+  data.q_X = q;
+  data.X_valid = true;
 }
 
 void updateSubspacesInBodies(const Chain& model, ChainData& data) {

@@ -124,6 +124,8 @@ struct ChainData {
   std::vector<Inertia> inertia;  // body spatial inertias for the current parameters (n)
   std::vector<Motion> Sx;        // axis of joint j seen in body i at entry i n + j, j <= i (n^2)
   Vector zero;                   // zeros (n), stands in for a vanishing velocity or acceleration
+  Vector q_X;                    // the q of X when X_valid (n): kernels at one q share X
+  bool X_valid = false;
 };
 
 }  // namespace apfc::rbd

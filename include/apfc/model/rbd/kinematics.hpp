@@ -13,7 +13,8 @@
 namespace apfc::rbd {
 
 // Joint transforms at q: data.X[i] = pose of body i in body i-1 (base for i = 0), see chain.hpp.
-// q (n). O(n): one sin/cos pair per revolute joint.
+// q (n). O(n): one sin/cos pair per revolute joint, none when data.X is already that of q
+// (bitwise; data.q_X, data.X_valid).
 void updateJointPlacements(const Chain& model, ChainData& data, const VectorCRef& q);
 
 // Motion subspaces in later bodies: data.Sx[i n + j] = X_{i<-j} S_j (j <= i), the axis of joint j
