@@ -6,11 +6,13 @@
 #include "apfc/control/paper_controller.hpp"
 #include "apfc/control/projected_regressors.hpp"
 #include "apfc/control/pseudo_inertia_step.hpp"
+#include "apfc/estimation/model_multiplier.hpp"
 #include "apfc/estimation/taylor_estimator.hpp"
 #include "apfc/model/rbd/pseudo_inertia.hpp"
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/scenario.hpp"
 #include "apfc/sim/analytic_plant.hpp"
+#include "pseudo_inertia_step_previous.hpp"
 
 using namespace apfc;
 
@@ -127,6 +129,33 @@ void BM_JacobianRate_Iiwa14(benchmark::State& st) {
   st.SetLabel(polar ? "polarization, 2n Jdot qd (baseline)" : "direct");
 }
 BENCHMARK(BM_JacobianRate_Iiwa14)->Arg(0)->Arg(1)->ArgName("polarization");
+
+// The model multiplier's affine estimate lambda_hat = a + L tau on the iiwa's table (r = 1, the
+// designed file's full parameters at 0.8 of the true ones) at a state of the reference: the
+// closed form of one constraint (Arg 0) and the route through M_hat^-1 J^T and S_hat's Cholesky
+// factor (Arg 1, the baseline).
+void BM_ModelMultiplierAffine_Iiwa14(benchmark::State& st) {
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  refgen->evaluate(0.5, ref);
+  ModelMultiplierEstimator mm(*sc->model, *sc->constraint);
+  const Eigen::VectorXd theta = 0.8 * sc->model->parameters();
+  Eigen::VectorXd a(1);
+  Eigen::MatrixXd L(1, sc->model->nq());
+  const bool general = st.range(0) == 1;
+  for (auto _ : st) {
+    const Status s = general ? mm.affineGeneral(theta, ref.q, ref.qd, a, L)
+                             : mm.affine(theta, ref.q, ref.qd, a, L);
+    if (s != Status::Ok) {
+      st.SkipWithError("the estimate failed");
+      break;
+    }
+    benchmark::DoNotOptimize(L.data());
+  }
+  st.SetLabel(general ? "M^-1 J^T and S's factor (baseline)" : "r = 1 closed form");
+}
+BENCHMARK(BM_ModelMultiplierAffine_Iiwa14)->Arg(0)->Arg(1)->ArgName("general");
 #endif
 
 // The composite filter's projected regressors N Phi and N Xi - Ndot Phi at the iiwa's sizes
@@ -154,8 +183,12 @@ void BM_ProjectedRegressors(benchmark::State& st) {
 BENCHMARK(BM_ProjectedRegressors)->Arg(0)->Arg(1)->ArgName("dense");
 
 // The natural law's sampled step of one link's pseudo-inertia (pseudo_inertia_step.hpp): the
-// Taylor exponential with the conditioning bound (Arg 0) and the eigen-solve route it replaced
-// (Arg 1, the baseline), on an iiwa-sized link (4 kg, 0.1 m from the joint) and a rate of its size.
+// Paterson-Stockmeyer exponential with the conditioning bound from L^-1 (Arg 0), the eigen-solve
+// route (Arg 1, the first baseline) and the Horner exponential with kappa_1 through the inverse
+// (Arg 2, the previous route, bench/pseudo_inertia_step_previous.hpp), on an iiwa-sized link (4 kg,
+// 0.1 m from the joint) and a rate of its size (second Arg 1: |A|_1 = 0.012, degree 6) or 30 times
+// that (30: |A|_1 = 0.35, degree 11 and one squaring, as in BM_SampledUpdate_Iiwa14's drift; a run
+// of iiwa14_table_sensorless.yaml sampled stays below |A|_1 = 0.0075, degree 2 to 3).
 void BM_PseudoInertiaStep(benchmark::State& st) {
   // J = [Sigma, m c; m c^T, m], Sigma = m c c^T + diag(2, 3, 0.5) 1e-3
   const double m = 4.0;
@@ -168,21 +201,26 @@ void BM_PseudoInertiaStep(benchmark::State& st) {
   J(3, 3) = m;
   rbd::Vector10 rate;
   rate << 0.3, 0.01, -0.02, 0.05, 0.004, 0.001, -0.002, 0.003, 0.001, 0.002;
+  rate *= static_cast<double>(st.range(1));
   Eigen::Matrix4d Jd = rbd::pseudoInertia(rate), Jp;
-  const bool eigen = st.range(0) == 1;
+  const int route = static_cast<int>(st.range(0));
   for (auto _ : st) {
     benchmark::DoNotOptimize(Jd.data());
-    const bool ok =
-        eigen ? pseudoInertiaStepByEigen(J, Jd, 1e-3, Jp) : pseudoInertiaStep(J, Jd, 1e-3, Jp);
+    const bool ok = route == 1   ? pseudoInertiaStepByEigen(J, Jd, 1e-3, Jp)
+                    : route == 2 ? bench::pseudoInertiaStepPrevious(J, Jd, 1e-3, Jp)
+                                 : pseudoInertiaStep(J, Jd, 1e-3, Jp);
     if (!ok) {
       st.SkipWithError("the link is not consistent");
       break;
     }
     benchmark::DoNotOptimize(Jp.data());
   }
-  st.SetLabel(eigen ? "eigen-solves (baseline)" : "Taylor exponential");
+  static const char* const kLabel[3] = {"Paterson-Stockmeyer, bound from L^-1",
+                                        "eigen-solves (baseline)",
+                                        "Horner, kappa_1 by the inverse (previous)"};
+  st.SetLabel(kLabel[route]);
 }
-BENCHMARK(BM_PseudoInertiaStep)->Arg(0)->Arg(1)->ArgName("eigen");
+BENCHMARK(BM_PseudoInertiaStep)->ArgsProduct({{0, 1, 2}, {1, 30}})->ArgNames({"route", "rate"});
 
 // The reference generator (Newton completion of q2, velocity and acceleration), per sample.
 void BM_ConstrainedReference_TwoLink(benchmark::State& st) {
