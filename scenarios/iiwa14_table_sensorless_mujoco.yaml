@@ -22,6 +22,11 @@
 # on both plants. MuJoCo's dry friction costs 0.04 N (0.39 N with frictionloss 0). The hand gains
 # this file named before reached 0.47 N with the joint terms at their URDF values, 1.60 N with them
 # 20 % low as well (both with the 5 ms table).
+# composite.metric: plain (a structural choice, not a gain). The designed default, the composite
+# term normalised per direction (docs/tuning.md), gives 0.91 N here against 0.49 N for the same
+# file on the analytic plant (why the engine's plant makes it worse is not measured yet; the
+# weakly excited directions it speeds up are where plant-model mismatch would go). The plain term
+# gives 0.43 N (analytic 0.44 N).
 name: iiwa14_table_sensorless_mujoco
 description: "iiwa14 without a force sensor on MuJoCo's table, joint friction and armature, 1 kHz"
 plant: mujoco
@@ -65,6 +70,8 @@ controller:
   type: paper_model_multiplier
   adaptation: natural_composite
   theta_hat0_scale: 0.8
+  composite:
+    metric: plain
 simulation:
   mode: sampled
   control_rate: 1000

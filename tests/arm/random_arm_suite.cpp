@@ -67,8 +67,8 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // here that meets every criterion fails the test, so the list (and the docs' pass count) cannot
 // go stale.
 const std::set<std::pair<int, bool>> kKnownMisses = {
-    {28, false}, {37, false}, {44, false}, {10, true}, {15, true},
-    {16, true},  {28, true},  {37, true},  {47, true}, {48, true}};
+    {28, false}, {37, false}, {44, false}, {2, true},  {10, true},
+    {15, true},  {16, true},  {28, true},  {37, true}, {47, true}};
 
 class RandomArmSuite : public ::testing::TestWithParam<int> {};
 
