@@ -70,13 +70,12 @@ BENCHMARK(BM_SampledUpdate_TwoLink)
 // full parameters, designed gains, composite term normalised per direction; Arg 1) and the
 // composite law of scenarios/iiwa14_table_sensorless.yaml with the plain composite term (Arg 3),
 // of scenarios/iiwa14_table_sensorless_hand.yaml (43 base parameters, hand gains, inertia floor;
-// Arg 2), at a state of the reference. Arg 4 is Arg 1 with t advancing 1 ms per update, so that
-// every tenth update records and refactorises the metric (the mean over the 10 ms grid).
+// Arg 2), at a state of the reference (t nearly still, so the metric's 10 ms refresh is not in
+// these: BM_CompositeMetric below times it).
 void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
-  static const char* const kFile[5] = {
+  static const char* const kFile[4] = {
       "/scenarios/iiwa14_table.yaml", "/scenarios/iiwa14_table_sensorless.yaml",
-      "/scenarios/iiwa14_table_sensorless_hand.yaml", "/scenarios/iiwa14_table_sensorless.yaml",
-      "/scenarios/iiwa14_table_sensorless.yaml"};
+      "/scenarios/iiwa14_table_sensorless_hand.yaml", "/scenarios/iiwa14_table_sensorless.yaml"};
   std::vector<std::string> sets;
   if (st.range(0) == 3) sets.push_back("controller.composite.metric=plain");
   auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + kFile[st.range(0)], sets);
@@ -86,7 +85,7 @@ void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
   Reference ref = sc->ref_template;
   refgen->evaluate(0.5, ref);
   Eigen::VectorXd q = ref.q, qd = ref.qd, tau(7);
-  const double dt = st.range(0) == 4 ? 1e-3 : 1e-6;
+  const double dt = 1e-6;
   double t = 0.0;
   for (auto _ : st) {
     if (s.update(t, q, qd, ref, tau) != Status::Ok) {
@@ -96,13 +95,12 @@ void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
     benchmark::DoNotOptimize(tau.data());
     t += dt;
   }
-  static const char* const kLabel[5] = {"paper law", "sensorless, natural composite, least squares",
+  static const char* const kLabel[4] = {"paper law", "sensorless, natural composite, least squares",
                                         "sensorless, composite (hand file)",
-                                        "sensorless, natural composite, plain",
-                                        "sensorless, natural composite, least squares, 1 ms steps"};
+                                        "sensorless, natural composite, plain"};
   st.SetLabel(kLabel[st.range(0)]);
 }
-BENCHMARK(BM_SampledUpdate_Iiwa14)->DenseRange(0, 4)->ArgName("sensorless");
+BENCHMARK(BM_SampledUpdate_Iiwa14)->DenseRange(0, 3)->ArgName("sensorless");
 
 // The composite filter's Jdot (7 x 1 on the iiwa's table) at a state of the reference: the task
 // constraint's direct form from the kinematics of q (Arg 0) and the polarization of 14 Jdot qd

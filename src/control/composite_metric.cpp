@@ -17,7 +17,6 @@ CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double c
       rho_(cutoff),
       R_(Matrix::Zero(l, l)),
       A_(Matrix::Zero(l, l)),
-      P_(Matrix::Zero(l, l)),
       pv_(Vector::Zero(l)),
       llt_{Eigen::LLT<Matrix>(l), Eigen::LLT<Matrix>(l)} {}
 
@@ -47,16 +46,16 @@ bool CompositeMetric::refresh(const MatrixCRef& De) noexcept {
   llt_[next].compute(A_);
   if (llt_[next].info() != Eigen::Success) return false;
   cur_ = next;
-  // P itself, so that each sample is one matrix-vector product
-  P_.setIdentity();
-  llt_[cur_].solveInPlace(P_);
   have_ = true;
   return true;
 }
 
 bool CompositeMetric::apply(VectorRef v) noexcept {
   if (!have_) return false;
-  pv_.noalias() = P_ * v;
+  // P v by the factor's two triangular solves: the same O(l^2) per sample as a product with P,
+  // and no O(l^3) inverse at the refresh
+  pv_ = v;
+  llt_[cur_].solveInPlace(pv_);
   v = rate_ * pv_;
   return true;
 }

@@ -20,9 +20,8 @@
 //
 // Cost: R is updated on a 10 ms grid of the evaluations (a rank-n update, O(n l^2)) and P^-1
 // factorised there (O(l^3 / 3), one Cholesky of l x l), so the sample that records costs that once
-// in ten, with P formed from the factor there (O(l^3)); every sample applies P by one
-// matrix-vector product (O(l^2)). Real-time safe after construction; a factorisation that fails
-// keeps the last P.
+// in ten; every sample applies P by the factor's two triangular solves (O(l^2)), P itself is never
+// formed. Real-time safe after construction; a factorisation that fails keeps the last P.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -58,8 +57,8 @@ class CompositeMetric {
   int l_;
   double rate_, beta_, rho_;
   double t0_ = 0.0, t_next_ = 0.0, w_ = 0.0, w0_ = 0.0;
-  Matrix R_, A_, P_;  // forgetting Gram record, P^-1 (lower triangle), P (l x l)
-  Vector pv_;         // P v (l)
+  Matrix R_, A_;  // forgetting Gram record, P^-1 (lower triangle)
+  Vector pv_;     // P v (l)
   Eigen::LLT<Matrix> llt_[2];
   int cur_ = 0;
   bool have_ = false;
