@@ -5,20 +5,11 @@
 #include <cstddef>
 
 #include "apfc/model/rbd/kinematics.hpp"
+#include "independent_rows.hpp"
 
 namespace apfc::rbd {
 
 namespace {
-
-// The rows of one body's columns are independent of each other (as in regressor.cpp): the loops
-// that write several columns of Phi and Xi run over the rows in vector registers.
-#if defined(__clang__)
-#define APFC_INDEPENDENT_ROWS _Pragma("clang loop vectorize(assume_safety)")
-#elif defined(__GNUC__)
-#define APFC_INDEPENDENT_ROWS _Pragma("GCC ivdep")
-#else
-#define APFC_INDEPENDENT_ROWS
-#endif
 
 // Rows (joints) whose carried axes and rates one sweep keeps on the stack; a longer chain is swept
 // in blocks of this many rows.
