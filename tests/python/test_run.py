@@ -81,8 +81,9 @@ def test_compare_run_written_as_the_cli_does(tmp_path):
     assert cmp["scenario"]["name"] == "paper_2link"
 
 
-def test_gil_released_during_run():
-    sc = apfc.load_scenario(scenario_path("paper_2link.yaml"), {"simulation.duration": 5})
+def _run_watched(duration):
+    """Run the paper scenario in a thread while this thread spins; the stamps it took."""
+    sc = apfc.load_scenario(scenario_path("paper_2link.yaml"), {"simulation.duration": duration})
     stamps = []
     result = []
     runner = threading.Thread(target=lambda: result.append(apfc.run(sc)))
@@ -91,12 +92,20 @@ def test_gil_released_during_run():
     while runner.is_alive():
         stamps.append(time.perf_counter())
     runner.join()
-    wall = result[0].summary["run"]["wall_time_s"]
-    assert wall > 0.1
-    # with the GIL held by run, this loop would stall for the whole run
-    gaps = np.diff([t0] + stamps)
-    assert gaps.max() < 0.5 * wall, (gaps.max(), wall)
+    return result[0].summary["run"]["wall_time_s"], np.diff([t0] + stamps)
 
+
+def test_gil_released_during_run():
+    # The run must last well beyond the interpreter's 5 ms switch interval for the check to
+    # mean anything; how long a given duration takes depends on the machine, so lengthen it
+    # until it does.
+    for duration in (5, 20, 80):
+        wall, gaps = _run_watched(duration)
+        if wall > 0.1:
+            break
+    assert wall > 0.1, wall
+    # with the GIL held by run, this loop would stall for the whole run
+    assert gaps.max() < 0.5 * wall, (gaps.max(), wall)
 
 
 THREADED_FIRST_CALLS = """
