@@ -1,6 +1,7 @@
 #include "tune_command.hpp"
 
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -12,36 +13,51 @@ TuningProblem tuningProblem(const Scenario& s) { return scenarioTuningProblem(s)
 
 std::string tuningYaml(const TuningResult& t) {
   std::ostringstream os;
-  os.precision(4);
+  os.precision(std::numeric_limits<double>::max_digits10);  // pasted back, the same doubles
   auto list = [&os](const Vector& v) {
     os << "[";
     for (Eigen::Index k = 0; k < v.size(); ++k) os << (k ? ", " : "") << v(k);
     os << "]";
   };
-  os << "# gains designed from the model (docs/tuning.md): omega_v = " << t.omega_v
-     << " rad/s, omega_a = " << t.omega_a << " rad/s\n";
-  os << "# margins: sampled loop bound " << t.margins.bound << " (< 2; joint "
-     << t.margins.joint + 1 << "), joint radii up to " << t.margins.joint_radius.maxCoeff()
-     << " (< 1), condition (46) " << t.margins.condition46 << " (> 0), composite step "
-     << t.margins.composite_bound << " (< 2)\n";
-  os << "K_v: [";  // rows of the symmetric matrix omega_v M_hat(q0)
+  {
+    std::ostringstream c;
+    c.precision(4);
+    c << "# gains designed from the model (docs/tuning.md): omega_v = " << t.omega_v
+      << " rad/s, omega_a = " << t.omega_a << " rad/s\n";
+    c << "# margins: sampled loop bound " << t.margins.bound << " (< 2; joint "
+      << t.margins.joint + 1 << "), joint radii up to " << t.margins.joint_radius.maxCoeff()
+      << " (< 1), condition (46) " << t.margins.condition46 << " (> 0), composite step "
+      << t.margins.composite_bound << " (< 2)\n";
+    c << "# the metric's cutoff derived as the force-error floor's: " << t.cutoff_noise
+      << " (not used, docs/tuning.md)\n";
+    c << "# paste into the controller block:\n";
+    os << c.str();
+  }
+  os << "  K_v: [";  // rows of the symmetric matrix omega_v M_hat(q0)
   for (Eigen::Index i = 0; i < t.K_v.rows(); ++i) {
-    os << (i ? ",\n      " : "");
+    os << (i ? ",\n        " : "");
     list(t.K_v.row(i).transpose());
   }
   os << "]";
-  os << "\nP: ";
+  os << "\n  P: ";
   list(t.P);
-  os << "\neps_min: " << t.eps_min << "\nGamma1: ";
+  os << "\n  eps_min: " << t.eps_min << "\n  Gamma1: ";
   list(t.Gamma1);
-  os << "\ncomposite: {gain: " << t.composite_gain << ", filter_bandwidth: " << t.filter_bandwidth
-     << "}\n";
+  // a composite law's keys; a named gain alone would select the plain metric, so the designed
+  // metric is named with its forgetting and cutoff
+  os << "\n  composite: {gain: " << t.composite_gain << ", filter_bandwidth: " << t.filter_bandwidth
+     << ", metric: least_squares, forgetting: " << t.composite_forgetting
+     << ", cutoff: " << t.composite_cutoff << "}\n";
   return os.str();
 }
 
 int tuneCommand(const Scenario& s, std::ostream& out) {
   try {
-    out << tuningYaml(designGains(tuningProblem(s)));
+    TuningResult t = designGains(tuningProblem(s));
+    // the metric's forgetting and cutoff in effect: the file's, else the defaults
+    t.composite_cutoff = s.paper.composite.cutoff;
+    t.composite_forgetting = s.paper.composite.forgetting;
+    out << tuningYaml(t);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << s.file << ": controller: " << e.what() << "\n";

@@ -19,8 +19,9 @@ namespace apfc::cli {
 // rho = rho_f, delta = |theta_hat0 - theta| / |theta| relative. Allocates.
 TuningProblem tuningProblem(const Scenario& s);
 
-// The YAML text of a design: K_v, P, eps_min, Gamma1, composite {gain, filter_bandwidth}, and the
-// margins as comments.
+// The YAML text of a design, indented to paste into a controller block: K_v, P, eps_min, Gamma1,
+// composite {gain, filter_bandwidth, metric, forgetting, cutoff} at full precision (pasted back,
+// the run's gains are the same doubles), and the margins as comments.
 std::string tuningYaml(const TuningResult& t);
 
 // Designs the gains of s and prints them to out; 0 on success, 2 when the design fails (message on

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "apfc/control/adaptation.hpp"
+
 namespace apfc {
 
 namespace {
@@ -297,6 +299,22 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
   // composite: k_e lambda_max(Gamma1^-1 Y_t^T Y_t) = omega_a, filter lambda_f = omega_a
   t.filter_bandwidth = t.omega_a;
   t.composite_gain = Lambda_t > 0.0 ? Lambda / (t.omega_a * Lambda_t) : 0.0;
+
+  // the metric's cutoff as the observability floor's (observability_floor.hpp): a direction is
+  // not identified within the run T when sigma_i < sigma_c = sigma_tau sqrt(T_s) / delta, with
+  // sigma_tau = lambda_f max_path lambda_max(M_hat) sqrt(2) sigma_q / T_s, sigma_i^2 its energy
+  // over the run in relative units. The metric's G_bar is that energy over T and D_e is
+  // Lambda_t S^-2, so the same cutoff in the metric's units is sigma_c^2 / (T Lambda_t).
+  double m_max = 0.0;
+  for (const Matrix& M : d.M) m_max = std::max(m_max, largestEigenvalue(M));
+  const double sigma_tau = t.filter_bandwidth * m_max * std::sqrt(2.0) * p.encoder_noise / p.Ts;
+  const double T_run = static_cast<double>(d.M.size()) * p.path_dt;
+  t.composite_cutoff = CompositeAdaptationParams{}.cutoff;
+  t.composite_forgetting = CompositeAdaptationParams{}.forgetting;
+  if (p.param_error > 0.0 && Lambda_t > 0.0) {
+    const double sigma_c = sigma_tau * std::sqrt(p.Ts) / p.param_error;
+    t.cutoff_noise = sigma_c * sigma_c / (T_run * Lambda_t);
+  }
 
   t.margins = margins(p, d, t.K_v, Matrix(t.P.asDiagonal()), t.eps_min,
                       Matrix(t.Gamma1.asDiagonal()), t.composite_gain);

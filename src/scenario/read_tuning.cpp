@@ -21,9 +21,11 @@ TuningProblem scenarioTuningProblem(const Scenario& s) {
   p.rho = s.paper.rho_f;
   const Vector& theta = s.model->parameters();
   p.param_error = theta.norm() > 0.0 ? (s.paper.theta_hat0 - theta).norm() / theta.norm() : 0.0;
+  p.path_dt = 0.01;
+  if (s.sim.sensor.q_noise_std > 0.0) p.encoder_noise = s.sim.sensor.q_noise_std;
   auto ref = s.makeMotionReference();
   Reference r(s.model->nq(), s.constraint->dim(), 0);
-  for (double t = s.sim.t0; t < s.sim.t0 + s.sim.duration; t += 0.01) {
+  for (double t = s.sim.t0; t < s.sim.t0 + s.sim.duration; t += p.path_dt) {
     if (ref->evaluate(t, r) != Status::Ok)
       throw std::invalid_argument("the reference failed at t = " + std::to_string(t) + " s");
     p.path.push_back({r.q, r.qd, r.qdd});

@@ -8,10 +8,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "apfc/model/rbd/random_chain.hpp"
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/tuning_problem.hpp"
+#include "tune_command.hpp"
 
 namespace apfc {
 namespace {
@@ -87,6 +89,45 @@ TEST(TuningAuto, SummaryHasTheTuningBlockAndTheFloor) {
   ASSERT_TRUE(m.contains("force_error_floor"));
   EXPECT_GE(m["force_error_floor"].get<double>(), 0.0);
   EXPECT_GT(m["force_error_floor_cutoff"].get<double>(), 0.0);
+}
+
+TEST(TuningAuto, TunesOutputPastedBackReproducesTheRunsGains) {
+  // `apfc tune` on a file without gains (natural composite law, the least-squares metric), its
+  // YAML pasted into the controller block: every gain explicit, the same doubles as designed,
+  // and the metric with its forgetting and cutoff kept (a named composite.gain alone selects the
+  // plain metric)
+  const rbd::RandomArm arm = rbd::randomArm(3);
+  const auto dir = std::filesystem::temp_directory_path() / "apfc_tuning_auto";
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "arm_3.urdf") << arm.urdf;
+  const std::string head =
+      arm.scenarioYaml("arm_3.urdf") + "  adaptation: natural_composite\n  theta_hat0_scale: 0.8\n";
+  const std::string tail =
+      "initial:\n  from_reference: true\nsimulation:\n  mode: sampled\n  control_rate: 1000\n"
+      "  duration: 2.0\n";
+  const std::vector<std::string> sets = {"robot.parameterization=full"};
+  std::ofstream(dir / "tune_0.yaml") << head << tail;
+  const auto a = loadScenario((dir / "tune_0.yaml").string(), sets);
+  std::ostringstream yaml;
+  ASSERT_EQ(cli::tuneCommand(*a, yaml), 0);
+  EXPECT_NE(yaml.str().find("metric: least_squares"), std::string::npos) << yaml.str();
+  EXPECT_NE(yaml.str().find("cutoff: "), std::string::npos);
+  EXPECT_NE(yaml.str().find("forgetting: "), std::string::npos);
+  std::ofstream(dir / "tune_1.yaml") << head << yaml.str() << tail;
+  const auto b = loadScenario((dir / "tune_1.yaml").string(), sets);
+  EXPECT_EQ(b->values["controller"]["tuning_design"]["designed"].size(), 0u);
+  EXPECT_EQ(b->values["controller"]["tuning_design"]["explicit"].size(), 6u);
+  EXPECT_EQ(a->paper.K_v, b->paper.K_v);
+  EXPECT_EQ(a->paper.P, b->paper.P);
+  EXPECT_EQ(a->paper.eps_min, b->paper.eps_min);
+  EXPECT_EQ(a->paper.Gamma1, b->paper.Gamma1);
+  EXPECT_EQ(a->paper.composite.gain, b->paper.composite.gain);
+  EXPECT_EQ(a->paper.composite.filter_bandwidth, b->paper.composite.filter_bandwidth);
+  EXPECT_TRUE(b->paper.composite.least_squares);
+  EXPECT_EQ(a->paper.composite.least_squares, b->paper.composite.least_squares);
+  EXPECT_EQ(a->paper.composite.forgetting, b->paper.composite.forgetting);
+  EXPECT_EQ(a->paper.composite.cutoff, b->paper.composite.cutoff);
+  EXPECT_TRUE(b->warnings.empty()) << b->warnings.front();
 }
 
 TEST(TuningAuto, TheIiwaFileWithoutGainsBeatsTheHandTunedOne) {

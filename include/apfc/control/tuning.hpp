@@ -39,8 +39,10 @@ struct TuningProblem {
   Vector q0;                                        // start (n)
   std::vector<PathSample> path;                     // reference samples (>= 1)
   double Ts = 1e-3;                                 // control period [s], > 0
-  double rho = 1.0;          // norm of the robust term rho of eq. 32 [N m], > 0
-  double param_error = 0.2;  // relative parameter (inertia) error delta of the start, >= 0
+  double rho = 1.0;             // norm of the robust term rho of eq. 32 [N m], > 0
+  double param_error = 0.2;     // relative parameter (inertia) error delta of the start, >= 0
+  double path_dt = 0.01;        // spacing of the path samples [s] (the run: path.size() path_dt)
+  double encoder_noise = 1e-6;  // sigma_q [rad], >= 0 (the observability floor's)
 };
 
 struct TuningOptions {
@@ -76,6 +78,12 @@ struct TuningResult {
   Vector scale;                   // the parameter scales s_j behind Gamma1 (l)
   double composite_gain = 0.0;    // k_e
   double filter_bandwidth = 0.0;  // lambda_f [1/s]
+  // The least-squares metric's cutoff derived as the observability floor's (docs/tuning.md,
+  // "The metric's cutoff"): sigma_c^2 / (T Lambda_t), sigma_c = sigma_tau sqrt(T_s) / delta.
+  // Reported, not used: the metric keeps composite_cutoff.
+  double cutoff_noise = 0.0;
+  double composite_cutoff = 0.0;      // the metric's cutoff rho (composite.cutoff)
+  double composite_forgetting = 0.0;  // its forgetting rate beta [1/s] (composite.forgetting)
   TuningMargins margins;
 };
 
