@@ -24,9 +24,11 @@
 # 20 % low as well (both with the 5 ms table).
 # composite.metric: plain (a structural choice, not a gain). The designed default, the composite
 # term normalised per direction (docs/tuning.md), gives 0.91 N here against 0.49 N for the same
-# file on the analytic plant (why the engine's plant makes it worse is not measured yet; the
-# weakly excited directions it speeds up are where plant-model mismatch would go). The plain term
-# gives 0.43 N (analytic 0.44 N).
+# file on the analytic plant, a steady offset (mean -0.49 N): its cutoff 1e-3 speeds the weakly
+# observable directions (the tool-axis weight acts like lambda) and the engine's plant-model
+# mismatch goes into them. Not the contact's compliance (1 ms table 0.95 N, 5 ms 1.01 N); dry
+# friction 0.13 N of it (0.78 N without); cutoff 1e-2 0.43 N (docs/sensorless.md, section 11).
+# The plain term gives 0.43 N (analytic 0.44 N).
 name: iiwa14_table_sensorless_mujoco
 description: "iiwa14 without a force sensor on MuJoCo's table, joint friction and armature, 1 kHz"
 plant: mujoco
