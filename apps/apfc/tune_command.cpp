@@ -11,7 +11,7 @@ namespace apfc::cli {
 
 TuningProblem tuningProblem(const Scenario& s) { return scenarioTuningProblem(s); }
 
-std::string tuningYaml(const TuningResult& t) {
+std::string tuningYaml(const TuningResult& t, bool composite) {
   std::ostringstream os;
   os.precision(std::numeric_limits<double>::max_digits10);  // pasted back, the same doubles
   auto list = [&os](const Vector& v) {
@@ -43,21 +43,27 @@ std::string tuningYaml(const TuningResult& t) {
   list(t.P);
   os << "\n  eps_min: " << t.eps_min << "\n  Gamma1: ";
   list(t.Gamma1);
-  // a composite law's keys; a named gain alone would select the plain metric, so the designed
-  // metric is named with its forgetting and cutoff
-  os << "\n  composite: {gain: " << t.composite_gain << ", filter_bandwidth: " << t.filter_bandwidth
-     << ", metric: least_squares, forgetting: " << t.composite_forgetting
-     << ", cutoff: " << t.composite_cutoff << "}\n";
+  os << "\n";
+  // a composite law's keys; a named gain alone would select the plain metric, so the metric in
+  // effect is named with its forgetting and cutoff
+  if (composite) {
+    os << "  composite: {gain: " << t.composite_gain << ", filter_bandwidth: " << t.filter_bandwidth
+       << ", metric: " << (t.composite_least_squares ? "least_squares" : "plain")
+       << ", forgetting: " << t.composite_forgetting << ", cutoff: " << t.composite_cutoff << "}\n";
+  }
   return os.str();
 }
 
 int tuneCommand(const Scenario& s, std::ostream& out) {
   try {
     TuningResult t = designGains(tuningProblem(s));
-    // the metric's forgetting and cutoff in effect: the file's, else the defaults
+    // the metric in effect with its forgetting and cutoff: the file's, else the designed
     t.composite_cutoff = s.paper.composite.cutoff;
     t.composite_forgetting = s.paper.composite.forgetting;
-    out << tuningYaml(t);
+    t.composite_least_squares = s.paper.composite.least_squares;
+    const bool composite = s.paper.adaptation == AdaptationLaw::Composite ||
+                           s.paper.adaptation == AdaptationLaw::NaturalComposite;
+    out << tuningYaml(t, composite);
     return 0;
   } catch (const std::exception& e) {
     std::cerr << s.file << ": controller: " << e.what() << "\n";

@@ -82,8 +82,9 @@ struct TuningResult {
   // "The metric's cutoff"): sigma_c^2 / (T Lambda_t), sigma_c = sigma_tau sqrt(T_s) / delta.
   // Reported, not used: the metric keeps composite_cutoff.
   double cutoff_noise = 0.0;
-  double composite_cutoff = 0.0;      // the metric's cutoff rho (composite.cutoff)
-  double composite_forgetting = 0.0;  // its forgetting rate beta [1/s] (composite.forgetting)
+  double composite_cutoff = 0.0;        // the metric's cutoff rho (composite.cutoff)
+  double composite_forgetting = 0.0;    // its forgetting rate beta [1/s] (composite.forgetting)
+  bool composite_least_squares = true;  // the metric: least_squares (designed) or plain
   TuningMargins margins;
 };
 
