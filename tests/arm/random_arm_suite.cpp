@@ -65,7 +65,11 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // The arms that miss a criterion with today's design, from the run in docs/tuning.md (seed,
 // gravity on): they must still stay stable with bounded tracking (0.1 rad), and an arm listed
 // here that meets every criterion fails the test, so the list (and the docs' pass count) cannot
-// go stale.
+// go stale. Their modes, measured with the metric's cutoff from 1e-5 to 1e-2 (docs/tuning.md, "The
+// ten misses"): slow weak directions, passed by a smaller cutoff (28 off, 16, 28, 37, 47 on); the
+// least-squares gain on the start's transient, worse with a smaller cutoff (44 off, 10, 15 on);
+// slower than the run (2 on: 0.098 N over the second half of 24 s); 37 off, whose floor takes
+// 0.107 of its 0.25 N. No single cutoff removes a miss without adding one (1e-4: arm 15 off).
 const std::set<std::pair<int, bool>> kKnownMisses = {
     {28, false}, {37, false}, {44, false}, {2, true},  {10, true},
     {15, true},  {16, true},  {28, true},  {37, true}, {47, true}};
