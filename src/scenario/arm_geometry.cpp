@@ -17,11 +17,11 @@ namespace apfc {
 struct ArmGeometry::Impl {
   std::unique_ptr<ConstraintData> cd;
   Vector p;  // tool point scratch (2 or 3)
-  // force(): the least-squares map of the last q, kept while q does not change (a log row asks
-  // for the force of several multipliers at one state)
+  // force(): the map lambda -> F of the last q, kept while q does not change (a log row asks for
+  // the force of several multipliers at one state): F = pinv(J_p^T) J^T lambda, eq. 19
   bool have_map = false;
-  Vector map_q;  // (n)
-  Matrix J;      // (r x n)
+  Vector map_q, qq;     // (n): the map's q, the differences' scratch
+  Matrix J, Jp, JpTJt;  // (r x n), (3 x n), the map (3 x r)
   Eigen::CompleteOrthogonalDecomposition<Eigen::Matrix<double, -1, -1, Eigen::RowMajor>>
       JpT;  // of (n x 3)
 #ifdef APFC_HAVE_URDF
@@ -77,24 +77,25 @@ Eigen::Vector3d ArmGeometry::force(const VectorCRef& q, const VectorCRef& lambda
   if (!m.have_map || m.map_q.size() != n || m.map_q != q) {
     m.J.resize(r, n);
     sc_.constraint->jacobian(q, *m.cd, m.J);
-    Matrix Jp(3, n);
-    Vector qq = q;
+    m.Jp.resize(3, n);
+    m.qq = q;
     for (int i = 0; i < n; ++i) {
       const double h = 1e-6;
-      qq[i] = q[i] + h;
-      const Eigen::Vector3d a = tool(qq);
-      qq[i] = q[i] - h;
-      const Eigen::Vector3d b = tool(qq);
-      qq[i] = q[i];
-      Jp.col(i) = (a - b) / (2 * h);
+      m.qq[i] = q[i] + h;
+      const Eigen::Vector3d a = tool(m.qq);
+      m.qq[i] = q[i] - h;
+      const Eigen::Vector3d b = tool(m.qq);
+      m.qq[i] = q[i];
+      m.Jp.col(i) = (a - b) / (2 * h);
     }
-    m.JpT.compute(Jp.transpose());
+    m.JpT.compute(m.Jp.transpose());
+    // the force of each unit multiplier: F is linear in lambda, one solve serves every lambda
+    m.JpTJt = m.JpT.solve(m.J.transpose());
     m.map_q = q;
     m.have_map = true;
   }
   // eq. 19: the joint-space constraint force f = J^T lambda, mapped to the tool point
-  const Vector f = m.J.transpose() * lambda;
-  return m.JpT.solve(f);
+  return m.JpTJt * lambda;
 }
 
 struct CartesianSink::State {
@@ -104,7 +105,7 @@ struct CartesianSink::State {
   bool active;
   int n, r;
   std::vector<int> cq, cqd, cl, cld;
-  Vector q, qd, lam, lamd;
+  Vector q, qd, lam, lamd, ones;
   std::FILE* file = nullptr;
   std::string path;
   double sum_e = 0, max_e = 0, max_en = 0, sum_en = 0, max_et = 0, sum_fn = 0, max_fe = 0;
@@ -120,7 +121,8 @@ struct CartesianSink::State {
         q(n),
         qd(n),
         lam(r),
-        lamd(r) {}
+        lamd(r),
+        ones(Vector::Ones(r)) {}
 };
 
 CartesianSink::CartesianSink(const Scenario& scenario, double t_from, const std::string& path)
@@ -166,10 +168,10 @@ void CartesianSink::row(const double* v) {
   // the normal: the direction of the force of lambda = 1 (the desired force's, when it is set)
   const Eigen::Vector3d Fd = s.geo.force(s.q, s.lamd);
   const Eigen::Vector3d nrm =
-      Fd.norm() > 1e-12 ? Fd.normalized() : s.geo.force(s.q, Vector::Ones(s.r)).normalized();
+      Fd.norm() > 1e-12 ? Fd.normalized() : s.geo.force(s.q, s.ones).normalized();
   const double en = e.dot(nrm), fn = F.dot(nrm);
   if (s.file != nullptr) {
-    const Eigen::Vector3d n1 = s.geo.force(s.q, Vector::Ones(s.r)).normalized();
+    const Eigen::Vector3d n1 = s.geo.force(s.q, s.ones).normalized();
     const double en1 = s.r == 1 ? 1e3 * e.dot(n1) : 0.0, fn1 = s.r == 1 ? F.dot(n1) : 0.0;
     std::fprintf(s.file, "%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.10g,%.8g,%.8g\n", v[0], p.x(),
                  p.y(), p.z(), pd.x(), pd.y(), pd.z(), en1, fn1);
