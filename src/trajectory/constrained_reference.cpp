@@ -1,5 +1,6 @@
 #include "apfc/trajectory/constrained_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,6 +21,7 @@ ConstrainedReference::ConstrainedReference(const HolonomicConstraint& constraint
       xd_(law_.size()),
       xdd_(law_.size()),
       rhs_(constraint.dim()),
+      phi_(constraint.dim()),
       sol_(constraint.dim()),
       jdqd_(constraint.dim()),
       J_(constraint.dim(), constraint.nq()),
@@ -41,7 +43,8 @@ ConstrainedReference::ConstrainedReference(const HolonomicConstraint& constraint
 Status ConstrainedReference::complete(VectorRef q, VectorRef qd) noexcept {
   // dependent positions by Newton from the guess (or the last solution)
   for (int i : dep_) q[i] = q_last_[i];
-  Status s = projector_.solveDependent(fixed_, q);
+  Status s =
+      dep_.size() == 1 && !generic_ ? solveOneDependent(q) : projector_.solveDependent(fixed_, q);
   if (s != Status::Ok) return s;
   q_last_ = q;
   // dependent velocities from J_2 qd^2 = -J_1 qd^1
@@ -60,6 +63,34 @@ Status ConstrainedReference::complete(VectorRef q, VectorRef qd) noexcept {
   sol_ = lu_.solve(rhs_);
   for (int k = 0; k < static_cast<int>(dep_.size()); ++k) qd[dep_[k]] = sol_[k];
   return Status::Ok;
+}
+
+Status ConstrainedReference::solveOneDependent(VectorRef q) noexcept {
+  // ManifoldProjector::solveDependent's damped Newton with its defaults (tol 1e-13, 50 iterations,
+  // steps of at most 0.3 rad), its operations in its order: with one free coordinate d, J J^T is
+  // J_d^2 (the held columns zeroed add exact zeros), its Cholesky factor sqrt(J_d^2), the step
+  // J^T (J J^T)^-1 Phi is (Phi / L) / L times J_d
+  constexpr double tol = 1e-13, max_step = 0.3;
+  constexpr int max_iter = 50;
+  const int d = dep_[0];
+  for (int it = 0; it <= max_iter; ++it) {
+    c_.phi(q, *data_, phi_);
+    const double phi = phi_[0];
+    if (!std::isfinite(phi)) return Status::NonFinite;
+    if (std::abs(phi) <= tol) return Status::Ok;
+    if (it == max_iter) break;
+    c_.jacobian(q, *data_, J_);
+    const double Jd = J_(0, d), a = Jd * Jd;
+    if (a <= 0.0) return Status::SingularConstraint;  // the LLT's test (NaN passes it)
+    const double L = std::sqrt(a), y = phi / L / L;
+    // the largest entry of J^T y over every column, the held ones zero
+    double step = 0.0;
+    for (int j = 0; j < J_.cols(); ++j)
+      step = std::max(step, std::abs((fixed_[j] ? 0.0 : J_(0, j)) * y));
+    const double scale = step > max_step ? max_step / step : 1.0;
+    q[d] -= scale * (Jd * y);
+  }
+  return Status::ProjectionFailed;
 }
 
 Status ConstrainedReference::evaluate(double t, Reference& ref) noexcept {

@@ -35,16 +35,24 @@ class ConstrainedReference final : public ReferenceGenerator {
 
   const std::vector<int>& independent() const { return indep_; }
 
+  // With one dependent coordinate (r = 1) the Newton solve is written out for the scalar (the
+  // same operations as ManifoldProjector::solveDependent, so the same bits); true: that general
+  // route instead (the baseline of the benchmark and the test).
+  void setGenericSolve(bool generic) { generic_ = generic; }
+
  private:
+  Status solveOneDependent(VectorRef q) noexcept;
+
   const HolonomicConstraint& c_;
   std::vector<int> indep_, dep_;
   JointTrajectory law_;
   std::unique_ptr<ConstraintData> data_;
   ManifoldProjector projector_;
   Eigen::Array<bool, Eigen::Dynamic, 1> fixed_;
-  Vector q_last_, qd_last_, x_, xd_, xdd_, rhs_, sol_, jdqd_;
+  Vector q_last_, qd_last_, x_, xd_, xdd_, rhs_, phi_, sol_, jdqd_;
   double t_last_ = 0.0;
   bool have_last_ = false;
+  bool generic_ = false;
   Matrix J_, J2_;
   Eigen::PartialPivLU<Matrix> lu_;
 };
