@@ -33,24 +33,28 @@ ObservabilityFloor observabilityFloor(const RobotModel& model,
   out.delta = (tilde.cwiseQuotient(s)).norm() / std::sqrt(static_cast<double>(l));
 
   // stacked tangent-space regressor W (N n x l) and, per sample, the multiplier sensitivity
-  Matrix W(N * n, l), M(n, n), Y(n, l), J(r, n);
-  std::vector<Matrix> sens;  // S^-1 J M^-1 Y (r x l)
+  // S^-1 J M^-1 Y (r x l, stacked); the factorizations' storage reused from sample to sample
+  Matrix W(N * n, l), M(n, n), Y(n, l), J(r, n), Nk(n, n), MinvJt(n, r), S(r, r);
+  Matrix sens(N * r, l);
+  Eigen::LLT<Matrix> Mllt(n);
+  Eigen::LDLT<Matrix> JJt(r), Sldlt(r);
+  Eigen::SelfAdjointEigenSolver<Matrix> eig(n);
   double mmax = 0.0;
   for (Eigen::Index k = 0; k < N; ++k) {
     const PathSample& p = path[static_cast<std::size_t>(k)];
     model.mass(theta, p.q, *rd, M);
     model.regressor(p.q, p.qd, p.qd, p.qdd, *rd, Y);
     constraint.jacobian(p.q, *cd, J);
-    const Eigen::LLT<Matrix> Mllt(M);
+    Mllt.compute(M);
     if (Mllt.info() != Eigen::Success) throw std::invalid_argument("observabilityFloor: M not SPD");
-    mmax = std::max(
-        mmax,
-        Eigen::SelfAdjointEigenSolver<Matrix>(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
-    const Matrix Nk = Matrix::Identity(n, n) - J.transpose() * (J * J.transpose()).ldlt().solve(J);
-    W.middleRows(k * n, n) = std::sqrt(dt) * Nk * Y * s.asDiagonal();
-    const Matrix MinvJt = Mllt.solve(J.transpose());
-    const Matrix S = J * MinvJt;
-    sens.push_back(S.ldlt().solve(MinvJt.transpose() * Y));
+    mmax = std::max(mmax, eig.compute(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+    JJt.compute(J * J.transpose());
+    Nk = Matrix::Identity(n, n) - J.transpose() * JJt.solve(J);
+    W.middleRows(k * n, n).noalias() = std::sqrt(dt) * Nk * Y * s.asDiagonal();
+    MinvJt = Mllt.solve(J.transpose());
+    S.noalias() = J * MinvJt;
+    Sldlt.compute(S);
+    sens.middleRows(k * r, r) = Sldlt.solve(MinvJt.transpose() * Y);
   }
 
   // cutoff from the encoder noise
@@ -72,7 +76,8 @@ ObservabilityFloor observabilityFloor(const RobotModel& model,
     }
   }
   const Vector theta_u = s.cwiseProduct(xu);
-  for (const Matrix& Sk : sens) {
+  for (Eigen::Index k = 0; k < N; ++k) {
+    const auto Sk = sens.middleRows(k * r, r);
     out.floor = std::max(out.floor, (Sk * theta_u).norm());
     out.error_full = std::max(out.error_full, (Sk * tilde).norm());
   }
