@@ -71,6 +71,33 @@ std::vector<Eigen::Vector3d> ArmGeometry::points(const VectorCRef& q) {
   return pts;
 }
 
+namespace {
+
+// The map pinv(J_p^T) J^T through the Gram matrix of J_p^T's smaller side (n <= 3: J_p^T J_p, the
+// minimum-norm solution J_p (J_p^T J_p)^-1 f; n > 3: J_p J_p^T, the least-squares one
+// (J_p J_p^T)^-1 J_p f): the same map as the orthogonal decomposition's to rounding when J_p^T has
+// full rank and is well conditioned (its Cholesky factor's diagonal within 1e-3 of its largest,
+// so cond(J_p^T) below ~1e3 and the Gram's rounding below 1e-10 relative); false otherwise (a
+// planar arm of three joints, whose J_p has a zero row: the decomposition then).
+template <typename Impl>
+bool gramMap(Impl& m) {
+  using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+  const Eigen::Index n = m.Jp.cols();
+  const bool wide = n <= 3;
+  const Small G = wide ? Small(m.Jp.transpose() * m.Jp) : Small(m.Jp * m.Jp.transpose());
+  const Eigen::LLT<Small> llt(G);
+  if (llt.info() != Eigen::Success) return false;
+  const auto d = llt.matrixLLT().diagonal();
+  if (!(d.minCoeff() > 1e-3 * d.maxCoeff())) return false;
+  if (wide)
+    m.JpTJt.noalias() = m.Jp * llt.solve(m.J.transpose());
+  else
+    m.JpTJt = llt.solve(m.Jp * m.J.transpose());
+  return true;
+}
+
+}  // namespace
+
 Eigen::Vector3d ArmGeometry::force(const VectorCRef& q, const VectorCRef& lambda) {
   const int n = sc_.model->nq(), r = sc_.constraint->dim();
   Impl& m = *impl_;
@@ -88,9 +115,11 @@ Eigen::Vector3d ArmGeometry::force(const VectorCRef& q, const VectorCRef& lambda
       m.qq[i] = q[i];
       m.Jp.col(i) = (a - b) / (2 * h);
     }
-    m.JpT.compute(m.Jp.transpose());
     // the force of each unit multiplier: F is linear in lambda, one solve serves every lambda
-    m.JpTJt = m.JpT.solve(m.J.transpose());
+    if (!gramMap(m)) {
+      m.JpT.compute(m.Jp.transpose());
+      m.JpTJt = m.JpT.solve(m.J.transpose());
+    }
     m.map_q = q;
     m.have_map = true;
   }
