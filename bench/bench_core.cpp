@@ -12,6 +12,7 @@
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/scenario.hpp"
 #include "apfc/sim/analytic_plant.hpp"
+#include "apfc/trajectory/constrained_reference.hpp"
 #include "pseudo_inertia_step_previous.hpp"
 
 using namespace apfc;
@@ -304,6 +305,24 @@ void BM_PaperRun_Continuous(benchmark::State& st) {
                                  : "dynamic-size plant (baseline)");
 }
 BENCHMARK(BM_PaperRun_Continuous)->Arg(1)->Arg(0)->Arg(2)->Unit(benchmark::kMillisecond);
+
+// The paper's reference (q2 from eq. 61 by Newton) at 1 kHz: the scalar Newton solve (Arg 0) or
+// the general solver (Arg 1, the baseline); the same bits (test ConstrainedReference.*).
+void BM_PaperReference_1kHz(benchmark::State& st) {
+  auto sc = paper();
+  auto* ref = dynamic_cast<ConstrainedReference*>(sc->makeReference().release());
+  if (ref == nullptr) return st.SkipWithError("not a ConstrainedReference");
+  std::unique_ptr<ConstrainedReference> owned(ref);
+  ref->setGenericSolve(st.range(0) == 1);
+  Reference r = sc->ref_template;
+  double t = 0.0;
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(ref->evaluate(t, r));
+    t += 1e-3;
+  }
+  st.SetLabel(st.range(0) == 1 ? "general solver (baseline)" : "scalar Newton");
+}
+BENCHMARK(BM_PaperReference_1kHz)->Arg(0)->Arg(1);
 
 // The Taylor estimator's per-update work (eq. 10 and 33) at t = 1 s and t = 1000 s: O(p r), the
 // same at any time because only the active interval's coefficients exist.
