@@ -8,6 +8,21 @@
 
 namespace apfc {
 
+namespace {
+
+// lambda_max of a symmetric M: for n = 2 the larger root of its characteristic polynomial, the
+// mean of the diagonal plus the half-difference's hypotenuse with the off-diagonal entry (the
+// eigen-solver's value to rounding); an eigen-solve otherwise
+double largestEigenvalue(const Matrix& M, Eigen::SelfAdjointEigenSolver<Matrix>& eig) {
+  if (M.rows() == 2) {
+    const double mean = 0.5 * (M(0, 0) + M(1, 1)), half = 0.5 * (M(0, 0) - M(1, 1));
+    return mean + std::hypot(half, M(1, 0));
+  }
+  return eig.compute(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff();
+}
+
+}  // namespace
+
 ObservabilityFloor observabilityFloor(const RobotModel& model,
                                       const HolonomicConstraint& constraint,
                                       const VectorCRef& theta, const VectorCRef& theta_hat0,
@@ -47,7 +62,7 @@ ObservabilityFloor observabilityFloor(const RobotModel& model,
     constraint.jacobian(p.q, *cd, J);
     Mllt.compute(M);
     if (Mllt.info() != Eigen::Success) throw std::invalid_argument("observabilityFloor: M not SPD");
-    mmax = std::max(mmax, eig.compute(M, Eigen::EigenvaluesOnly).eigenvalues().maxCoeff());
+    mmax = std::max(mmax, largestEigenvalue(M, eig));
     JJt.compute(J * J.transpose());
     Nk = Matrix::Identity(n, n) - J.transpose() * JJt.solve(J);
     W.middleRows(k * n, n).noalias() = std::sqrt(dt) * Nk * Y * s.asDiagonal();
