@@ -1,5 +1,5 @@
 # Rigid-body dynamics benchmarks: one binary, bench_rbd, apfc beside orocos-KDL on the iiwa14 and
-# apfc on planar chains of n = 2..12. Run it with
+# apfc on planar chains of n = 2..16. Run it with
 #   bench_rbd --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 if(NOT TARGET apfc_urdf)
   message(STATUS "bench_rbd: skipped (it loads URDF models and needs apfc_urdf)")

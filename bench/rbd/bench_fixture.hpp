@@ -65,7 +65,7 @@ inline Chain planarChain(int n) {
 }
 
 inline Fixture& planar(int n) {
-  static std::vector<std::unique_ptr<Fixture>> fixtures(13);
+  static std::vector<std::unique_ptr<Fixture>> fixtures(17);
   auto& f = fixtures[static_cast<std::size_t>(n)];
   if (!f) f = std::make_unique<Fixture>(planarChain(n));
   return *f;

@@ -1,5 +1,5 @@
 // Rigid-body dynamics timings: apfc's recursions on the KUKA iiwa14 side by side with orocos-KDL
-// (ChainDynParam, ChainIdSolver_RNE) on the same URDF, and apfc on planar chains of n = 2..12.
+// (ChainDynParam, ChainIdSolver_RNE) on the same URDF, and apfc on planar chains of n = 2..16.
 // Run with --benchmark_repetitions=5 --benchmark_report_aggregates_only=true (medians count).
 #include <benchmark/benchmark.h>
 
@@ -90,8 +90,8 @@ void runRneaPrevious(benchmark::State& state, Fixture& f) {
     s = (s + 1) % kStates;
   }
 }
-// the previous one-pass regressor (carried axes as Motion pairs, one row at a time), the baseline
-// of runRegressor
+// the previous one-pass regressor (axes carried body by body, contracted in body coordinates), the
+// baseline of runRegressor
 void runRegressorPrevious(benchmark::State& state, Fixture& f) {
   int s = 0;
   for (auto _ : state) {
@@ -239,17 +239,17 @@ void BM_apfc_planar_crba(benchmark::State& st) {
 void BM_apfc_planar_regressor(benchmark::State& st) {
   runRegressor(st, planar(static_cast<int>(st.range(0))));
 }
-BENCHMARK(BM_apfc_planar_rnea)->DenseRange(2, 12);
-BENCHMARK(BM_apfc_planar_crba)->DenseRange(2, 12);
+BENCHMARK(BM_apfc_planar_rnea)->DenseRange(2, 16);
+BENCHMARK(BM_apfc_planar_crba)->DenseRange(2, 16);
 void BM_apfc_planar_regressor_previous_baseline(benchmark::State& st) {
   runRegressorPrevious(st, planar(static_cast<int>(st.range(0))));
 }
 void BM_apfc_planar_regressor_blockwise_baseline(benchmark::State& st) {
   runRegressorBlockwise(st, planar(static_cast<int>(st.range(0))));
 }
-BENCHMARK(BM_apfc_planar_regressor)->DenseRange(2, 12);
-BENCHMARK(BM_apfc_planar_regressor_previous_baseline)->DenseRange(2, 12);
-BENCHMARK(BM_apfc_planar_regressor_blockwise_baseline)->DenseRange(2, 12);
+BENCHMARK(BM_apfc_planar_regressor)->DenseRange(2, 16);
+BENCHMARK(BM_apfc_planar_regressor_previous_baseline)->DenseRange(2, 16);
+BENCHMARK(BM_apfc_planar_regressor_blockwise_baseline)->DenseRange(2, 16);
 
 }  // namespace
 
