@@ -11,6 +11,7 @@
 
 #include "apfc/model/rbd/coriolis.hpp"
 #include "apfc/model/rbd/crba.hpp"
+#include "apfc/model/rbd/kinematics.hpp"
 #include "apfc/model/rbd/random_chain.hpp"
 #include "apfc/model/rbd/rnea.hpp"
 #include "rbd_test_support.hpp"
@@ -82,10 +83,10 @@ TEST_P(Regressor, RecursiveRegressorEqualsBlockwiseToRounding) {
     EXPECT_LT(relativeError(Eigen::VectorXd(Y * chain.inertialParameters()), tau), 1e-12);
     jointTorqueRegressor(chain, data, q, qd, qr_d, qr_dd, model_.gravity, Y);
     jointTorqueRegressorBlockwise(chain, data_ref, q, qd, qr_d, qr_dd, model_.gravity, Y_ref);
-    // the subspaces it leaves in data are those of updateSubspacesInBodies()
-    for (std::size_t k = 0; k < data.Sx.size(); ++k) {
-      if (k % static_cast<std::size_t>(n) > k / static_cast<std::size_t>(n)) continue;
-      EXPECT_LT((data.Sx[k].w - data_ref.Sx[k].w).norm() + (data.Sx[k].v - data_ref.Sx[k].v).norm(),
+    // the base poses it leaves in data are those of forwardKinematics()
+    forwardKinematics(chain, data_ref, q);
+    for (std::size_t k = 0; k < data.oX.size(); ++k) {
+      EXPECT_LT((data.oX[k].R - data_ref.oX[k].R).norm() + (data.oX[k].p - data_ref.oX[k].p).norm(),
                 1e-12);
     }
   }
@@ -233,11 +234,11 @@ void checkRegressorIdentities(const Chain& chain, const Eigen::Vector3d& gravity
     jointTorqueRegressorBlockwise(chain, data_ref, q, qd, qr_d, qr_dd, gravity, Y_ref);
     EXPECT_LE((Y - Y_ref).cwiseAbs().maxCoeff(), 100.0 * n * eps * Y_ref.cwiseAbs().maxCoeff())
         << "n " << n << " trial " << trial;
-    for (std::size_t k = 0; k < data.Sx.size(); ++k) {
-      if (k % static_cast<std::size_t>(n) > k / static_cast<std::size_t>(n)) continue;
-      ASSERT_LT((data.Sx[k].w - data_ref.Sx[k].w).norm() + (data.Sx[k].v - data_ref.Sx[k].v).norm(),
+    forwardKinematics(chain, data_ref, q);
+    for (std::size_t k = 0; k < data.oX.size(); ++k) {
+      ASSERT_LT((data.oX[k].R - data_ref.oX[k].R).norm() + (data.oX[k].p - data_ref.oX[k].p).norm(),
                 1e-12)
-          << "n " << n << " trial " << trial << " entry " << k;
+          << "n " << n << " trial " << trial << " body " << k;
     }
     // Y depends on the kinematics and the motion only, not on the inertial parameters
     jointTorqueRegressor(other, data_other, q, qd, qr_d, qr_dd, gravity, Y_other);
