@@ -11,7 +11,6 @@
 
 #include "apfc/model/rbd/coriolis.hpp"
 #include "apfc/model/rbd/crba.hpp"
-#include "apfc/model/rbd/kinematics.hpp"
 #include "apfc/model/rbd/random_chain.hpp"
 #include "apfc/model/rbd/rnea.hpp"
 #include "rbd_test_support.hpp"
@@ -81,14 +80,6 @@ TEST_P(Regressor, RecursiveRegressorEqualsBlockwiseToRounding) {
     jointTorqueRegressor(chain, data, q, qd, qd, qr_dd, model_.gravity, Y);
     rnea(chain, data_ref, chain.inertialParameters(), q, qd, qr_dd, model_.gravity, tau);
     EXPECT_LT(relativeError(Eigen::VectorXd(Y * chain.inertialParameters()), tau), 1e-12);
-    jointTorqueRegressor(chain, data, q, qd, qr_d, qr_dd, model_.gravity, Y);
-    jointTorqueRegressorBlockwise(chain, data_ref, q, qd, qr_d, qr_dd, model_.gravity, Y_ref);
-    // the base poses it leaves in data are those of forwardKinematics()
-    forwardKinematics(chain, data_ref, q);
-    for (std::size_t k = 0; k < data.oX.size(); ++k) {
-      EXPECT_LT((data.oX[k].R - data_ref.oX[k].R).norm() + (data.oX[k].p - data_ref.oX[k].p).norm(),
-                1e-12);
-    }
   }
 }
 
@@ -234,12 +225,6 @@ void checkRegressorIdentities(const Chain& chain, const Eigen::Vector3d& gravity
     jointTorqueRegressorBlockwise(chain, data_ref, q, qd, qr_d, qr_dd, gravity, Y_ref);
     EXPECT_LE((Y - Y_ref).cwiseAbs().maxCoeff(), 100.0 * n * eps * Y_ref.cwiseAbs().maxCoeff())
         << "n " << n << " trial " << trial;
-    forwardKinematics(chain, data_ref, q);
-    for (std::size_t k = 0; k < data.oX.size(); ++k) {
-      ASSERT_LT((data.oX[k].R - data_ref.oX[k].R).norm() + (data.oX[k].p - data_ref.oX[k].p).norm(),
-                1e-12)
-          << "n " << n << " trial " << trial << " body " << k;
-    }
     // Y depends on the kinematics and the motion only, not on the inertial parameters
     jointTorqueRegressor(other, data_other, q, qd, qr_d, qr_dd, gravity, Y_other);
     EXPECT_TRUE(Y_other == Y) << "n " << n << " trial " << trial;

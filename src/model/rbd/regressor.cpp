@@ -11,96 +11,97 @@ namespace apfc::rbd {
 
 namespace {
 
-// Rows (joints) whose base-frame axes one sweep of the kernel keeps in its structure-of-arrays
+// Rows (joints) whose carried axes one sweep of the kernel keeps in its structure-of-arrays
 // workspace on the stack; a longer chain is swept in blocks of this many rows, the bodies' force
-// columns formed again for each block.
+// blocks formed again for each block.
 constexpr int kRowBlock = 32;
 
-// A body's force regressor A (bodyForceRegressor) in base coordinates, moments about the base
-// origin: f_0 = X_{0<-i}^* A_i pi_i column by column. The force rows of the rotational-inertia
-// columns stay zero (the force of those columns is zero in any frame); 42 numbers.
-struct BaseForceColumns {
-  double n4[3][4];  // moment rows of the columns m, h_x, h_y, h_z
-  double f4[3][4];  // force rows of the same columns
-  double nI[3][6];  // moment rows of the rotational-inertia columns [Ixx, Ixy, Ixz, Iyy, Iyz, Izz]
+// The sweep over the rows in two versions, chosen at load time by the processor (GCC's function
+// multi-versioning, x86-64 ELF): AVX2, four rows per register, where the processor has it, and the
+// baseline SSE2 version. No FMA in either, so both round every entry alike.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#define APFC_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define APFC_VECTOR_CLONES
+#endif
+
+// The non-zero entries of a body's force regressor A (bodyForceRegressor), rows (n; f): the force
+// rows of the mass and first-moment columns and the moment rows of the first-moment and
+// rotational-inertia columns (the moment rows of the mass column and the force rows of the
+// inertia columns vanish); 33 numbers.
+struct ForceBlocks {
+  double f_m[3];     // force per unit mass
+  double n_h[3];     // moment per first mass moment h: that 3 x 3 block is [n_h]x
+  double f_h[3][3];  // force per first mass moment, f_h[r][c] the force row r of column h_c
+  double n_I[3][6];  // moment per rotational-inertia entry [Ixx, Ixy, Ixz, Iyy, Iyz, Izz]
 };
 
-// A's columns at the body's acceleration a = (alpha, a_v), velocity v = (omega, v_l) and reference
-// velocity w = (omega_w, v_w), body frame, first in body coordinates (bodyForceRegressor):
-//   force of m:   f_m = a_v + (omega x v_w + omega_w x v_l) / 2              (moment 0)
-//   h_c:          moment n_h x e_c, n_h = (v_l x omega_w + v_w x omega) / 2 - a_v,
-//                 force f_h e_c, f_h = sym(omega omega_w^T) - (omega . omega_w) 1 + [alpha]x
-//   I entry c:    moment n_I e_c, n_I = L(alpha) + ([omega]x L(omega_w) + [omega_w]x L(omega)) / 2
-// (the velocity products of the last two are d_r = omega_r omega_w,r and p_rc = (omega_r omega_w,c
-// + omega_c omega_w,r) / 2), then carried to the base by the body's pose oX = (R, o): a column
-// (n; f) becomes (R n + o x R f; R f), and R (n_h x e_c) = (R n_h) x R e_c.
-void formBaseForceColumns(const Motion& a, const Motion& v, const Motion& w, const Pose& oX,
-                          BaseForceColumns& F) {
+// A's blocks at the body's acceleration a = (alpha, a_v), velocity v = (omega, v_l) and
+// reference velocity w = (omega_w, v_w), body frame (the blocks of bodyForceRegressor):
+//   f_m = a_v + (omega x v_w + omega_w x v_l) / 2,  n_h = (v_l x omega_w + v_w x omega) / 2 - a_v
+//   f_h = sym(omega omega_w^T) - (omega . omega_w) 1 + [alpha]x
+//   n_I = L(alpha) + ([omega]x L(omega_w) + [omega_w]x L(omega)) / 2
+// The velocity products of the last two are the six numbers d_r = omega_r omega_w,r and
+// p_rc = (omega_r omega_w,c + omega_c omega_w,r) / 2: the two 3 x 6 maps summed entry by entry.
+void formForceBlocks(const Motion& a, const Motion& v, const Motion& w, ForceBlocks& A) {
   const Eigen::Vector3d& om = v.w;
   const Eigen::Vector3d& ow = w.w;
   const Eigen::Vector3d& al = a.w;
-  const Eigen::Matrix3d& R = oX.R;
-  const Eigen::Vector3d& o = oX.p;
+  const Eigen::Vector3d f_m = a.v + 0.5 * (om.cross(w.v) + ow.cross(v.v));
+  const Eigen::Vector3d n_h = 0.5 * (v.v.cross(ow) + w.v.cross(om)) - a.v;
+  for (int r = 0; r < 3; ++r) {
+    A.f_m[r] = f_m(r);
+    A.n_h[r] = n_h(r);
+  }
   const double d0 = om(0) * ow(0), d1 = om(1) * ow(1), d2 = om(2) * ow(2);
   const double p01 = 0.5 * (om(0) * ow(1) + om(1) * ow(0));
   const double p02 = 0.5 * (om(0) * ow(2) + om(2) * ow(0));
   const double p12 = 0.5 * (om(1) * ow(2) + om(2) * ow(1));
   const double dot = d0 + d1 + d2;
-  // the body-frame columns: forces of m, h_x, h_y, h_z and moments of the inertia entries
-  Eigen::Matrix<double, 3, 4> f;
-  f.col(0) = a.v + 0.5 * (om.cross(w.v) + ow.cross(v.v));
-  f.col(1) << d0 - dot, p01 + al(2), p02 - al(1);
-  f.col(2) << p01 - al(2), d1 - dot, p12 + al(0);
-  f.col(3) << p02 + al(1), p12 - al(0), d2 - dot;
-  Eigen::Matrix<double, 3, 6> nI;
-  nI << al(0), al(1) - p02, al(2) + p01, -p12, d1 - d2, p12,  //
-      p02, al(0) + p12, d2 - d0, al(1), al(2) - p01, -p02,    //
-      -p01, d0 - d1, al(0) - p12, p01, al(1) + p02, al(2);
-  const Eigen::Vector3d n_h = R * (0.5 * (v.v.cross(ow) + w.v.cross(om)) - a.v);
-  // into the base: rotate, then the moment of the force about the base origin
-  const Eigen::Matrix<double, 3, 4> fo = R * f;
-  const Eigen::Matrix<double, 3, 6> nIo = R * nI;
-  Eigen::Matrix<double, 3, 4> no;
-  no.col(0) = o.cross(fo.col(0));
-  for (int c = 0; c < 3; ++c) no.col(1 + c) = n_h.cross(R.col(c)) + o.cross(fo.col(1 + c));
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 4; ++c) {
-      F.n4[r][c] = no(r, c);
-      F.f4[r][c] = fo(r, c);
-    }
-    for (int c = 0; c < 6; ++c) F.nI[r][c] = nIo(r, c);
+  A.f_h[0][0] = d0 - dot;
+  A.f_h[0][1] = p01 - al(2);
+  A.f_h[0][2] = p02 + al(1);
+  A.f_h[1][0] = p01 + al(2);
+  A.f_h[1][1] = d1 - dot;
+  A.f_h[1][2] = p12 - al(0);
+  A.f_h[2][0] = p02 - al(1);
+  A.f_h[2][1] = p12 + al(0);
+  A.f_h[2][2] = d2 - dot;
+  const double row0[6] = {al(0), al(1) - p02, al(2) + p01, -p12, d1 - d2, p12};
+  const double row1[6] = {p02, al(0) + p12, d2 - d0, al(1), al(2) - p01, -p02};
+  const double row2[6] = {-p01, d0 - d1, al(0) - p12, p01, al(1) + p02, al(2)};
+  for (int c = 0; c < 6; ++c) {
+    A.n_I[0][c] = row0[c];
+    A.n_I[1][c] = row1[c];
+    A.n_I[2][c] = row2[c];
   }
 }
 
-// The joints' axes in base coordinates, Plucker about the base origin: joint k's S_k carried to
-// the base, X_{0<-k} S_k = (R a_w; R a_v + o x R a_w) with body k's pose (R, o); component j of
+// The axes X_{i<-k} S_k of the joints k of one row block, carried body by body: component j of
 // the angular part of row k at w[j][k], of the linear part at v[j][k].
-struct BaseAxes {
+struct CarriedAxes {
   double w[3][kRowBlock];
   double v[3][kRowBlock];
 };
 
-void setBaseAxis(const Pose& oX, const Motion& S, BaseAxes& s, int r) {
-  const Eigen::Vector3d sw = oX.R * S.w;
-  const Eigen::Vector3d sv = oX.R * S.v + oX.p.cross(sw);
-  for (int j = 0; j < 3; ++j) {
-    s.w[j][r] = sw(j);
-    s.v[j][r] = sv(j);
-  }
-}
-
-// Rows [0, count) of body i's 10 columns y + c ys (c = 0..9): y_kc = (X_{0<-k} S_k)^T F_c, the
-// pairing of a motion and a force being frame-invariant, (X_{i<-k} S_k)^T A_i = (X_{0<-k}
-// S_k)^T X_{0<-i}^* A_i. Each row is independent of the others, so the loop runs over the rows in
-// vector registers; nothing is carried from body to body.
-void contractRows(const BaseForceColumns& F, const BaseAxes& s, int count, double* y,
-                  std::ptrdiff_t ys) {
-  const double* w0 = s.w[0];
-  const double* w1 = s.w[1];
-  const double* w2 = s.w[2];
-  const double* v0 = s.v[0];
-  const double* v1 = s.v[1];
-  const double* v2 = s.v[2];
+// Rows [0, count) of s carried one body further by X (toChild: w' = R^T w, v' = R^T (v + w x p))
+// and contracted with the body's blocks A into rows [0, count) of its 10 columns y + c ys
+// (c = 0..9): y = s^T A, A's zeros left out, s_w^T [n_h]x = (s_w x n_h)^T. Each row is independent
+// of the others, so the loop runs over the rows in vector registers (four at once in the AVX2
+// version).
+APFC_VECTOR_CLONES void carryAndContract(const Pose& X, const ForceBlocks& A, CarriedAxes& s,
+                                         int count, double* y, std::ptrdiff_t ys) {
+  const Eigen::Matrix3d& R = X.R;
+  const double r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
+  const double r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
+  const double r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
+  const double p0 = X.p(0), p1 = X.p(1), p2 = X.p(2);
+  double* w0 = s.w[0];
+  double* w1 = s.w[1];
+  double* w2 = s.w[2];
+  double* v0 = s.v[0];
+  double* v1 = s.v[1];
+  double* v2 = s.v[2];
   double* y_m = y;
   double* y_h0 = y + ys;
   double* y_h1 = y + 2 * ys;
@@ -111,27 +112,83 @@ void contractRows(const BaseForceColumns& F, const BaseAxes& s, int count, doubl
   double* y_I3 = y + 7 * ys;
   double* y_I4 = y + 8 * ys;
   double* y_I5 = y + 9 * ys;
-  const auto& n4 = F.n4;
-  const auto& f4 = F.f4;
-  const auto& nI = F.nI;
+  const auto& fh = A.f_h;
+  const auto& nI = A.n_I;
   APFC_INDEPENDENT_ROWS
   for (int k = 0; k < count; ++k) {
     const double a0 = w0[k], a1 = w1[k], a2 = w2[k];
-    const double c0 = v0[k], c1 = v1[k], c2 = v2[k];
-    y_m[k] = a0 * n4[0][0] + a1 * n4[1][0] + a2 * n4[2][0] + c0 * f4[0][0] + c1 * f4[1][0] +
-             c2 * f4[2][0];
-    y_h0[k] = a0 * n4[0][1] + a1 * n4[1][1] + a2 * n4[2][1] + c0 * f4[0][1] + c1 * f4[1][1] +
-              c2 * f4[2][1];
-    y_h1[k] = a0 * n4[0][2] + a1 * n4[1][2] + a2 * n4[2][2] + c0 * f4[0][2] + c1 * f4[1][2] +
-              c2 * f4[2][2];
-    y_h2[k] = a0 * n4[0][3] + a1 * n4[1][3] + a2 * n4[2][3] + c0 * f4[0][3] + c1 * f4[1][3] +
-              c2 * f4[2][3];
-    y_I0[k] = a0 * nI[0][0] + a1 * nI[1][0] + a2 * nI[2][0];
-    y_I1[k] = a0 * nI[0][1] + a1 * nI[1][1] + a2 * nI[2][1];
-    y_I2[k] = a0 * nI[0][2] + a1 * nI[1][2] + a2 * nI[2][2];
-    y_I3[k] = a0 * nI[0][3] + a1 * nI[1][3] + a2 * nI[2][3];
-    y_I4[k] = a0 * nI[0][4] + a1 * nI[1][4] + a2 * nI[2][4];
-    y_I5[k] = a0 * nI[0][5] + a1 * nI[1][5] + a2 * nI[2][5];
+    const double u0 = v0[k] + a1 * p2 - a2 * p1;
+    const double u1 = v1[k] + a2 * p0 - a0 * p2;
+    const double u2 = v2[k] + a0 * p1 - a1 * p0;
+    const double sw0 = r00 * a0 + r10 * a1 + r20 * a2;
+    const double sw1 = r01 * a0 + r11 * a1 + r21 * a2;
+    const double sw2 = r02 * a0 + r12 * a1 + r22 * a2;
+    const double sv0 = r00 * u0 + r10 * u1 + r20 * u2;
+    const double sv1 = r01 * u0 + r11 * u1 + r21 * u2;
+    const double sv2 = r02 * u0 + r12 * u1 + r22 * u2;
+    w0[k] = sw0;
+    w1[k] = sw1;
+    w2[k] = sw2;
+    v0[k] = sv0;
+    v1[k] = sv1;
+    v2[k] = sv2;
+    y_m[k] = sv0 * A.f_m[0] + sv1 * A.f_m[1] + sv2 * A.f_m[2];
+    y_h0[k] = sw1 * A.n_h[2] - sw2 * A.n_h[1] + sv0 * fh[0][0] + sv1 * fh[1][0] + sv2 * fh[2][0];
+    y_h1[k] = sw2 * A.n_h[0] - sw0 * A.n_h[2] + sv0 * fh[0][1] + sv1 * fh[1][1] + sv2 * fh[2][1];
+    y_h2[k] = sw0 * A.n_h[1] - sw1 * A.n_h[0] + sv0 * fh[0][2] + sv1 * fh[1][2] + sv2 * fh[2][2];
+    y_I0[k] = sw0 * nI[0][0] + sw1 * nI[1][0] + sw2 * nI[2][0];
+    y_I1[k] = sw0 * nI[0][1] + sw1 * nI[1][1] + sw2 * nI[2][1];
+    y_I2[k] = sw0 * nI[0][2] + sw1 * nI[1][2] + sw2 * nI[2][2];
+    y_I3[k] = sw0 * nI[0][3] + sw1 * nI[1][3] + sw2 * nI[2][3];
+    y_I4[k] = sw0 * nI[0][4] + sw1 * nI[1][4] + sw2 * nI[2][4];
+    y_I5[k] = sw0 * nI[0][5] + sw1 * nI[1][5] + sw2 * nI[2][5];
+  }
+}
+
+// A revolute joint about a coordinate axis, a = sign e_j (most arms: every iiwa joint turns
+// about its z): j in 0..2, or -1 for any other axis.
+struct CoordinateAxis {
+  explicit CoordinateAxis(const Eigen::Vector3d& a) {
+    for (int c = 0; c < 3; ++c) {
+      if ((a(c) == 1.0 || a(c) == -1.0) && a((c + 1) % 3) == 0.0 && a((c + 2) % 3) == 0.0) {
+        j = c;
+        sign = a(c);
+      }
+    }
+  }
+  int j = -1;
+  double sign = 1.0;
+};
+
+// Joint i's own row of its body's columns, S_i^T A_i, through the joint type: revolute S = (a, 0)
+// loads the moment rows only, prismatic S = (0, a) the force rows only.
+void contractOwnAxis(const JointKinematics& k, const ForceBlocks& A, double* y, std::ptrdiff_t ys) {
+  const CoordinateAxis e(k.S.w);
+  if (k.type == JointType::Revolute && e.j >= 0) {
+    // a = sign e_j: a x n_h = sign (.., -n_h,j+2 at j+1, n_h,j+1 at j+2), a^T n_I = sign n_I row j
+    const int j1 = (e.j + 1) % 3, j2 = (e.j + 2) % 3;
+    double* y_h = y + ys;
+    y[0] = 0.0;
+    y_h[e.j * ys] = 0.0;
+    y_h[j1 * ys] = -e.sign * A.n_h[j2];
+    y_h[j2 * ys] = e.sign * A.n_h[j1];
+    for (int c = 0; c < 6; ++c) y[(4 + c) * ys] = e.sign * A.n_I[e.j][c];
+  } else if (k.type == JointType::Revolute) {
+    const Eigen::Vector3d& a = k.S.w;
+    y[0] = 0.0;
+    y[ys] = a(1) * A.n_h[2] - a(2) * A.n_h[1];
+    y[2 * ys] = a(2) * A.n_h[0] - a(0) * A.n_h[2];
+    y[3 * ys] = a(0) * A.n_h[1] - a(1) * A.n_h[0];
+    for (int c = 0; c < 6; ++c) {
+      y[(4 + c) * ys] = a(0) * A.n_I[0][c] + a(1) * A.n_I[1][c] + a(2) * A.n_I[2][c];
+    }
+  } else {
+    const Eigen::Vector3d& a = k.S.v;
+    y[0] = a(0) * A.f_m[0] + a(1) * A.f_m[1] + a(2) * A.f_m[2];
+    for (int c = 0; c < 3; ++c) {
+      y[(1 + c) * ys] = a(0) * A.f_h[0][c] + a(1) * A.f_h[1][c] + a(2) * A.f_h[2][c];
+    }
+    for (int c = 0; c < 6; ++c) y[(4 + c) * ys] = 0.0;
   }
 }
 
@@ -148,8 +205,7 @@ void zeroRows(double* y, std::ptrdiff_t ys, int k_begin, int k_end) {
 }
 
 // Outward pass of the two-velocity recursion (slotineLiRnea) on 3-vectors, the joint's subspace
-// used through its type as in rnea(): data.v, data.w, data.a of every body, and the bodies' poses
-// in the base, data.oX.
+// used through its type as in rnea(): data.v, data.w, data.a of every body.
 void twoVelocityPass(const Chain& model, ChainData& data, const VectorCRef& qd,
                      const VectorCRef& qr_d, const VectorCRef& qr_dd,
                      const Eigen::Vector3d& gravity) {
@@ -158,8 +214,6 @@ void twoVelocityPass(const Chain& model, ChainData& data, const VectorCRef& qd,
   Eigen::Vector3d om_p = Eigen::Vector3d::Zero(), v_p = Eigen::Vector3d::Zero();
   Eigen::Vector3d ow_p = Eigen::Vector3d::Zero(), vw_p = Eigen::Vector3d::Zero();
   Eigen::Vector3d al_p = Eigen::Vector3d::Zero(), a_p = -gravity;
-  Eigen::Matrix3d R_p = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d o_p = Eigen::Vector3d::Zero();
   for (int i = 0; i < model.nq(); ++i) {
     const auto ui = static_cast<std::size_t>(i);
     const Pose& X = data.X[ui];
@@ -196,13 +250,6 @@ void twoVelocityPass(const Chain& model, ChainData& data, const VectorCRef& qd,
     vw_p = vw;
     al_p = al;
     a_p = a;
-    // the pose in the base: oX_i = oX_{i-1} X_i
-    Pose& oX = data.oX[ui];
-    oX.p = o_p;
-    oX.p.noalias() += R_p * X.p;
-    oX.R.noalias() = R_p * X.R;
-    R_p = oX.R;
-    o_p = oX.p;
   }
 }
 
@@ -217,22 +264,28 @@ void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef&
   updateJointPlacements(model, data, q);
   twoVelocityPass(model, data, qd, qr_d, qr_dd, gravity);
 
-  // per row block: body by body outward, A_i carried to the base once (formBaseForceColumns) and
-  // contracted with the base-frame axes of the block's joints k <= i in one sweep over the rows;
-  // joint i's axis joins the block's workspace when body i is reached. The rows after i of body
-  // i's columns are zero.
+  // body by body outward: A_i's blocks formed once, the axes of the joints before i carried into
+  // body i and contracted with them in one sweep over the rows, then joint i's own row; the rows
+  // after i of body i's columns are zero
   const std::ptrdiff_t ys = Y.outerStride();
-  BaseAxes s;
-  BaseForceColumns F;
+  CarriedAxes s;
+  ForceBlocks A;
   for (int k0 = 0; k0 < n; k0 += kRowBlock) {
     const int k1 = std::min(n, k0 + kRowBlock);
     for (int i = k0; i < n; ++i) {
       const auto ui = static_cast<std::size_t>(i);
-      if (i < k1) setBaseAxis(data.oX[ui], model.kinematics(i).S, s, i - k0);
-      formBaseForceColumns(data.a[ui], data.v[ui], data.w[ui], data.oX[ui], F);
+      formForceBlocks(data.a[ui], data.v[ui], data.w[ui], A);
       double* y = Y.data() + 10 * i * ys;
-      contractRows(F, s, std::min(i + 1, k1) - k0, y + k0, ys);
+      carryAndContract(data.X[ui], A, s, std::min(i, k1) - k0, y + k0, ys);
       if (k0 == 0) zeroRows(y, ys, i + 1, n);
+      if (i >= k1) continue;
+      const JointKinematics& k = model.kinematics(i);
+      const int r = i - k0;
+      for (int j = 0; j < 3; ++j) {
+        s.w[j][r] = k.S.w(j);
+        s.v[j][r] = k.S.v(j);
+      }
+      contractOwnAxis(k, A, y + i, ys);
     }
   }
 }

@@ -22,13 +22,15 @@ namespace apfc::rbd {
 
 // Inertial regressor Y (n x 10 n) at q, qd, qr_d, qr_dd (n), gravity (3) in the base frame.
 // The outward pass of the two-velocity recursion (Niemeyer and Slotine 1991; Atkeson, An and
-// Hollerbach 1986) gives body i's (v_i, w_i, a_i) and its pose in the base; A_i is formed from its
-// non-zero entries and carried to the base once per body (42 non-zero entries there), each joint's
-// axis once per joint, so the (k, i) block is the pairing (X_{0<-k} S_k)^T (X_{0<-i}^* A_i) with
-// no transform per block; the rows k of body i, the axes kept as a structure of arrays (on the
-// stack, in blocks of 32 joints), are formed together in vector registers. O(n^2), no allocation;
-// fills data.X, data.oX, data.v, data.w, data.a (src/model/rbd/regressor.cpp; the reference
-// route in regressor_blockwise.cpp).
+// Hollerbach 1986) gives body i's (v_i, w_i, a_i) and from them the 33 non-zero entries of A_i;
+// the axes X_{i<-k} S_k of the joints before i, kept as a structure of arrays (one array per
+// component, on the stack, in blocks of 32 joints), are carried one body further and contracted
+// with A_i in one sweep over the rows k, so the (k, i) blocks of body i are formed together in
+// vector registers (four rows at once where the processor has AVX2, chosen at load time); joint
+// i's own row takes its axis's sparsity (a revolute joint about a coordinate axis picks one row of
+// A_i). O(n^2), no allocation; fills data.X, data.v, data.w, data.a, not data.Sx (the carried
+// axes stay in the workspace) (src/model/rbd/regressor.cpp; the reference route in
+// regressor_blockwise.cpp).
 void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef& q,
                           const VectorCRef& qd, const VectorCRef& qr_d, const VectorCRef& qr_dd,
                           const Eigen::Vector3d& gravity, MatrixRef Y);
