@@ -16,7 +16,7 @@ namespace {
 // blocks formed again for each block.
 constexpr int kRowBlock = 32;
 
-// The sweep over the rows in two versions, chosen at load time by the processor (GCC's function
+// The sweeps over the rows in two versions, chosen at load time by the processor (GCC's function
 // multi-versioning, x86-64 ELF): AVX2, four rows per register, where the processor has it, and the
 // baseline SSE2 version. No FMA in either, so both round every entry alike.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
@@ -43,7 +43,7 @@ struct ForceBlocks {
 //   n_I = L(alpha) + ([omega]x L(omega_w) + [omega_w]x L(omega)) / 2
 // The velocity products of the last two are the six numbers d_r = omega_r omega_w,r and
 // p_rc = (omega_r omega_w,c + omega_c omega_w,r) / 2: the two 3 x 6 maps summed entry by entry.
-void formForceBlocks(const Motion& a, const Motion& v, const Motion& w, ForceBlocks& A) {
+inline void formForceBlocks(const Motion& a, const Motion& v, const Motion& w, ForceBlocks& A) {
   const Eigen::Vector3d& om = v.w;
   const Eigen::Vector3d& ow = w.w;
   const Eigen::Vector3d& al = a.w;
@@ -87,10 +87,9 @@ struct CarriedAxes {
 // Rows [0, count) of s carried one body further by X (toChild: w' = R^T w, v' = R^T (v + w x p))
 // and contracted with the body's blocks A into rows [0, count) of its 10 columns y + c ys
 // (c = 0..9): y = s^T A, A's zeros left out, s_w^T [n_h]x = (s_w x n_h)^T. Each row is independent
-// of the others, so the loop runs over the rows in vector registers (four at once in the AVX2
-// version).
-APFC_VECTOR_CLONES void carryAndContract(const Pose& X, const ForceBlocks& A, CarriedAxes& s,
-                                         int count, double* y, std::ptrdiff_t ys) {
+// of the others, so the loop runs over the rows in vector registers.
+inline void carryAndContract(const Pose& X, const ForceBlocks& A, CarriedAxes& s, int count,
+                             double* y, std::ptrdiff_t ys) {
   const Eigen::Matrix3d& R = X.R;
   const double r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
   const double r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
@@ -162,7 +161,8 @@ struct CoordinateAxis {
 
 // Joint i's own row of its body's columns, S_i^T A_i, through the joint type: revolute S = (a, 0)
 // loads the moment rows only, prismatic S = (0, a) the force rows only.
-void contractOwnAxis(const JointKinematics& k, const ForceBlocks& A, double* y, std::ptrdiff_t ys) {
+inline void contractOwnAxis(const JointKinematics& k, const ForceBlocks& A, double* y,
+                            std::ptrdiff_t ys) {
   const CoordinateAxis e(k.S.w);
   if (k.type == JointType::Revolute && e.j >= 0) {
     // a = sign e_j: a x n_h = sign (.., -n_h,j+2 at j+1, n_h,j+1 at j+2), a^T n_I = sign n_I row j
@@ -195,7 +195,7 @@ void contractOwnAxis(const JointKinematics& k, const ForceBlocks& A, double* y, 
 // Rows [k_begin, k_end) of the 10 columns y + c ys: zero (the joints after the body). The zero is
 // read through a volatile, which keeps the compiler from turning the stores into one memset call
 // per column: for the few rows of a chain the calls cost several times the stores themselves.
-void zeroRows(double* y, std::ptrdiff_t ys, int k_begin, int k_end) {
+inline void zeroRows(double* y, std::ptrdiff_t ys, int k_begin, int k_end) {
   static volatile double opaque_zero = 0.0;
   const double zero = opaque_zero;
   APFC_INDEPENDENT_ROWS
@@ -253,6 +253,33 @@ void twoVelocityPass(const Chain& model, ChainData& data, const VectorCRef& qd,
   }
 }
 
+// Rows [k0, k0 + kRowBlock) of Y, body by body outward from body k0: A_i's blocks formed once,
+// the axes of the block's joints before i carried into body i and contracted with them in one
+// sweep over the rows, then joint i's own row; the rows after i of body i's columns are zero.
+// In the AVX2 version the sweeps run over four rows per register.
+APFC_VECTOR_CLONES void sweepRowBlock(const Chain& model, const ChainData& data, int k0,
+                                      CarriedAxes& s, MatrixRef Y) {
+  const int n = model.nq();
+  const int k1 = std::min(n, k0 + kRowBlock);
+  const std::ptrdiff_t ys = Y.outerStride();
+  ForceBlocks A;
+  for (int i = k0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    formForceBlocks(data.a[ui], data.v[ui], data.w[ui], A);
+    double* y = Y.data() + 10 * i * ys;
+    carryAndContract(data.X[ui], A, s, std::min(i, k1) - k0, y + k0, ys);
+    if (k0 == 0) zeroRows(y, ys, i + 1, n);
+    if (i >= k1) continue;
+    const JointKinematics& k = model.kinematics(i);
+    const int r = i - k0;
+    for (int j = 0; j < 3; ++j) {
+      s.w[j][r] = k.S.w(j);
+      s.v[j][r] = k.S.v(j);
+    }
+    contractOwnAxis(k, A, y + i, ys);
+  }
+}
+
 }  // namespace
 
 void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef& q,
@@ -264,30 +291,8 @@ void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef&
   updateJointPlacements(model, data, q);
   twoVelocityPass(model, data, qd, qr_d, qr_dd, gravity);
 
-  // body by body outward: A_i's blocks formed once, the axes of the joints before i carried into
-  // body i and contracted with them in one sweep over the rows, then joint i's own row; the rows
-  // after i of body i's columns are zero
-  const std::ptrdiff_t ys = Y.outerStride();
   CarriedAxes s;
-  ForceBlocks A;
-  for (int k0 = 0; k0 < n; k0 += kRowBlock) {
-    const int k1 = std::min(n, k0 + kRowBlock);
-    for (int i = k0; i < n; ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      formForceBlocks(data.a[ui], data.v[ui], data.w[ui], A);
-      double* y = Y.data() + 10 * i * ys;
-      carryAndContract(data.X[ui], A, s, std::min(i, k1) - k0, y + k0, ys);
-      if (k0 == 0) zeroRows(y, ys, i + 1, n);
-      if (i >= k1) continue;
-      const JointKinematics& k = model.kinematics(i);
-      const int r = i - k0;
-      for (int j = 0; j < 3; ++j) {
-        s.w[j][r] = k.S.w(j);
-        s.v[j][r] = k.S.v(j);
-      }
-      contractOwnAxis(k, A, y + i, ys);
-    }
-  }
+  for (int k0 = 0; k0 < n; k0 += kRowBlock) sweepRowBlock(model, data, k0, s, Y);
 }
 
 void frictionRegressor(const VectorCRef& qd, const VectorCRef& qr_d, MatrixRef Yf) {
