@@ -21,8 +21,10 @@ constexpr int kRowBlock = 32;
 // baseline SSE2 version. No FMA in either, so both round every entry alike.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
 #define APFC_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#define APFC_IN_SWEEP inline __attribute__((always_inline))  // compiled into each version
 #else
 #define APFC_VECTOR_CLONES
+#define APFC_IN_SWEEP inline
 #endif
 
 // The non-zero entries of a body's force regressor A (bodyForceRegressor), rows (n; f): the force
@@ -43,7 +45,8 @@ struct ForceBlocks {
 //   n_I = L(alpha) + ([omega]x L(omega_w) + [omega_w]x L(omega)) / 2
 // The velocity products of the last two are the six numbers d_r = omega_r omega_w,r and
 // p_rc = (omega_r omega_w,c + omega_c omega_w,r) / 2: the two 3 x 6 maps summed entry by entry.
-inline void formForceBlocks(const Motion& a, const Motion& v, const Motion& w, ForceBlocks& A) {
+APFC_IN_SWEEP void formForceBlocks(const Motion& a, const Motion& v, const Motion& w,
+                                   ForceBlocks& A) {
   const Eigen::Vector3d& om = v.w;
   const Eigen::Vector3d& ow = w.w;
   const Eigen::Vector3d& al = a.w;
@@ -88,8 +91,8 @@ struct CarriedAxes {
 // and contracted with the body's blocks A into rows [0, count) of its 10 columns y + c ys
 // (c = 0..9): y = s^T A, A's zeros left out, s_w^T [n_h]x = (s_w x n_h)^T. Each row is independent
 // of the others, so the loop runs over the rows in vector registers.
-inline void carryAndContract(const Pose& X, const ForceBlocks& A, CarriedAxes& s, int count,
-                             double* y, std::ptrdiff_t ys) {
+APFC_IN_SWEEP void carryAndContract(const Pose& X, const ForceBlocks& A, CarriedAxes& s, int count,
+                                    double* y, std::ptrdiff_t ys) {
   const Eigen::Matrix3d& R = X.R;
   const double r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2);
   const double r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2);
@@ -161,8 +164,8 @@ struct CoordinateAxis {
 
 // Joint i's own row of its body's columns, S_i^T A_i, through the joint type: revolute S = (a, 0)
 // loads the moment rows only, prismatic S = (0, a) the force rows only.
-inline void contractOwnAxis(const JointKinematics& k, const ForceBlocks& A, double* y,
-                            std::ptrdiff_t ys) {
+APFC_IN_SWEEP void contractOwnAxis(const JointKinematics& k, const ForceBlocks& A, double* y,
+                                   std::ptrdiff_t ys) {
   const CoordinateAxis e(k.S.w);
   if (k.type == JointType::Revolute && e.j >= 0) {
     // a = sign e_j: a x n_h = sign (.., -n_h,j+2 at j+1, n_h,j+1 at j+2), a^T n_I = sign n_I row j
@@ -195,7 +198,7 @@ inline void contractOwnAxis(const JointKinematics& k, const ForceBlocks& A, doub
 // Rows [k_begin, k_end) of the 10 columns y + c ys: zero (the joints after the body). The zero is
 // read through a volatile, which keeps the compiler from turning the stores into one memset call
 // per column: for the few rows of a chain the calls cost several times the stores themselves.
-inline void zeroRows(double* y, std::ptrdiff_t ys, int k_begin, int k_end) {
+APFC_IN_SWEEP void zeroRows(double* y, std::ptrdiff_t ys, int k_begin, int k_end) {
   static volatile double opaque_zero = 0.0;
   const double zero = opaque_zero;
   APFC_INDEPENDENT_ROWS
