@@ -34,8 +34,8 @@ struct BodyMotion {
 // s^T B(m) (10) for the axis s = (u, sv) and the motion m, with I = (mass, h = m c, I_O) about the
 // body origin: I m = (I_O m_w + h x m_v; mass m_v - h x m_w), so per [mass, h, I_O entries]:
 //   [sv . m_v,  m_v x u + sv x m_w,  u^T L(m_w)].
-inline void bodyRow(double u0, double u1, double u2, double s0, double s1, double s2,
-                    const BodyMotion& m, double* y) {
+APFC_IN_SWEEP void bodyRow(double u0, double u1, double u2, double s0, double s1, double s2,
+                           const BodyMotion& m, double* y) {
   y[0] = s0 * m.v0 + s1 * m.v1 + s2 * m.v2;
   y[1] = (m.v1 * u2 - m.v2 * u1) + (s1 * m.w2 - s2 * m.w1);
   y[2] = (m.v2 * u0 - m.v0 * u2) + (s2 * m.w0 - s0 * m.w2);
@@ -80,8 +80,9 @@ struct Carry {
 
 // Rows [0, count) of body i's 10 columns of Phi (phi + c ps) and Xi (xi + c xs): the block's rows
 // carried into body i by X, then Phi = s^T B(v_i), Xi = s^T B(a_g,i) - t^T B(v_i).
-void carryAndContract(const Pose& X, const BodyMotion& v, const BodyMotion& a, CarriedRows& r,
-                      int count, double* phi, std::ptrdiff_t ps, double* xi, std::ptrdiff_t xs) {
+APFC_IN_SWEEP void carryAndContract(const Pose& X, const BodyMotion& v, const BodyMotion& a,
+                                    CarriedRows& r, int count, double* phi, std::ptrdiff_t ps,
+                                    double* xi, std::ptrdiff_t xs) {
   const Carry carry(X);
   APFC_INDEPENDENT_ROWS
   for (int k = 0; k < count; ++k) {
@@ -116,12 +117,52 @@ void carryAndContract(const Pose& X, const BodyMotion& v, const BodyMotion& a, C
 
 // Rows [k_begin, k_end) of the 10 columns y + c ys: zero (the joints after the body), through a
 // volatile zero so that the stores stay stores rather than one memset call per column.
-void zeroRows(double* y, std::ptrdiff_t ys, int k_begin, int k_end) {
+APFC_IN_SWEEP void zeroRows(double* y, std::ptrdiff_t ys, int k_begin, int k_end) {
   static volatile double opaque_zero = 0.0;
   const double zero = opaque_zero;
   APFC_INDEPENDENT_ROWS
   for (int k = k_begin; k < k_end; ++k) {
     for (int c = 0; c < 10; ++c) y[c * ys + k] = zero;
+  }
+}
+
+// Rows [k0, k0 + kRowBlock) of Phi and Xi, body by body outward from body k0: the axes s and
+// rates t of the block's joints before i carried into body i and contracted in one sweep over the
+// rows, then joint i's own row (s = S_i, t = v_i x S_i); the rows after i of body i's columns are
+// zero. In the AVX2 version the sweeps run over four rows per register.
+APFC_VECTOR_CLONES void sweepRowBlock(const Chain& model, const ChainData& data, int k0,
+                                      CarriedRows& r, MatrixRef Phi, MatrixRef Xi) {
+  const int n = model.nq();
+  const int k1 = std::min(n, k0 + kRowBlock);
+  const std::ptrdiff_t ps = Phi.outerStride(), xs = Xi.outerStride();
+  for (int i = k0; i < n; ++i) {
+    const auto ui = static_cast<std::size_t>(i);
+    const BodyMotion v(data.v[ui]), a(data.a[ui]);
+    double* phi = Phi.data() + 10 * i * ps;
+    double* xi = Xi.data() + 10 * i * xs;
+    carryAndContract(data.X[ui], v, a, r, std::min(i, k1) - k0, phi + k0, ps, xi + k0, xs);
+    if (k0 == 0) {
+      zeroRows(phi, ps, i + 1, n);
+      zeroRows(xi, xs, i + 1, n);
+    }
+    if (i >= k1) continue;
+    const Motion& S = model.kinematics(i).S;
+    const Motion t = cross(data.v[ui], S);
+    const int j = i - k0;
+    for (int c = 0; c < 3; ++c) {
+      r.sw[c][j] = S.w(c);
+      r.sv[c][j] = S.v(c);
+      r.tw[c][j] = t.w(c);
+      r.tv[c][j] = t.v(c);
+    }
+    double yp[10], ya[10], yt[10];
+    bodyRow(S.w(0), S.w(1), S.w(2), S.v(0), S.v(1), S.v(2), v, yp);
+    bodyRow(S.w(0), S.w(1), S.w(2), S.v(0), S.v(1), S.v(2), a, ya);
+    bodyRow(t.w(0), t.w(1), t.w(2), t.v(0), t.v(1), t.v(2), v, yt);
+    for (int c = 0; c < 10; ++c) {
+      phi[c * ps + i] = yp[c];
+      xi[c * xs + i] = ya[c] - yt[c];
+    }
   }
 }
 
@@ -147,43 +188,8 @@ void momentumRegressors(const Chain& model, ChainData& data, const VectorCRef& q
     a_parent = data.a[ui];
   }
 
-  // body by body outward: the axes s and rates t of the joints before i carried into body i and
-  // contracted in one sweep over the rows, then joint i's own row (s = S_i, t = v_i x S_i); the
-  // rows after i of body i's columns are zero
-  const std::ptrdiff_t ps = Phi.outerStride(), xs = Xi.outerStride();
   CarriedRows r;
-  for (int k0 = 0; k0 < n; k0 += kRowBlock) {
-    const int k1 = std::min(n, k0 + kRowBlock);
-    for (int i = k0; i < n; ++i) {
-      const auto ui = static_cast<std::size_t>(i);
-      const BodyMotion v(data.v[ui]), a(data.a[ui]);
-      double* phi = Phi.data() + 10 * i * ps;
-      double* xi = Xi.data() + 10 * i * xs;
-      carryAndContract(data.X[ui], v, a, r, std::min(i, k1) - k0, phi + k0, ps, xi + k0, xs);
-      if (k0 == 0) {
-        zeroRows(phi, ps, i + 1, n);
-        zeroRows(xi, xs, i + 1, n);
-      }
-      if (i >= k1) continue;
-      const Motion& S = model.kinematics(i).S;
-      const Motion t = cross(data.v[ui], S);
-      const int j = i - k0;
-      for (int c = 0; c < 3; ++c) {
-        r.sw[c][j] = S.w(c);
-        r.sv[c][j] = S.v(c);
-        r.tw[c][j] = t.w(c);
-        r.tv[c][j] = t.v(c);
-      }
-      double yp[10], ya[10], yt[10];
-      bodyRow(S.w(0), S.w(1), S.w(2), S.v(0), S.v(1), S.v(2), v, yp);
-      bodyRow(S.w(0), S.w(1), S.w(2), S.v(0), S.v(1), S.v(2), a, ya);
-      bodyRow(t.w(0), t.w(1), t.w(2), t.v(0), t.v(1), t.v(2), v, yt);
-      for (int c = 0; c < 10; ++c) {
-        phi[c * ps + i] = yp[c];
-        xi[c * xs + i] = ya[c] - yt[c];
-      }
-    }
-  }
+  for (int k0 = 0; k0 < n; k0 += kRowBlock) sweepRowBlock(model, data, k0, r, Phi, Xi);
 }
 
 }  // namespace apfc::rbd

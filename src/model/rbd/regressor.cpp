@@ -16,17 +16,6 @@ namespace {
 // blocks formed again for each block.
 constexpr int kRowBlock = 32;
 
-// The sweeps over the rows in two versions, chosen at load time by the processor (GCC's function
-// multi-versioning, x86-64 ELF): AVX2, four rows per register, where the processor has it, and the
-// baseline SSE2 version. No FMA in either, so both round every entry alike.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
-#define APFC_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#define APFC_IN_SWEEP inline __attribute__((always_inline))  // compiled into each version
-#else
-#define APFC_VECTOR_CLONES
-#define APFC_IN_SWEEP inline
-#endif
-
 // The non-zero entries of a body's force regressor A (bodyForceRegressor), rows (n; f): the force
 // rows of the mass and first-moment columns and the moment rows of the first-moment and
 // rotational-inertia columns (the moment rows of the mass column and the force rows of the
