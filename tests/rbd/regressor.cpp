@@ -80,14 +80,6 @@ TEST_P(Regressor, RecursiveRegressorEqualsBlockwiseToRounding) {
     jointTorqueRegressor(chain, data, q, qd, qd, qr_dd, model_.gravity, Y);
     rnea(chain, data_ref, chain.inertialParameters(), q, qd, qr_dd, model_.gravity, tau);
     EXPECT_LT(relativeError(Eigen::VectorXd(Y * chain.inertialParameters()), tau), 1e-12);
-    jointTorqueRegressor(chain, data, q, qd, qr_d, qr_dd, model_.gravity, Y);
-    jointTorqueRegressorBlockwise(chain, data_ref, q, qd, qr_d, qr_dd, model_.gravity, Y_ref);
-    // the subspaces it leaves in data are those of updateSubspacesInBodies()
-    for (std::size_t k = 0; k < data.Sx.size(); ++k) {
-      if (k % static_cast<std::size_t>(n) > k / static_cast<std::size_t>(n)) continue;
-      EXPECT_LT((data.Sx[k].w - data_ref.Sx[k].w).norm() + (data.Sx[k].v - data_ref.Sx[k].v).norm(),
-                1e-12);
-    }
   }
 }
 
@@ -233,12 +225,6 @@ void checkRegressorIdentities(const Chain& chain, const Eigen::Vector3d& gravity
     jointTorqueRegressorBlockwise(chain, data_ref, q, qd, qr_d, qr_dd, gravity, Y_ref);
     EXPECT_LE((Y - Y_ref).cwiseAbs().maxCoeff(), 100.0 * n * eps * Y_ref.cwiseAbs().maxCoeff())
         << "n " << n << " trial " << trial;
-    for (std::size_t k = 0; k < data.Sx.size(); ++k) {
-      if (k % static_cast<std::size_t>(n) > k / static_cast<std::size_t>(n)) continue;
-      ASSERT_LT((data.Sx[k].w - data_ref.Sx[k].w).norm() + (data.Sx[k].v - data_ref.Sx[k].v).norm(),
-                1e-12)
-          << "n " << n << " trial " << trial << " entry " << k;
-    }
     // Y depends on the kinematics and the motion only, not on the inertial parameters
     jointTorqueRegressor(other, data_other, q, qd, qr_d, qr_dd, gravity, Y_other);
     EXPECT_TRUE(Y_other == Y) << "n " << n << " trial " << trial;

@@ -26,9 +26,11 @@ namespace apfc::rbd {
 // the axes X_{i<-k} S_k of the joints before i, kept as a structure of arrays (one array per
 // component, on the stack, in blocks of 32 joints), are carried one body further and contracted
 // with A_i in one sweep over the rows k, so the (k, i) blocks of body i are formed together in
-// vector registers; joint i's own row takes its axis's sparsity (a revolute joint about a
-// coordinate axis picks one row of A_i). O(n^2), no allocation; fills data.X, data.Sx, data.v,
-// data.w, data.a (src/model/rbd/regressor.cpp; the reference route in regressor_blockwise.cpp).
+// vector registers (four rows at once where the processor has AVX2, chosen at load time); joint
+// i's own row takes its axis's sparsity (a revolute joint about a coordinate axis picks one row of
+// A_i). O(n^2), no allocation; fills data.X, data.v, data.w, data.a, not data.Sx (the carried
+// axes stay in the workspace) (src/model/rbd/regressor.cpp; the reference route in
+// regressor_blockwise.cpp).
 void jointTorqueRegressor(const Chain& model, ChainData& data, const VectorCRef& q,
                           const VectorCRef& qd, const VectorCRef& qr_d, const VectorCRef& qr_dd,
                           const Eigen::Vector3d& gravity, MatrixRef Y);
