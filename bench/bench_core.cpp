@@ -47,6 +47,7 @@ void BM_SampledUpdate_TwoLink(benchmark::State& st) {
     qd = ref.qd;
   }
   double t = 0.0;
+  long k = 0;
   for (auto _ : st) {
     if (s.update(t, q, qd, ref, tau) != Status::Ok) {
       st.SkipWithError("the update failed");
@@ -54,6 +55,10 @@ void BM_SampledUpdate_TwoLink(benchmark::State& st) {
     }
     benchmark::DoNotOptimize(tau.data());
     t += 1e-6;  // stay inside one Taylor interval
+    // the state back to its start every 1024 samples (about 1 s of the run): left to decay for
+    // millions of samples, eps (eq. 35) sticks at a subnormal number, whose arithmetic costs more
+    // than the whole law (no run gets there: 20 s take eps0 = 100 down to 2e-7)
+    if ((++k & 1023) == 0) s.reset(t);
   }
   st.SetLabel(pc && pc->fixedSize() ? "fixed-size path" : "dynamic-size (baseline)");
 }

@@ -1,5 +1,7 @@
 #include "apfc/control/desired_force.hpp"
 
+#include "apfc/control/paper_law.hpp"
+
 namespace apfc {
 
 DesiredForce::DesiredForce(int n, int r, int sensor_dim)
@@ -9,8 +11,9 @@ DesiredForce::DesiredForce(int n, int r, int sensor_dim)
       f_d_(Vector::Zero(n)),
       lambda_d_(Vector::Zero(r)) {}
 
+template <class MJ>
 Status DesiredForce::evaluate(const HolonomicConstraint& constraint, ConstraintData& data,
-                              const VectorCRef& q, const Matrix& J, const Reference& ref) noexcept {
+                              const VectorCRef& q, const MJ& J, const Reference& ref) noexcept {
   // real-time safe: preallocated workspace, no exceptions, no I/O
   if (ref.cartesian_force) {
     // f_d = J_s^T F_sd and its normal component lambda_d = (J J^T)^-1 J f_d
@@ -28,5 +31,11 @@ Status DesiredForce::evaluate(const HolonomicConstraint& constraint, ConstraintD
   }
   return Status::Ok;
 }
+
+template Status DesiredForce::evaluate(const HolonomicConstraint&, ConstraintData&,
+                                       const VectorCRef&, const Matrix&, const Reference&) noexcept;
+template Status DesiredForce::evaluate(const HolonomicConstraint&, ConstraintData&,
+                                       const VectorCRef&, const PaperLawFixedData::MatRN&,
+                                       const Reference&) noexcept;
 
 }  // namespace apfc

@@ -37,12 +37,28 @@ PaperLaw::PaperLaw(const RobotModel& model, const HolonomicConstraint& constrain
   B_lu_.compute(prm_.B);
 }
 
+namespace {
+
+// the fixed-size path's terms (law_terms.hpp); none for the dynamic sizes, which call the model
+// and the constraint (the baseline)
+template <class Work>
+std::unique_ptr<LawTerms<Work>> lawTerms(const RobotModel& model,
+                                         const HolonomicConstraint& constraint) {
+  if constexpr (Work::kDynamic)
+    return nullptr;
+  else
+    return makeLawTerms<Work>(model, constraint);
+}
+
+}  // namespace
+
 // the factorisations are constructed sized in place: assigning a sized-but-not-computed Eigen
 // solver would copy its uninitialised info field
 template <int MaxN, int MaxR, int MaxL>
 PaperLawWork<MaxN, MaxR, MaxL>::PaperLawWork(const PaperLaw& law)
     : rdata(law.model_.createData()),
       cdata(law.constraint_.createData()),
+      terms(lawTerms<PaperLawWork>(law.model_, law.constraint_)),
       xb1(VecN::Zero(law.n_)),
       xb2(VecN::Zero(law.n_)),
       qr_d(VecN::Zero(law.n_)),
@@ -51,7 +67,6 @@ PaperLawWork<MaxN, MaxR, MaxL>::PaperLawWork(const PaperLaw& law)
       du(VecN::Zero(law.n_)),
       Y(MatNL::Zero(law.n_, law.l_)),
       J(MatRN::Zero(law.r_, law.n_)),
-      J_dyn(kDynamic ? Matrix() : Matrix::Zero(law.r_, law.n_)),
       Y2(MatNR::Zero(law.n_, law.r_)),
       Y2tY2(MatRR::Zero(law.r_, law.r_)),
       a(VecR::Zero(law.r_)),
@@ -67,22 +82,6 @@ PaperLawWork<MaxN, MaxR, MaxL>::PaperLawWork(const PaperLaw& law)
   if (!kDynamic && !law.fitsFixedSize())
     throw std::invalid_argument("the paper law's sizes exceed its fixed-size workspace");
 }
-
-namespace {
-
-// The Jacobian as the Matrix DesiredForce takes: the workspace's own when it is dynamic, else a
-// copy (no allocation: sized at construction).
-template <class Work>
-const Matrix& dynamicJacobian(Work& d) {
-  if constexpr (Work::kDynamic) {
-    return d.J;
-  } else {
-    d.J_dyn = d.J;
-    return d.J_dyn;
-  }
-}
-
-}  // namespace
 
 template <class Work>
 Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
@@ -108,12 +107,17 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
     d.qr_dd.noalias() -= prm_.P * d.tmp_n;
   }
 
-  // -Y1 theta_hat = Y(q, qd, qr_d, qr_dd) theta_hat (eq. 26)
-  model_.regressor(q, qd, d.qr_d, d.qr_dd, *d.rdata, d.Y);
+  // the regressor Y(q, qd, qr_d, qr_dd) (eq. 26) and J: the fixed sizes in one call
+  if constexpr (Work::kDynamic) {
+    model_.regressor(q, qd, d.qr_d, d.qr_dd, *d.rdata, d.Y);
+    constraint_.jacobian(q, *d.cdata, d.J);
+  } else {
+    d.terms->evaluate(q, qd, d);
+  }
+  // -Y1 theta_hat = Y theta_hat (eq. 26)
   d.tmp_n.noalias() = d.Y * theta_hat;
 
   // Y2 = K_f J^T (eq. 27); -Y2 lambda_hat at the torque-free part a of the estimate (eq. 30)
-  constraint_.jacobian(q, *d.cdata, d.J);
   if (diagonal_gains_)
     d.Y2 = Kf_d_.asDiagonal() * d.J.transpose();
   else
@@ -121,8 +125,7 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   d.tmp_n.noalias() -= d.Y2 * d.a;
 
   // desired force f_d (eq. 37): + (I + K_f) f_d; - K_v xb2 (eq. 30)
-  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, dynamicJacobian(d), ref);
-      s != Status::Ok)
+  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, d.J, ref); s != Status::Ok)
     return s;
   if (diagonal_gains_) {
     d.tmp_n.array() += IpKf_d_.array() * d.desired.fD().array();
@@ -175,13 +178,9 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   return Status::Ok;
 }
 
-double PaperLaw::advanceEps(double h, double eps) const noexcept {
-  // eps_dot = -eps / k_eps over h exactly (eq. 35); the factor of the last h kept
-  if (h != exp_h_) {
-    exp_h_ = h;
-    exp_factor_ = std::exp(-h / prm_.k_eps);
-  }
-  return eps * exp_factor_;
+void PaperLaw::newStep(double h) const noexcept {
+  exp_h_ = h;
+  exp_factor_ = std::exp(-h / prm_.k_eps);
 }
 
 template struct PaperLawWork<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>;

@@ -111,31 +111,15 @@ void TwoLinkModel::massAndBias(const VectorCRef& theta, const VectorCRef& q, con
 
 void TwoLinkModel::regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& v,
                              const VectorCRef& a, RobotData&, MatrixRef Y) const {
-  // columns of the base regressor: M a + C(q, qd) v + G = Yb pi
-  const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+  TwoLinkAngles an;
+  an.c2 = std::cos(q[1]);
+  an.s2 = std::sin(q[1]);
   // out of gravity the gravity columns vanish without their cosines
-  const double g = p_.g;
-  const double c1 = g == 0.0 ? 0.0 : std::cos(q[0]), c12 = g == 0.0 ? 0.0 : std::cos(q[0] + q[1]);
-  Eigen::Matrix<double, 2, 5> Yb;
-  Yb(0, 0) = a[0];
-  Yb(1, 0) = 0.0;
-  Yb(0, 1) = c2 * (2.0 * a[0] + a[1]) - s2 * (qd[1] * v[0] + (qd[0] + qd[1]) * v[1]);
-  Yb(1, 1) = c2 * a[0] + s2 * qd[0] * v[0];
-  Yb(0, 2) = a[0] + a[1];
-  Yb(1, 2) = a[0] + a[1];
-  Yb(0, 3) = g * c1;
-  Yb(1, 3) = 0.0;
-  Yb(0, 4) = g * c12;
-  Yb(1, 4) = g * c12;
-  if (kind_ == TwoLinkParameterization::Base) {
-    Y = Yb;
-    return;
+  if (p_.g != 0.0) {
+    an.c1 = std::cos(q[0]);
+    an.c12 = std::cos(q[0] + q[1]);
   }
-  // chain rule through pi(theta) = K theta (linear in the masses)
-  Eigen::Matrix<double, 5, 2> K;
-  K << p_.lc1 * p_.lc1 + k1_, p_.l1 * p_.l1, 0.0, p_.l1 * p_.lc2, 0.0, p_.lc2 * p_.lc2 + k2_,
-      p_.lc1, p_.l1, 0.0, p_.lc2;
-  Y.noalias() = Yb * K;
+  regressorAt(an, qd, v, a, Y);
 }
 
 }  // namespace apfc

@@ -22,8 +22,10 @@ class DesiredForce {
 
   // At q with the constraint Jacobian J (r x n) already evaluated there. Fails with
   // SingularConstraint if J J^T is singular (Cartesian set-point only). Real-time safe.
+  // Instantiated for a Matrix J and the paper law's fixed-size one (PaperLawFixedData::MatRN).
+  template <class MJ>
   Status evaluate(const HolonomicConstraint& constraint, ConstraintData& data, const VectorCRef& q,
-                  const Matrix& J, const Reference& ref) noexcept;
+                  const MJ& J, const Reference& ref) noexcept;
 
   const Vector& lambdaD() const { return lambda_d_; }  // (r)
   const Vector& fD() const { return f_d_; }            // (n)

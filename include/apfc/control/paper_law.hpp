@@ -28,6 +28,7 @@
 
 #include "apfc/constraint/constraint.hpp"
 #include "apfc/control/desired_force.hpp"
+#include "apfc/control/law_terms.hpp"
 #include "apfc/control/paper_params.hpp"
 #include "apfc/model/robot_model.hpp"
 #include "apfc/trajectory/reference.hpp"
@@ -55,12 +56,12 @@ struct PaperLawWork {
 
   std::unique_ptr<RobotData> rdata;
   std::unique_ptr<ConstraintData> cdata;
-  VecN xb1, xb2;     // tracking errors (n, eq. 24)
+  std::unique_ptr<LawTerms<PaperLawWork>> terms;  // Y and J in one call (fixed sizes only)
+  VecN xb1, xb2;                                  // tracking errors (n, eq. 24)
   VecN qr_d, qr_dd;  // reference velocity and acceleration of eq. 26 (n)
   VecN tmp_n, du;    // scratch, robust term (n, eq. 32)
   MatNL Y;           // regressor Y = -Y1 (n x l, eq. 26)
   MatRN J;           // constraint Jacobian (r x n)
-  Matrix J_dyn;      // a dynamic-size copy for DesiredForce (fixed sizes only; r x n)
   MatNR Y2;          // K_f J^T (n x r, eq. 27)
   MatRR Y2tY2;       // its Gram (r x r)
   VecR a;            // the estimate at zero torque (r), filled by the source
@@ -110,12 +111,17 @@ class PaperLaw {
 
   // eps_dot (eq. 35), zero at the floor eps_min; its exact advance over h; the floor.
   double epsRate(double eps) const { return eps > prm_.eps_min ? -eps / prm_.k_eps : 0.0; }
-  double advanceEps(double h, double eps) const noexcept;
+  double advanceEps(double h, double eps) const noexcept {
+    // eps_dot = -eps / k_eps over h exactly (eq. 35); the factor of the last h kept
+    if (h != exp_h_) newStep(h);
+    return eps * exp_factor_;
+  }
   double clampEps(double eps) const { return eps < prm_.eps_min ? prm_.eps_min : eps; }
 
  private:
   template <int, int, int>
   friend struct PaperLawWork;
+  void newStep(double h) const noexcept;
   const RobotModel& model_;
   const HolonomicConstraint& constraint_;
   PaperControllerParams prm_;

@@ -30,6 +30,13 @@ struct TwoLinkParams {
 
 enum class TwoLinkParameterization { Masses, Base };
 
+// The cosines and sine of the joint angles the two-link's terms use: cos q1, cos(q1 + q2) (the
+// gravity columns, and the worktable's Jacobian) and cos q2, sin q2 (the inertia and Coriolis
+// columns), computed once for the model and the constraint (law_terms.hpp).
+struct TwoLinkAngles {
+  double c1 = 0.0, c12 = 0.0, c2 = 0.0, s2 = 0.0;
+};
+
 class TwoLinkModel final : public RobotModel {
  public:
   TwoLinkModel(const TwoLinkParams& params, TwoLinkParameterization parameterization);
@@ -56,6 +63,12 @@ class TwoLinkModel final : public RobotModel {
   void massAndBias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd, MatrixRef M,
                    VectorRef h) const;
 
+  // regressor() from the angles' cosines and sine (an.c1, an.c12 unused out of gravity), into Y of
+  // any Eigen type sized 2 x numParameters(): the virtual regressor() and the paper law's
+  // fixed-size path run these same operations.
+  template <class VQd, class VV, class VA, class MY>
+  void regressorAt(const TwoLinkAngles& an, const VQd& qd, const VV& v, const VA& a, MY& Y) const;
+
   const TwoLinkParams& params() const { return p_; }
   TwoLinkParameterization parameterization() const { return kind_; }
 
@@ -68,5 +81,35 @@ class TwoLinkModel final : public RobotModel {
   double k1_, k2_;  // I_i / m_i, fixed in the Masses parameterisation
   Vector theta_;
 };
+
+template <class VQd, class VV, class VA, class MY>
+void TwoLinkModel::regressorAt(const TwoLinkAngles& an, const VQd& qd, const VV& v, const VA& a,
+                               MY& Y) const {
+  // columns of the base regressor: M a + C(q, qd) v + G = Yb pi (eq. 60)
+  const double c2 = an.c2, s2 = an.s2;
+  // out of gravity the gravity columns vanish without their cosines
+  const double g = p_.g;
+  const double c1 = g == 0.0 ? 0.0 : an.c1, c12 = g == 0.0 ? 0.0 : an.c12;
+  Eigen::Matrix<double, 2, 5> Yb;
+  Yb(0, 0) = a[0];
+  Yb(1, 0) = 0.0;
+  Yb(0, 1) = c2 * (2.0 * a[0] + a[1]) - s2 * (qd[1] * v[0] + (qd[0] + qd[1]) * v[1]);
+  Yb(1, 1) = c2 * a[0] + s2 * qd[0] * v[0];
+  Yb(0, 2) = a[0] + a[1];
+  Yb(1, 2) = a[0] + a[1];
+  Yb(0, 3) = g * c1;
+  Yb(1, 3) = 0.0;
+  Yb(0, 4) = g * c12;
+  Yb(1, 4) = g * c12;
+  if (kind_ == TwoLinkParameterization::Base) {
+    Y = Yb;
+    return;
+  }
+  // chain rule through pi(theta) = K theta (linear in the masses)
+  Eigen::Matrix<double, 5, 2> K;
+  K << p_.lc1 * p_.lc1 + k1_, p_.l1 * p_.l1, 0.0, p_.l1 * p_.lc2, 0.0, p_.lc2 * p_.lc2 + k2_,
+      p_.lc1, p_.l1, 0.0, p_.lc2;
+  Y.noalias() = Yb * K;
+}
 
 }  // namespace apfc
