@@ -35,10 +35,12 @@ TEST(PaperLaw, FixedSizePathIsChosenWhenTheSizesAndPartsFit) {
   EXPECT_FALSE(ps->fixedSize());
 }
 
-TEST(PaperLaw, FixedSizePathGivesTheDynamicSizeBits) {
-  // both paths on the same measured states: 2.5 s of samples off the reference (three Taylor
-  // intervals, the adaptation moving), states chosen so that the law's terms are all active
-  auto sc = paperScenario();
+namespace {
+
+// both paths on the same measured states: 2.5 s of samples off the reference (three Taylor
+// intervals, the adaptation moving), states chosen so that the law's terms are all active
+void expectTheSameBits(const std::vector<std::string>& sets) {
+  auto sc = paperScenario(sets);
   auto cf = sc->makeController(), cd = sc->makeController();
   auto& pf = dynamic_cast<PaperController&>(*cf);
   auto& pd = dynamic_cast<PaperController&>(*cd);
@@ -76,4 +78,22 @@ TEST(PaperLaw, FixedSizePathGivesTheDynamicSizeBits) {
   EXPECT_EQ(compared, 2500);
   // the run moved the estimates: the comparison covered an adapting law
   EXPECT_GT((sf.state().head(pf.numParameters()) - sc->paper.theta_hat0).norm(), 1e-6);
+}
+
+}  // namespace
+
+TEST(PaperLaw, FixedSizePathGivesTheDynamicSizeBits) {
+  // the paper's scenario (the exact two-link sizes), with gravity (the cosines shared with the
+  // gravity columns), and with the five base parameters (the bounded fixed sizes, the two-link's
+  // terms in one call)
+  const std::vector<std::vector<std::string>> cases = {
+      {},
+      {"robot.gravity=9.81"},
+      {"robot.parameterization=base", "robot.gravity=9.81",
+       "controller.theta_hat0=[1.2, 0.2, 0.3, 1.1, 0.4]"}};
+  for (const auto& sets : cases) {
+    SCOPED_TRACE(sets.empty() ? "paper" : sets[0]);
+    expectTheSameBits(sets);
+    if (HasFatalFailure()) return;
+  }
 }

@@ -37,5 +37,8 @@ template Status DesiredForce::evaluate(const HolonomicConstraint&, ConstraintDat
 template Status DesiredForce::evaluate(const HolonomicConstraint&, ConstraintData&,
                                        const VectorCRef&, const PaperLawFixedData::MatRN&,
                                        const Reference&) noexcept;
+template Status DesiredForce::evaluate(const HolonomicConstraint&, ConstraintData&,
+                                       const VectorCRef&, const PaperLawTwoLinkData::MatRN&,
+                                       const Reference&) noexcept;
 
 }  // namespace apfc

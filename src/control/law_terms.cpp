@@ -62,5 +62,7 @@ std::unique_ptr<LawTerms<Work>> makeLawTerms(const RobotModel& model,
 
 template std::unique_ptr<LawTerms<PaperLawFixedData>> makeLawTerms(const RobotModel&,
                                                                    const HolonomicConstraint&);
+template std::unique_ptr<LawTerms<PaperLawTwoLinkData>> makeLawTerms(const RobotModel&,
+                                                                     const HolonomicConstraint&);
 
 }  // namespace apfc

@@ -54,35 +54,93 @@ std::unique_ptr<MultiplierSource> source(const RobotModel& model,
 }  // namespace
 
 // The fixed-size path: the law's fixed-size workspace and the parts' gains and scratch at fixed
-// maximum sizes (all below 8: products written out inline), run by the same kernels as the
-// dynamic parts (paper_law.hpp, taylorRate, gradientRate).
+// maximum sizes (all below 8: products written out inline) or at exact ones, run by the same
+// kernels as the dynamic parts (paper_law.hpp, taylorRate, gradientRate).
 struct PaperController::FixedPath {
-  template <int R, int C>
-  using Mat = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, R, C>;
-  template <int R>
-  using Vec = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, R, 1>;
-  static constexpr int kMaxRp = 7;  // r p, the Taylor coefficients
+  virtual ~FixedPath() = default;
+  // evaluateParts() on the fixed-size workspaces, the parts' kernels called directly
+  virtual Status evaluate(const PaperLaw& law, double t, const VectorCRef& q, const VectorCRef& qd,
+                          const Reference& ref, const VectorCRef& z, const Block& adapt,
+                          const Block& src, const Block& eps, VectorRef tau,
+                          VectorRef zdot) noexcept = 0;
+  virtual const Vector& lambdaHat() const = 0;
+  virtual const Vector& lambdaDesired() const = 0;
+  virtual Vector& actuatorTorque() = 0;
+  virtual double rho() const = 0;
+  virtual double xb2Norm() const = 0;
+  virtual void lawSignals(int r, VectorRef out) const noexcept = 0;
+};
 
-  FixedPath(const PaperLaw& law, TaylorSource& source, const GradientAdaptation& gradient)
+namespace {
+
+// the law's columns of signals(): eps, rho, |xb2|, |du|, J xb2 (r)
+template <class Work>
+void lawSignalsOf(const Work& d, int r, VectorRef out) {
+  out[0] = d.eps;
+  out[1] = d.rho;
+  out[2] = d.xb2.norm();
+  out[3] = d.du.norm();
+  out.segment(4, r) = d.Jxb2;
+}
+
+}  // namespace
+
+// Work: the law's workspace; Rp: the bound (or, exact, the size) of r p, the Taylor coefficients
+template <class Work, int Rp>
+struct PaperController::FixedPathOf final : PaperController::FixedPath {
+  template <int R, int C>
+  using Mat = typename Work::template Mat<R, C>;
+  template <int R>
+  using Vec = Eigen::Matrix<double, Work::template kSize<R>, 1, 0, R, 1>;
+  static constexpr int kN = Work::VecN::MaxRowsAtCompileTime;
+  static constexpr int kR = Work::VecR::MaxRowsAtCompileTime;
+  static constexpr int kL = Work::MatNL::MaxColsAtCompileTime;
+
+  FixedPathOf(const PaperLaw& law, TaylorSource& source, const GradientAdaptation& gradient)
       : work(law),
         taylor(source),
         K_f(source.gainKf()),
         Gamma3_inv(source.inverseGamma3()),
         Gamma1_inv(gradient.inverseGamma1()),
-        Kfxb2(Vec<7>::Zero(law.nq())),
-        s(Vec<3>::Zero(law.numMultipliers())),
-        wts(Vec<kMaxRp>::Zero(source.stateSize())),
-        ytx(Vec<7>::Zero(law.numParameters())) {}
+        Kfxb2(Vec<kN>::Zero(law.nq())),
+        s(Vec<kR>::Zero(law.numMultipliers())),
+        wts(Vec<Rp>::Zero(source.stateSize())),
+        ytx(Vec<kL>::Zero(law.numParameters())) {}
 
-  PaperLawFixedData work;
+  Status evaluate(const PaperLaw& law, double t, const VectorCRef& q, const VectorCRef& qd,
+                  const Reference& ref, const VectorCRef& z, const Block& adapt, const Block& src,
+                  const Block& eps_blk, VectorRef tau, VectorRef zdot) noexcept override {
+    const int l = adapt.size;
+    const VectorCRef xs = z.segment(src.offset, src.size);
+    const VectorCRef theta_hat = z.head(l);
+    const double eps = z[eps_blk.offset];
+    // lambda_hat = W_lambda psi_hat (eq. 10), then the torque of eq. 30
+    Status st = taylor.estimate(t, q, qd, theta_hat, xs, work.a, work.B_tau);
+    if (st == Status::Ok) st = law.update(q, qd, ref, theta_hat, eps, false, work, tau);
+    if (st != Status::Ok) return st;
+    // theta_hat_dot (eq. 31); psi_hat_dot (eq. 33); eps_dot (eq. 35)
+    gradientRate(Gamma1_inv, work.Y, work.xb2, ytx, zdot.segment(adapt.offset, l));
+    taylorRate(taylor.series(), t, K_f, work.J, work.xb2, Kfxb2, s, wts, Gamma3_inv,
+               zdot.segment(src.offset, src.size));
+    zdot[eps_blk.offset] = law.epsRate(eps);
+    return Status::Ok;
+  }
+  const Vector& lambdaHat() const override { return work.lambda_hat; }
+  const Vector& lambdaDesired() const override { return work.desired.lambdaD(); }
+  Vector& actuatorTorque() override { return work.Gamma; }
+  double rho() const override { return work.rho; }
+  double xb2Norm() const override { return work.xb2.norm(); }
+  void lawSignals(int r, VectorRef out) const noexcept override { lawSignalsOf(work, r, out); }
+
+  Work work;
   TaylorSource& taylor;
-  Mat<7, 7> K_f;                   // K_f (n x n, eq. 33)
-  Mat<kMaxRp, kMaxRp> Gamma3_inv;  // Gamma3^-1 (r p x r p, eq. 33)
-  Mat<7, 7> Gamma1_inv;            // Gamma1^-1 (l x l, eq. 31)
-  Vec<7> Kfxb2;                    // K_f xb2 (n)
-  Vec<3> s;                        // J K_f xb2 (r)
-  Vec<kMaxRp> wts;                 // W_lambda^T s (r p)
-  Vec<7> ytx;                      // Y^T xb2 (l)
+  Mat<kN, kN> K_f;         // K_f (n x n, eq. 33)
+  Mat<Rp, Rp> Gamma3_inv;  // Gamma3^-1 (r p x r p, eq. 33)
+  Mat<kL, kL> Gamma1_inv;  // Gamma1^-1 (l x l, eq. 31)
+  Vec<kN> Kfxb2;           // K_f xb2 (n)
+  Vec<kR> s;               // J K_f xb2 (r)
+  Vec<Rp> wts;             // W_lambda^T s (r p)
+  Vec<kL> ytx;             // Y^T xb2 (l)
 };
 
 std::unique_ptr<MultiplierSource> makeMultiplierSource(const RobotModel& model,
@@ -168,23 +226,25 @@ void PaperController::setFixedSize(bool on) {
   // the paper's parts only: the Taylor source, the gradient law, no projection
   auto* taylor = dynamic_cast<TaylorSource*>(source_.get());
   const auto* gradient = dynamic_cast<const GradientAdaptation*>(adaptation_.get());
-  if (!on || !taylor || !gradient || !projectors_.empty() || !law_.fitsFixedSize() ||
-      taylor->stateSize() > FixedPath::kMaxRp)
-    return;
-  fixed_ = std::make_unique<FixedPath>(law_, *taylor, *gradient);
-  fixed_on_ = true;
+  if (!on || !taylor || !gradient || !projectors_.empty() || !law_.fitsFixedSize()) return;
+  // the paper's own sizes exactly (p = 2), else bounded
+  if (law_.fitsTwoLinkSize() && taylor->stateSize() == 2)
+    fixed_ = std::make_unique<FixedPathOf<PaperLawTwoLinkData, 2>>(law_, *taylor, *gradient);
+  else if (taylor->stateSize() <= kMaxRp)
+    fixed_ = std::make_unique<FixedPathOf<PaperLawFixedData, kMaxRp>>(law_, *taylor, *gradient);
+  fixed_on_ = fixed_ != nullptr;
 }
 
 const Vector& PaperController::lambdaHat() const {
-  return fixed_ ? fixed_->work.lambda_hat : data_.lambda_hat;
+  return fixed_ ? fixed_->lambdaHat() : data_.lambda_hat;
 }
 
 const Vector& PaperController::lambdaDesired() const {
-  return fixed_ ? fixed_->work.desired.lambdaD() : data_.desired.lambdaD();
+  return fixed_ ? fixed_->lambdaDesired() : data_.desired.lambdaD();
 }
 
 const Vector& PaperController::actuatorTorque() const {
-  return fixed_ ? fixed_->work.Gamma : data_.Gamma;
+  return fixed_ ? fixed_->actuatorTorque() : data_.Gamma;
 }
 
 void PaperController::setInitialJointState(const Vector& q0, const Vector& qd0) {
@@ -252,7 +312,7 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
     tau.setZero();
     zdot.setZero();
     data_.Gamma.setZero();
-    if (fixed_) fixed_->work.Gamma.setZero();
+    if (fixed_) fixed_->actuatorTorque().setZero();
   }
   return st;
 }
@@ -294,34 +354,16 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
 Status PaperController::evaluateFixed(double t, const VectorCRef& q, const VectorCRef& qd,
                                       const Reference& ref, const VectorCRef& z, VectorRef tau,
                                       VectorRef zdot) noexcept {
-  // evaluateParts() on the fixed-size workspaces, the parts' kernels called directly
-  FixedPath& f = *fixed_;
-  const int l = numParameters();
-  const VectorCRef xs = z.segment(source_blk_.offset, source_blk_.size);
-  const VectorCRef theta_hat = z.head(l);
-  const double eps = z[eps_blk_.offset];
   last_q_ = q;
-  last_theta_ = theta_hat;
-  last_eps_ = eps;
-
-  // lambda_hat = W_lambda psi_hat (eq. 10), then the torque of eq. 30
-  Status st = f.taylor.estimate(t, q, qd, theta_hat, xs, f.work.a, f.work.B_tau);
-  if (st == Status::Ok) st = law_.update(q, qd, ref, theta_hat, eps, false, f.work, tau);
-  if (st != Status::Ok) return st;
-
-  // theta_hat_dot (eq. 31); psi_hat_dot (eq. 33); eps_dot (eq. 35)
-  gradientRate(f.Gamma1_inv, f.work.Y, f.work.xb2, f.ytx, zdot.segment(adapt_blk_.offset, l));
-  taylorRate(f.taylor.series(), t, f.K_f, f.work.J, f.work.xb2, f.Kfxb2, f.s, f.wts, f.Gamma3_inv,
-             zdot.segment(source_blk_.offset, source_blk_.size));
-  zdot[eps_blk_.offset] = law_.epsRate(eps);
-  return Status::Ok;
+  last_theta_ = z.head(numParameters());
+  last_eps_ = z[eps_blk_.offset];
+  return fixed_->evaluate(law_, t, q, qd, ref, z, adapt_blk_, source_blk_, eps_blk_, tau, zdot);
 }
 
 Status PaperController::explainFailure(double Ts, std::string& why) const {
-  const FailureCause c =
-      explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_, last_eps_,
-                          fixed_ ? fixed_->work.rho : data_.rho,
-                          fixed_ ? fixed_->work.xb2.norm() : data_.xb2.norm(), Ts);
+  const FailureCause c = explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_,
+                                             last_eps_, fixed_ ? fixed_->rho() : data_.rho,
+                                             fixed_ ? fixed_->xb2Norm() : data_.xb2.norm(), Ts);
   why = c.what;
   return c.status;
 }
@@ -337,26 +379,12 @@ std::vector<std::string> PaperController::signalNames() const {
   return names;
 }
 
-namespace {
-
-// the law's columns of signals(): eps, rho, |xb2|, |du|, J xb2 (r)
-template <class Work>
-void lawSignals(const Work& d, int r, VectorRef out) {
-  out[0] = d.eps;
-  out[1] = d.rho;
-  out[2] = d.xb2.norm();
-  out[3] = d.du.norm();
-  out.segment(4, r) = d.Jxb2;
-}
-
-}  // namespace
-
 void PaperController::signals(VectorRef out) const noexcept {
   const int r = numMultipliers();
   if (fixed_)
-    lawSignals(fixed_->work, r, out);
+    fixed_->lawSignals(r, out);
   else
-    lawSignals(data_, r, out);
+    lawSignalsOf(data_, r, out);
   int k = 4 + r;
   source_->signals(out.segment(k, n_src_signals_));
   k += n_src_signals_;

@@ -54,8 +54,8 @@ std::unique_ptr<LawTerms<Work>> lawTerms(const RobotModel& model,
 
 // the factorisations are constructed sized in place: assigning a sized-but-not-computed Eigen
 // solver would copy its uninitialised info field
-template <int MaxN, int MaxR, int MaxL>
-PaperLawWork<MaxN, MaxR, MaxL>::PaperLawWork(const PaperLaw& law)
+template <int MaxN, int MaxR, int MaxL, bool Exact>
+PaperLawWork<MaxN, MaxR, MaxL, Exact>::PaperLawWork(const PaperLaw& law)
     : rdata(law.model_.createData()),
       cdata(law.constraint_.createData()),
       terms(lawTerms<PaperLawWork>(law.model_, law.constraint_)),
@@ -81,6 +81,8 @@ PaperLawWork<MaxN, MaxR, MaxL>::PaperLawWork(const PaperLaw& law)
       eig(law.r_) {
   if (!kDynamic && !law.fitsFixedSize())
     throw std::invalid_argument("the paper law's sizes exceed its fixed-size workspace");
+  if (Exact && (law.n_ != MaxN || law.r_ != MaxR || law.l_ != MaxL))
+    throw std::invalid_argument("the paper law's sizes differ from its exact-size workspace");
 }
 
 template <class Work>
@@ -185,11 +187,15 @@ void PaperLaw::newStep(double h) const noexcept {
 
 template struct PaperLawWork<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic>;
 template struct PaperLawWork<7, 3, 7>;
+template struct PaperLawWork<2, 1, 2, true>;
 template Status PaperLaw::update(const VectorCRef&, const VectorCRef&, const Reference&,
                                  const VectorCRef&, double, bool, PaperLawData&,
                                  VectorRef) const noexcept;
 template Status PaperLaw::update(const VectorCRef&, const VectorCRef&, const Reference&,
                                  const VectorCRef&, double, bool, PaperLawFixedData&,
+                                 VectorRef) const noexcept;
+template Status PaperLaw::update(const VectorCRef&, const VectorCRef&, const Reference&,
+                                 const VectorCRef&, double, bool, PaperLawTwoLinkData&,
                                  VectorRef) const noexcept;
 
 }  // namespace apfc

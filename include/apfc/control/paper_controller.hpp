@@ -101,6 +101,9 @@ class PaperController final : public Controller {
   Status evaluateFixed(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                        const VectorCRef& z, VectorRef tau, VectorRef zdot) noexcept;
   struct FixedPath;
+  template <class Work, int Rp>
+  struct FixedPathOf;
+  static constexpr int kMaxRp = 7;  // r p of the bounded fixed-size path
 
   PaperLaw law_;
   PaperLawData data_;

@@ -39,17 +39,25 @@ class PaperLaw;
 
 // Workspace of a PaperLaw; after update() it holds the law's signals. The sizes are bounded at
 // compile time by MaxN, MaxR, MaxL (n, r, l; Eigen's fixed maximum sizes: no heap, and products
-// small enough to be written out inline) or dynamic (PaperLawData, any size): the same law runs
-// on either (PaperLaw::update is a template on the workspace).
-template <int MaxN, int MaxR, int MaxL>
+// small enough to be written out inline), exactly those when Exact (every loop unrolled), or
+// dynamic (PaperLawData, any size): the same law runs on each (PaperLaw::update is a template on
+// the workspace).
+template <int MaxN, int MaxR, int MaxL, bool Exact = false>
 struct PaperLawWork {
   static constexpr int kDyn = Eigen::Dynamic;
-  using VecN = Eigen::Matrix<double, kDyn, 1, 0, MaxN, 1>;
-  using VecR = Eigen::Matrix<double, kDyn, 1, 0, MaxR, 1>;
-  using MatNL = Eigen::Matrix<double, kDyn, kDyn, 0, MaxN, MaxL>;
-  using MatRN = Eigen::Matrix<double, kDyn, kDyn, 0, MaxR, MaxN>;
-  using MatNR = Eigen::Matrix<double, kDyn, kDyn, 0, MaxN, MaxR>;
-  using MatRR = Eigen::Matrix<double, kDyn, kDyn, 0, MaxR, MaxR>;
+  // a compile-time size: the bound when exact, else dynamic
+  template <int Max>
+  static constexpr int kSize = Exact ? Max : kDyn;
+  // (Eigen stores a matrix of one row row-major)
+  template <int R, int C>
+  using Mat = Eigen::Matrix<double, kSize<R>, kSize<C>,
+                            R == 1 && C != 1 ? Eigen::RowMajor : Eigen::ColMajor, R, C>;
+  using VecN = Eigen::Matrix<double, kSize<MaxN>, 1, 0, MaxN, 1>;
+  using VecR = Eigen::Matrix<double, kSize<MaxR>, 1, 0, MaxR, 1>;
+  using MatNL = Mat<MaxN, MaxL>;
+  using MatRN = Mat<MaxR, MaxN>;
+  using MatNR = Mat<MaxN, MaxR>;
+  using MatRR = Mat<MaxR, MaxR>;
   static constexpr bool kDynamic = MaxN == kDyn;
 
   explicit PaperLawWork(const PaperLaw& law);
@@ -84,6 +92,8 @@ using PaperLawData = PaperLawWork<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic
 // small planar arms; see PaperLaw::fitsFixedSize). Every bound below 8, Eigen's threshold for its
 // general matrix-vector kernel: the products are written out inline.
 using PaperLawFixedData = PaperLawWork<7, 3, 7>;
+// The paper's two-link on its worktable with the masses as parameters: n = 2, r = 1, l = 2 exactly.
+using PaperLawTwoLinkData = PaperLawWork<2, 1, 2, true>;
 
 class PaperLaw {
  public:
@@ -101,13 +111,14 @@ class PaperLaw {
   // tau (n) of eq. 30 at (q, qd) for the reference ref, theta_hat (l), eps, and the estimate
   // lambda_hat = d.a + d.B_tau tau (d.B_tau read only when torque_dependent); d.lambda_hat is the
   // estimate used. On failure tau is zero. Real-time safe.
-  // Instantiated for PaperLawData and PaperLawFixedData.
+  // Instantiated for PaperLawData, PaperLawFixedData and PaperLawTwoLinkData.
   template <class Work>
   Status update(const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                 const VectorCRef& theta_hat, double eps, bool torque_dependent, Work& d,
                 VectorRef tau) const noexcept;
-  // n, r and l within PaperLawFixedData's bounds.
+  // n, r and l within PaperLawFixedData's bounds; equal to PaperLawTwoLinkData's.
   bool fitsFixedSize() const { return n_ <= 7 && r_ <= 3 && l_ <= 7; }
+  bool fitsTwoLinkSize() const { return n_ == 2 && r_ == 1 && l_ == 2; }
 
   // eps_dot (eq. 35), zero at the floor eps_min; its exact advance over h; the floor.
   double epsRate(double eps) const { return eps > prm_.eps_min ? -eps / prm_.k_eps : 0.0; }
@@ -119,7 +130,7 @@ class PaperLaw {
   double clampEps(double eps) const { return eps < prm_.eps_min ? prm_.eps_min : eps; }
 
  private:
-  template <int, int, int>
+  template <int, int, int, bool>
   friend struct PaperLawWork;
   void newStep(double h) const noexcept;
   const RobotModel& model_;

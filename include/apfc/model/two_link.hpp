@@ -101,15 +101,21 @@ void TwoLinkModel::regressorAt(const TwoLinkAngles& an, const VQd& qd, const VV&
   Yb(1, 3) = 0.0;
   Yb(0, 4) = g * c12;
   Yb(1, 4) = g * c12;
-  if (kind_ == TwoLinkParameterization::Base) {
-    Y = Yb;
-    return;
+  // a Y of 2 columns at compile time takes the masses' regressor only, one of 5 the base one
+  constexpr int cols = MY::ColsAtCompileTime;
+  if constexpr (cols != 2) {
+    if (kind_ == TwoLinkParameterization::Base) {
+      Y = Yb;
+      return;
+    }
   }
-  // chain rule through pi(theta) = K theta (linear in the masses)
-  Eigen::Matrix<double, 5, 2> K;
-  K << p_.lc1 * p_.lc1 + k1_, p_.l1 * p_.l1, 0.0, p_.l1 * p_.lc2, 0.0, p_.lc2 * p_.lc2 + k2_,
-      p_.lc1, p_.l1, 0.0, p_.lc2;
-  Y.noalias() = Yb * K;
+  if constexpr (cols != 5) {
+    // chain rule through pi(theta) = K theta (linear in the masses)
+    Eigen::Matrix<double, 5, 2> K;
+    K << p_.lc1 * p_.lc1 + k1_, p_.l1 * p_.l1, 0.0, p_.l1 * p_.lc2, 0.0, p_.lc2 * p_.lc2 + k2_,
+        p_.lc1, p_.l1, 0.0, p_.lc2;
+    Y.noalias() = Yb * K;
+  }
 }
 
 }  // namespace apfc
