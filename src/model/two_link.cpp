@@ -6,6 +6,8 @@ namespace apfc {
 
 TwoLinkModel::TwoLinkModel(const TwoLinkParams& params, TwoLinkParameterization parameterization)
     : p_(params), kind_(parameterization), k1_(params.I1 / params.m1), k2_(params.I2 / params.m2) {
+  K_ << p_.lc1 * p_.lc1 + k1_, p_.l1 * p_.l1, 0.0, p_.l1 * p_.lc2, 0.0, p_.lc2 * p_.lc2 + k2_,
+      p_.lc1, p_.l1, 0.0, p_.lc2;
   if (kind_ == TwoLinkParameterization::Masses) {
     theta_.resize(2);
     theta_ << p_.m1, p_.m2;

@@ -78,7 +78,8 @@ class TwoLinkModel final : public RobotModel {
  private:
   TwoLinkParams p_;
   TwoLinkParameterization kind_;
-  double k1_, k2_;  // I_i / m_i, fixed in the Masses parameterisation
+  double k1_, k2_;                 // I_i / m_i, fixed in the Masses parameterisation
+  Eigen::Matrix<double, 5, 2> K_;  // d pi / d theta in the Masses parameterisation
   Vector theta_;
 };
 
@@ -90,31 +91,39 @@ void TwoLinkModel::regressorAt(const TwoLinkAngles& an, const VQd& qd, const VV&
   // out of gravity the gravity columns vanish without their cosines
   const double g = p_.g;
   const double c1 = g == 0.0 ? 0.0 : an.c1, c12 = g == 0.0 ? 0.0 : an.c12;
-  Eigen::Matrix<double, 2, 5> Yb;
-  Yb(0, 0) = a[0];
-  Yb(1, 0) = 0.0;
-  Yb(0, 1) = c2 * (2.0 * a[0] + a[1]) - s2 * (qd[1] * v[0] + (qd[0] + qd[1]) * v[1]);
-  Yb(1, 1) = c2 * a[0] + s2 * qd[0] * v[0];
-  Yb(0, 2) = a[0] + a[1];
-  Yb(1, 2) = a[0] + a[1];
-  Yb(0, 3) = g * c1;
-  Yb(1, 3) = 0.0;
-  Yb(0, 4) = g * c12;
-  Yb(1, 4) = g * c12;
+  // the columns' entries as scalars, not a stored matrix: a product reading a 2 x 5 matrix written
+  // entry by entry stalls on every packet load
+  const double y00 = a[0], y10 = 0.0;
+  const double y01 = c2 * (2.0 * a[0] + a[1]) - s2 * (qd[1] * v[0] + (qd[0] + qd[1]) * v[1]);
+  const double y11 = c2 * a[0] + s2 * qd[0] * v[0];
+  const double y02 = a[0] + a[1], y12 = a[0] + a[1];
+  const double y03 = g * c1, y13 = 0.0;
+  const double y04 = g * c12, y14 = g * c12;
   // a Y of 2 columns at compile time takes the masses' regressor only, one of 5 the base one
   constexpr int cols = MY::ColsAtCompileTime;
   if constexpr (cols != 2) {
     if (kind_ == TwoLinkParameterization::Base) {
-      Y = Yb;
+      Y(0, 0) = y00;
+      Y(0, 1) = y01;
+      Y(0, 2) = y02;
+      Y(0, 3) = y03;
+      Y(0, 4) = y04;
+      Y(1, 0) = y10;
+      Y(1, 1) = y11;
+      Y(1, 2) = y12;
+      Y(1, 3) = y13;
+      Y(1, 4) = y14;
       return;
     }
   }
   if constexpr (cols != 5) {
-    // chain rule through pi(theta) = K theta (linear in the masses)
-    Eigen::Matrix<double, 5, 2> K;
-    K << p_.lc1 * p_.lc1 + k1_, p_.l1 * p_.l1, 0.0, p_.l1 * p_.lc2, 0.0, p_.lc2 * p_.lc2 + k2_,
-        p_.lc1, p_.l1, 0.0, p_.lc2;
-    Y.noalias() = Yb * K;
+    // chain rule through pi(theta) = K theta (linear in the masses): Y = Yb K, each entry summed
+    // over the five columns in order (the order of Eigen's product Yb * K: the same bits)
+    const auto& K = K_;
+    for (int j = 0; j < 2; ++j) {
+      Y(0, j) = y00 * K(0, j) + y01 * K(1, j) + y02 * K(2, j) + y03 * K(3, j) + y04 * K(4, j);
+      Y(1, j) = y10 * K(0, j) + y11 * K(1, j) + y12 * K(2, j) + y13 * K(3, j) + y14 * K(4, j);
+    }
   }
 }
 
