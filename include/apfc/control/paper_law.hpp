@@ -28,6 +28,7 @@
 
 #include "apfc/constraint/constraint.hpp"
 #include "apfc/control/desired_force.hpp"
+#include "apfc/control/law_terms.hpp"
 #include "apfc/control/paper_params.hpp"
 #include "apfc/model/robot_model.hpp"
 #include "apfc/trajectory/reference.hpp"
@@ -38,29 +39,37 @@ class PaperLaw;
 
 // Workspace of a PaperLaw; after update() it holds the law's signals. The sizes are bounded at
 // compile time by MaxN, MaxR, MaxL (n, r, l; Eigen's fixed maximum sizes: no heap, and products
-// small enough to be written out inline) or dynamic (PaperLawData, any size): the same law runs
-// on either (PaperLaw::update is a template on the workspace).
-template <int MaxN, int MaxR, int MaxL>
+// small enough to be written out inline), exactly those when Exact (every loop unrolled), or
+// dynamic (PaperLawData, any size): the same law runs on each (PaperLaw::update is a template on
+// the workspace).
+template <int MaxN, int MaxR, int MaxL, bool Exact = false>
 struct PaperLawWork {
   static constexpr int kDyn = Eigen::Dynamic;
-  using VecN = Eigen::Matrix<double, kDyn, 1, 0, MaxN, 1>;
-  using VecR = Eigen::Matrix<double, kDyn, 1, 0, MaxR, 1>;
-  using MatNL = Eigen::Matrix<double, kDyn, kDyn, 0, MaxN, MaxL>;
-  using MatRN = Eigen::Matrix<double, kDyn, kDyn, 0, MaxR, MaxN>;
-  using MatNR = Eigen::Matrix<double, kDyn, kDyn, 0, MaxN, MaxR>;
-  using MatRR = Eigen::Matrix<double, kDyn, kDyn, 0, MaxR, MaxR>;
+  // a compile-time size: the bound when exact, else dynamic
+  template <int Max>
+  static constexpr int kSize = Exact ? Max : kDyn;
+  // (Eigen stores a matrix of one row row-major)
+  template <int R, int C>
+  using Mat = Eigen::Matrix<double, kSize<R>, kSize<C>,
+                            R == 1 && C != 1 ? Eigen::RowMajor : Eigen::ColMajor, R, C>;
+  using VecN = Eigen::Matrix<double, kSize<MaxN>, 1, 0, MaxN, 1>;
+  using VecR = Eigen::Matrix<double, kSize<MaxR>, 1, 0, MaxR, 1>;
+  using MatNL = Mat<MaxN, MaxL>;
+  using MatRN = Mat<MaxR, MaxN>;
+  using MatNR = Mat<MaxN, MaxR>;
+  using MatRR = Mat<MaxR, MaxR>;
   static constexpr bool kDynamic = MaxN == kDyn;
 
   explicit PaperLawWork(const PaperLaw& law);
 
   std::unique_ptr<RobotData> rdata;
   std::unique_ptr<ConstraintData> cdata;
-  VecN xb1, xb2;     // tracking errors (n, eq. 24)
+  std::unique_ptr<LawTerms<PaperLawWork>> terms;  // Y and J in one call (fixed sizes only)
+  VecN xb1, xb2;                                  // tracking errors (n, eq. 24)
   VecN qr_d, qr_dd;  // reference velocity and acceleration of eq. 26 (n)
   VecN tmp_n, du;    // scratch, robust term (n, eq. 32)
   MatNL Y;           // regressor Y = -Y1 (n x l, eq. 26)
   MatRN J;           // constraint Jacobian (r x n)
-  Matrix J_dyn;      // a dynamic-size copy for DesiredForce (fixed sizes only; r x n)
   MatNR Y2;          // K_f J^T (n x r, eq. 27)
   MatRR Y2tY2;       // its Gram (r x r)
   VecR a;            // the estimate at zero torque (r), filled by the source
@@ -83,6 +92,8 @@ using PaperLawData = PaperLawWork<Eigen::Dynamic, Eigen::Dynamic, Eigen::Dynamic
 // small planar arms; see PaperLaw::fitsFixedSize). Every bound below 8, Eigen's threshold for its
 // general matrix-vector kernel: the products are written out inline.
 using PaperLawFixedData = PaperLawWork<7, 3, 7>;
+// The paper's two-link on its worktable with the masses as parameters: n = 2, r = 1, l = 2 exactly.
+using PaperLawTwoLinkData = PaperLawWork<2, 1, 2, true>;
 
 class PaperLaw {
  public:
@@ -100,22 +111,28 @@ class PaperLaw {
   // tau (n) of eq. 30 at (q, qd) for the reference ref, theta_hat (l), eps, and the estimate
   // lambda_hat = d.a + d.B_tau tau (d.B_tau read only when torque_dependent); d.lambda_hat is the
   // estimate used. On failure tau is zero. Real-time safe.
-  // Instantiated for PaperLawData and PaperLawFixedData.
+  // Instantiated for PaperLawData, PaperLawFixedData and PaperLawTwoLinkData.
   template <class Work>
   Status update(const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                 const VectorCRef& theta_hat, double eps, bool torque_dependent, Work& d,
                 VectorRef tau) const noexcept;
-  // n, r and l within PaperLawFixedData's bounds.
+  // n, r and l within PaperLawFixedData's bounds; equal to PaperLawTwoLinkData's.
   bool fitsFixedSize() const { return n_ <= 7 && r_ <= 3 && l_ <= 7; }
+  bool fitsTwoLinkSize() const { return n_ == 2 && r_ == 1 && l_ == 2; }
 
   // eps_dot (eq. 35), zero at the floor eps_min; its exact advance over h; the floor.
   double epsRate(double eps) const { return eps > prm_.eps_min ? -eps / prm_.k_eps : 0.0; }
-  double advanceEps(double h, double eps) const noexcept;
+  double advanceEps(double h, double eps) const noexcept {
+    // eps_dot = -eps / k_eps over h exactly (eq. 35); the factor of the last h kept
+    if (h != exp_h_) newStep(h);
+    return eps * exp_factor_;
+  }
   double clampEps(double eps) const { return eps < prm_.eps_min ? prm_.eps_min : eps; }
 
  private:
-  template <int, int, int>
+  template <int, int, int, bool>
   friend struct PaperLawWork;
+  void newStep(double h) const noexcept;
   const RobotModel& model_;
   const HolonomicConstraint& constraint_;
   PaperControllerParams prm_;
