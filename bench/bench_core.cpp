@@ -47,8 +47,11 @@ void BM_SampledUpdate_TwoLink(benchmark::State& st) {
     qd = ref.qd;
   }
   double t = 0.0;
+  long it = 0;
   for (auto _ : st) {
-    if (s.update(t, q, qd, ref, tau) != Status::Ok) {
+    ++it;
+    if (Status ss = s.update(t, q, qd, ref, tau); ss != Status::Ok) {
+      std::fprintf(stderr, "DEBUG it %ld status %s\n", it, toString(ss));
       st.SkipWithError("the update failed");
       break;
     }
@@ -70,8 +73,8 @@ BENCHMARK(BM_SampledUpdate_TwoLink)
 // full parameters, designed gains, composite term normalised per direction; Arg 1) and the
 // composite law of scenarios/iiwa14_table_sensorless.yaml with the plain composite term (Arg 3),
 // of scenarios/iiwa14_table_sensorless_hand.yaml (43 base parameters, hand gains, inertia floor;
-// Arg 2), at a state of the reference (t nearly still, so the metric's 10 ms refresh is not in
-// these: BM_CompositeMetric below times it).
+// Arg 2), at a state of the reference: the average over samples, the metric's refresh every tenth
+// included (BM_CompositeMetric below times it alone).
 void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
   static const char* const kFile[4] = {
       "/scenarios/iiwa14_table.yaml", "/scenarios/iiwa14_table_sensorless.yaml",
@@ -85,9 +88,21 @@ void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
   Reference ref = sc->ref_template;
   refgen->evaluate(0.5, ref);
   Eigen::VectorXd q = ref.q, qd = ref.qd, tau(7);
-  const double dt = 1e-6;
+  // one sample per period, so the composite record and the metric's refresh come every tenth
+  // sample as in a run; the state at rest at one q is restarted each 1000 samples (1 s), outside
+  // the timing (held that long, the least-squares term drives theta_hat to overflow in ~27 s)
+  const double dt = 1e-3;
   double t = 0.0;
+  long k = 0;
+  s.reset(0.0);
   for (auto _ : st) {
+    if (++k == 1000) {
+      st.PauseTiming();
+      k = 0;
+      t = 0.0;
+      s.reset(0.0);
+      st.ResumeTiming();
+    }
     if (s.update(t, q, qd, ref, tau) != Status::Ok) {
       st.SkipWithError("the update failed");
       break;
