@@ -35,14 +35,34 @@ void InertiaFloor::reset() noexcept {
   vmin_.setOnes();
   vmin_.normalize();
   mhat_min_ = 0.0;
+  min_stale_ = false;
+}
+
+void InertiaFloor::signals(VectorRef out) const noexcept {
+  if (min_stale_) {
+    Meig_.compute(Mhat_, Eigen::EigenvaluesOnly);
+    mhat_min_ = Meig_.eigenvalues()[0];
+    min_stale_ = false;
+  }
+  out[0] = mhat_min_;
 }
 
 void InertiaFloor::project(const VectorCRef& theta_hat, const VectorCRef& q,
                            VectorRef theta_hat_dot) noexcept {
   // real-time safe: preallocated workspace, no exceptions, no I/O
   model_.mass(theta_hat, q, *rdata_, Mhat_);
+  // above the floor when M_hat - delta I has a Cholesky factor (n^3 / 6): the eigen-solve only
+  // below it, and for the logged lambda_min when the signals are read
+  Mshift_ = Mhat_;
+  Mshift_.diagonal().array() -= delta_;
+  Mshift_llt_.compute(Mshift_);
+  if (Mshift_llt_.info() == Eigen::Success) {
+    min_stale_ = true;
+    return;
+  }
   Meig_.compute(Mhat_, Eigen::EigenvaluesOnly);  // (eigenvectors would allocate: Householder Q)
   mhat_min_ = Meig_.eigenvalues()[0];
+  min_stale_ = false;
   if (mhat_min_ > delta_) return;
   // v by inverse iteration on the SPD M_hat - mu I, mu just below lambda_min (ratio ~1e-6 per
   // step), from the last call's v

@@ -8,7 +8,8 @@
 // rate that lowers lambda_min goes and what the motion of q took is restored at rate k_r. Both
 // move theta_hat towards the truth when the truth is above the floor.
 //
-// v comes from inverse iteration on M_hat - mu I (mu just below lambda_min), warm-started from the
+// Above the floor (M_hat - delta I has a Cholesky factor) the call costs M_hat and that test; the
+// eigen-solve runs below it only. v comes from inverse iteration on M_hat - mu I (mu just below lambda_min), warm-started from the
 // previous call's v; reset() restarts it from (1, ..., 1) / sqrt(n). If the shifted Cholesky fails
 // the warm start is restarted too and the rate is left unchanged for that call.
 #pragma once
@@ -32,7 +33,8 @@ class InertiaFloor final : public ParameterProjector {
                VectorRef theta_hat_dot) noexcept override;
   // mhat_min: the last call's lambda_min(M_hat) [kg m^2].
   std::vector<std::string> signalNames() const override { return {"mhat_min"}; }
-  void signals(VectorRef out) const noexcept override { out[0] = mhat_min_; }
+  // (computed when read if the last call found M_hat above the floor by its Cholesky test)
+  void signals(VectorRef out) const noexcept override;
 
  private:
   const RobotModel& model_;
@@ -44,9 +46,10 @@ class InertiaFloor final : public ParameterProjector {
   Matrix Mv_, Yz_;        // M(.) v as a regressor, Y(q, 0, 0, 0) (n x l)
   Vector vmin_, zero_n_;  // eigenvector of lambda_min (warm start), zero (n)
   Vector gmin_, Ginv_g_;  // g and Gamma1^-1 g (l)
-  Eigen::SelfAdjointEigenSolver<Matrix> Meig_;
+  mutable Eigen::SelfAdjointEigenSolver<Matrix> Meig_;
   Eigen::LLT<Matrix> Mshift_llt_;
-  double mhat_min_ = 0.0;
+  mutable double mhat_min_ = 0.0;
+  mutable bool min_stale_ = false;
 };
 
 }  // namespace apfc
