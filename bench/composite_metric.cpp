@@ -11,7 +11,8 @@ namespace {
 // The composite term's metric at the iiwa's size (l = 70, n = 7, a random Y_f and D_e): Arg 0 one
 // refresh (the record and the factorisation, once in ten samples), Arg 1 the same with P formed
 // from the factor (the previous route, the baseline), Arg 2 one sample's P v by the factor's
-// solves, Arg 3 by a product with the formed P (the previous route).
+// solves written out, Arg 3 by a product with the formed P (the previous route), Arg 4 by Eigen's
+// blocked triangular solves on a factor of the same size (the previous route).
 void BM_CompositeMetric(benchmark::State& st) {
   constexpr int l = 70, n = 7;
   std::mt19937 gen(7);
@@ -41,16 +42,22 @@ void BM_CompositeMetric(benchmark::State& st) {
     } else if (st.range(0) == 2) {
       pv = v;
       benchmark::DoNotOptimize(m.apply(pv));
-    } else {
+    } else if (st.range(0) == 3) {
       pv.noalias() = 2.0 * (P * v);
+      benchmark::DoNotOptimize(pv.data());
+    } else {
+      pv = v;
+      factor.solveInPlace(pv);
+      pv *= 2.0;
       benchmark::DoNotOptimize(pv.data());
     }
   }
-  static const char* const kLabel[4] = {"refresh", "refresh, P formed (baseline)",
-                                        "apply by the factor", "apply by P (baseline)"};
+  static const char* const kLabel[5] = {"refresh", "refresh, P formed (baseline)",
+                                        "apply by the factor", "apply by P (baseline)",
+                                        "apply by Eigen's solves (baseline)"};
   st.SetLabel(kLabel[st.range(0)]);
 }
-BENCHMARK(BM_CompositeMetric)->DenseRange(0, 3)->ArgName("route");
+BENCHMARK(BM_CompositeMetric)->DenseRange(0, 4)->ArgName("route");
 
 }  // namespace
 }  // namespace apfc

@@ -18,7 +18,8 @@ CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double c
       R_(Matrix::Zero(l, l)),
       A_(Matrix::Zero(l, l)),
       pv_(Vector::Zero(l)),
-      llt_{Eigen::LLT<Matrix>(l), Eigen::LLT<Matrix>(l)} {}
+      llt_{Eigen::LLT<Matrix>(l), Eigen::LLT<Matrix>(l)},
+      pivot_inv_{Vector::Zero(l), Vector::Zero(l)} {}
 
 void CompositeMetric::reset(double t0) noexcept {
   t0_ = t_next_ = t0;
@@ -45,6 +46,7 @@ bool CompositeMetric::refresh(const MatrixCRef& De) noexcept {
   const int next = 1 - cur_;
   llt_[next].compute(A_);
   if (llt_[next].info() != Eigen::Success) return false;
+  pivot_inv_[next] = llt_[next].matrixLLT().diagonal().cwiseInverse();
   cur_ = next;
   have_ = true;
   return true;
@@ -52,10 +54,25 @@ bool CompositeMetric::refresh(const MatrixCRef& De) noexcept {
 
 bool CompositeMetric::apply(VectorRef v) noexcept {
   if (!have_) return false;
-  // P v by the factor's two triangular solves: the same O(l^2) per sample as a product with P,
-  // and no O(l^3) inverse at the refresh
-  pv_ = v;
-  llt_[cur_].solveInPlace(pv_);
+  // P v = L^-T L^-1 v by the factor's two triangular solves, written out on L's columns (each
+  // contiguous, column-major): forward by axpys, back by dot products, the pivots' reciprocals
+  // from the refresh; the same O(l^2) per sample as a product with P and no O(l^3) inverse at the
+  // refresh (Eigen's blocked solveInPlace was the previous route, bench/composite_metric.cpp)
+  const Matrix& L = llt_[cur_].matrixLLT();
+  const Vector& d = pivot_inv_[cur_];
+  double* y = pv_.data();
+  for (int i = 0; i < l_; ++i) y[i] = v[i];
+  for (int j = 0; j < l_; ++j) {
+    const double yj = y[j] * d[j];
+    y[j] = yj;
+    const double* c = L.data() + static_cast<Eigen::Index>(j) * l_;
+    for (int i = j + 1; i < l_; ++i) y[i] -= yj * c[i];
+  }
+  for (int j = l_ - 1; j >= 0; --j) {
+    const int m = l_ - 1 - j;
+    const double s = m > 0 ? L.col(j).tail(m).dot(pv_.tail(m)) : 0.0;
+    y[j] = (y[j] - s) * d[j];
+  }
   v = rate_ * pv_;
   return true;
 }

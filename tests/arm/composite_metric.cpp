@@ -8,8 +8,10 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/LU>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "apfc/constraint/task_plane.hpp"
 #include "apfc/control/natural_adaptation_law.hpp"
@@ -161,6 +163,29 @@ TEST(CompositeMetric, NaturalLawKeepsThePseudoInertiasPositiveDefinite) {
           << "link " << i + 1 << " at t " << t;
   }
   EXPECT_TRUE(x.allFinite());
+}
+
+TEST(CompositeMetric, AppliesPAtTheIiwasSizeAsADenseSolve) {
+  // l = 70, n = 7 (the iiwa's full parameters): the written-out solves against a dense LU solve
+  constexpr int l = 70, n = 7;
+  std::mt19937 gen(11);
+  std::normal_distribution<double> nd;
+  const Matrix B = Matrix::NullaryExpr(l, l, [&] { return nd(gen); });
+  const Matrix De = B * B.transpose() / l + 0.1 * Matrix::Identity(l, l);
+  CompositeMetric metric(l, 2.0, 0.05, 1e-3);
+  metric.reset(0.0);
+  for (int k = 0; k < 12; ++k) {
+    const Matrix Yf = Matrix::NullaryExpr(n, l, [&] { return nd(gen); });
+    metric.record(0.01 * k, Yf);
+  }
+  ASSERT_TRUE(metric.refresh(De));
+  const Matrix A = metric.inverseGain().selfadjointView<Eigen::Lower>();
+  for (int trial = 0; trial < 3; ++trial) {
+    Vector v = Vector::NullaryExpr(l, [&] { return nd(gen); });
+    const Vector expect = 2.0 * A.partialPivLu().solve(v);
+    ASSERT_TRUE(metric.apply(v));
+    EXPECT_LT((v - expect).norm(), 1e-10 * expect.norm()) << "trial " << trial;
+  }
 }
 
 }  // namespace

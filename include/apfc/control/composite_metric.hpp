@@ -20,8 +20,8 @@
 //
 // Cost: R is updated on a 10 ms grid of the evaluations (a rank-n update, O(n l^2)) and P^-1
 // factorised there (O(l^3 / 3), one Cholesky of l x l), so the sample that records costs that once
-// in ten; every sample applies P by the factor's two triangular solves (O(l^2)), P itself is never
-// formed. Real-time safe after construction; a factorisation that fails keeps the last P.
+// in ten; every sample applies P by the factor's two triangular solves (O(l^2), written out on the
+// factor's columns with the pivots' reciprocals kept), P itself is never formed. Real-time safe after construction; a factorisation that fails keeps the last P.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -60,6 +60,7 @@ class CompositeMetric {
   Matrix R_, A_;  // forgetting Gram record, P^-1 (lower triangle)
   Vector pv_;     // P v (l)
   Eigen::LLT<Matrix> llt_[2];
+  Vector pivot_inv_[2];  // 1 / L_ii of each factor
   int cur_ = 0;
   bool have_ = false;
 };
