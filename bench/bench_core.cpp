@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "apfc/constraint/jacobian_rate.hpp"
+#include "apfc/control/adaptation.hpp"
 #include "apfc/control/paper_controller.hpp"
 #include "apfc/control/projected_regressors.hpp"
 #include "apfc/control/pseudo_inertia_step.hpp"
@@ -169,6 +170,32 @@ void BM_ModelMultiplierAffine_Iiwa14(benchmark::State& st) {
   st.SetLabel(general ? "M^-1 J^T and S's factor (baseline)" : "r = 1 closed form");
 }
 BENCHMARK(BM_ModelMultiplierAffine_Iiwa14)->Arg(0)->Arg(1)->ArgName("general");
+
+// The composite filter's evaluate on the iiwa's table (n 7, r 1, l 70) after a sampled step at a
+// state of the reference: the columns in one pass (Arg 0) and through projectedRegressors() and
+// whole-matrix updates (Arg 1, the baseline).
+void BM_TangentFilter_Iiwa14(benchmark::State& st) {
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  refgen->evaluate(0.5, ref);
+  TangentPredictionFilter f(*sc->model, *sc->constraint, 20.0);
+  f.setFusedColumns(st.range(0) == 0);
+  const int n = f.nq(), l = f.numParameters();
+  Eigen::VectorXd x(f.stateSize()), xdot(f.stateSize()), tau = Eigen::VectorXd::Ones(n), tf(n);
+  Eigen::MatrixXd Yf(n, l);
+  f.initialState(ref.q, ref.qd, x);
+  x[x.size() - 1] = 1e-3;
+  for (auto _ : st) {
+    if (f.evaluate(ref.q, ref.qd, tau, x, Yf, tf, xdot) != Status::Ok) {
+      st.SkipWithError("the filter failed");
+      break;
+    }
+    benchmark::DoNotOptimize(xdot.data());
+  }
+  st.SetLabel(st.range(0) ? "projectedRegressors (baseline)" : "one pass");
+}
+BENCHMARK(BM_TangentFilter_Iiwa14)->Arg(0)->Arg(1)->ArgName("previous");
 #endif
 
 // The composite filter's projected regressors N Phi and N Xi - Ndot Phi at the iiwa's sizes

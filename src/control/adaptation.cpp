@@ -152,29 +152,16 @@ Status TangentPredictionFilter::evaluate(const VectorCRef& q, const VectorCRef& 
   const Status st = kinematics(q, qd);
   if (st != Status::Ok) return st;
   const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
-  const Eigen::Map<const Matrix> Psi(x.data(), n_, l_);
-  const Eigen::Map<const Matrix> P(x.data() + nl + n_, n_, l_);
   const auto T = x.segment(2 * nl + n_, n_);
   const bool sampled = x[2 * nl + 2 * n_] > 0.0;
   Eigen::Map<Matrix> Psi_dot(xdot.data(), n_, l_);
-
-  // N Phi and N Xi - Ndot Phi through J (r x n), O(r n l) (control/projected_regressors.hpp)
-  projectedRegressors(J_, Jd_, Jp_, Jpd_, N_, Nd_, Phi_, Xi_, NPhi_, Ytmp_);
-  // Y_f = lambda_f N Phi + Psi, tau_f from the state; after a sampled step N Phi at t_k - h / 2,
-  // the mean of the last two samples, as the held inputs delay Psi and tau_f (advance())
-  Yf = Psi;
-  if (sampled) {
-    Yf += (0.5 * lf_) * NPhi_;
-    Yf += (0.5 * lf_) * P;
+  // Y_f = lambda_f N Phi + Psi and Psi_dot from N Phi and N Xi - Ndot Phi
+  if (r_ == 1 && fused_) {
+    filterColumnsOne(x, Yf, Psi_dot);
   } else {
-    Yf += lf_ * NPhi_;
+    columns(x, Yf, Psi_dot);
   }
   tau_f = x.segment(nl, n_);
-
-  // Psi_dot = lambda_f (N Xi - Ndot Phi - lambda_f N Phi - Psi)
-  Ytmp_ -= lf_ * NPhi_;
-  Ytmp_ -= Psi;
-  Psi_dot = lf_ * Ytmp_;
   // tau_f_dot = lambda_f (N tau - tau_f), with tau the mean of the last two torques after a
   // sampled step; P, T, h_s constant
   if (sampled) {
@@ -187,6 +174,62 @@ Status TangentPredictionFilter::evaluate(const VectorCRef& q, const VectorCRef& 
   xdot.tail(nl + n_ + 1).setZero();
   tau_k_ = tau;
   return Status::Ok;
+}
+
+void TangentPredictionFilter::columns(const VectorCRef& x, MatrixRef Yf,
+                                      MatrixRef Psi_dot) noexcept {
+  const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
+  const Eigen::Map<const Matrix> Psi(x.data(), n_, l_);
+  const Eigen::Map<const Matrix> P(x.data() + nl + n_, n_, l_);
+  const bool sampled = x[2 * nl + 2 * n_] > 0.0;
+  // N Phi and N Xi - Ndot Phi through J (r x n), O(r n l) (control/projected_regressors.hpp)
+  projectedRegressors(J_, Jd_, Jp_, Jpd_, N_, Nd_, Phi_, Xi_, NPhi_, Ytmp_);
+  // Y_f = lambda_f N Phi + Psi, tau_f from the state; after a sampled step N Phi at t_k - h / 2,
+  // the mean of the last two samples, as the held inputs delay Psi and tau_f (advance())
+  Yf = Psi;
+  if (sampled) {
+    Yf += (0.5 * lf_) * NPhi_;
+    Yf += (0.5 * lf_) * P;
+  } else {
+    Yf += lf_ * NPhi_;
+  }
+  // Psi_dot = lambda_f (N Xi - Ndot Phi - lambda_f N Phi - Psi)
+  Ytmp_ -= lf_ * NPhi_;
+  Ytmp_ -= Psi;
+  Psi_dot = lf_ * Ytmp_;
+}
+
+void TangentPredictionFilter::filterColumnsOne(const VectorCRef& x, MatrixRef Yf,
+                                               MatrixRef Psi_dot) noexcept {
+  // columns() for r = 1 in one pass over the l columns, each n long: a = J Phi_k,
+  // b = J Xi_k - Jdot Phi_k, N Phi_k = Phi_k - J^+ a, N Xi_k - Ndot Phi_k = Xi_k - J^+ b +
+  // Jp_dot a (projected_regressors.hpp), then Y_f and Psi_dot as columns() forms them
+  const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
+  const bool sampled = x[2 * nl + 2 * n_] > 0.0;
+  const double half = 0.5 * lf_, lf = lf_;
+  const double *J = J_.data(), *Jd = Jd_.data(), *Jp = Jp_.data(), *Jpd = Jpd_.data();
+  for (int k = 0; k < l_; ++k) {
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * n_;
+    const double *phi = Phi_.data() + o, *xi = Xi_.data() + o, *psi = x.data() + o;
+    const double* p = x.data() + nl + n_ + o;
+    double* np = NPhi_.data() + o;
+    double* yf = Yf.data() + k * Yf.outerStride();
+    double* pd = Psi_dot.data() + k * Psi_dot.outerStride();
+    double a = 0.0, bx = 0.0, bd = 0.0;
+    for (int i = 0; i < n_; ++i) {
+      a += J[i] * phi[i];
+      bx += J[i] * xi[i];
+      bd += Jd[i] * phi[i];
+    }
+    const double b = bx - bd;
+    for (int i = 0; i < n_; ++i) {
+      const double npi = phi[i] - Jp[i] * a;
+      const double oi = (xi[i] - Jp[i] * b) + Jpd[i] * a;
+      np[i] = npi;
+      yf[i] = sampled ? (psi[i] + half * npi) + half * p[i] : psi[i] + lf * npi;
+      pd[i] = lf * ((oi - lf * npi) - psi[i]);
+    }
+  }
 }
 
 void TangentPredictionFilter::advance(double h, const VectorCRef& xdot,

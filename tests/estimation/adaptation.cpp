@@ -316,3 +316,30 @@ TEST(TangentPredictionFilter, JointFrictionEntersTheBiasRegressorAtQd) {
     EXPECT_GT(tau_f.norm(), 0.05);  // the friction is there to be got right
   }
 }
+
+TEST(TangentPredictionFilter, FusedColumnsGiveTheProjectedRegressorsRoute) {
+  // r = 1 in one pass over the columns against projectedRegressors() and whole-matrix updates,
+  // continuous (h_s = 0) and after a sampled step (h_s > 0), from a random filter state
+  std::mt19937 rng(9);
+  std::normal_distribution<double> nd;
+  for (auto& c : cases()) {
+    const int n = c.model->nq(), l = c.model->numParameters();
+    TangentPredictionFilter fused(*c.model, *c.constraint, 10.0),
+        plain(*c.model, *c.constraint, 10.0);
+    plain.setFusedColumns(false);
+    for (int trial = 0; trial < 6; ++trial) {
+      Vector q, qd;
+      randomConstrainedState(*c.constraint, c.q_c, 0.3, 2.0, rng, q, qd);
+      Vector x = Vector::NullaryExpr(fused.stateSize(), [&] { return nd(rng); });
+      x[x.size() - 1] = trial % 2 ? 1e-3 : 0.0;
+      const Vector tau = Vector::NullaryExpr(n, [&] { return nd(rng); });
+      Vector xa(x.size()), xb(x.size()), ta(n), tb(n);
+      Matrix Ya(n, l), Yb(n, l);
+      ASSERT_EQ(fused.evaluate(q, qd, tau, x, Ya, ta, xa), Status::Ok);
+      ASSERT_EQ(plain.evaluate(q, qd, tau, x, Yb, tb, xb), Status::Ok);
+      EXPECT_LT((Ya - Yb).norm(), 1e-13 * Yb.norm()) << "trial " << trial;
+      EXPECT_LT((xa - xb).norm(), 1e-13 * xb.norm()) << "trial " << trial;
+      EXPECT_EQ(ta, tb);
+    }
+  }
+}

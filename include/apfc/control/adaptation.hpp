@@ -114,10 +114,17 @@ class TangentPredictionFilter {
   const Matrix& jacobianRate() const { return Jd_; }
   const Matrix& momentumRegressor() const { return Phi_; }
   const Matrix& biasRegressor() const { return Xi_; }
+  // r = 1: the projected regressors, Y_f and Psi_dot in one pass over the columns (default), or
+  // through projectedRegressors() and whole-matrix updates (false: the previous route, the
+  // benchmark's baseline); the same values to rounding.
+  void setFusedColumns(bool on) { fused_ = on; }
 
  private:
   // N, Ndot, Phi, Xi at (q, qd)
   Status kinematics(const VectorCRef& q, const VectorCRef& qd) noexcept;
+  // Y_f and Psi_dot after kinematics(): through projectedRegressors(), or fused for r = 1
+  void columns(const VectorCRef& x, MatrixRef Yf, MatrixRef Psi_dot) noexcept;
+  void filterColumnsOne(const VectorCRef& x, MatrixRef Yf, MatrixRef Psi_dot) noexcept;
 
   const RobotModel& model_;
   const HolonomicConstraint& constraint_;
@@ -135,6 +142,7 @@ class TangentPredictionFilter {
   Vector zero_n_, e_n_, v_n_, jp_, jm_;
   Vector tau_k_;  // tau of the last evaluate() (n)
   Eigen::LLT<Matrix> JJt_llt_;
+  bool fused_ = true;
 };
 
 // Numerical summary of the identifiability record Gram = integral Y_f^T Y_f dt.
