@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "apfc/constraint/jacobian_rate.hpp"
+#include "apfc/control/adaptation.hpp"
 #include "apfc/control/paper_controller.hpp"
 #include "apfc/control/projected_regressors.hpp"
 #include "apfc/control/pseudo_inertia_step.hpp"
@@ -76,8 +77,8 @@ BENCHMARK(BM_SampledUpdate_TwoLink)
 // full parameters, designed gains, composite term normalised per direction; Arg 1) and the
 // composite law of scenarios/iiwa14_table_sensorless.yaml with the plain composite term (Arg 3),
 // of scenarios/iiwa14_table_sensorless_hand.yaml (43 base parameters, hand gains, inertia floor;
-// Arg 2), at a state of the reference (t nearly still, so the metric's 10 ms refresh is not in
-// these: BM_CompositeMetric below times it).
+// Arg 2), at a state of the reference: the average over samples, the metric's refresh every tenth
+// included (BM_CompositeMetric below times it alone).
 void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
   static const char* const kFile[4] = {
       "/scenarios/iiwa14_table.yaml", "/scenarios/iiwa14_table_sensorless.yaml",
@@ -91,9 +92,21 @@ void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
   Reference ref = sc->ref_template;
   refgen->evaluate(0.5, ref);
   Eigen::VectorXd q = ref.q, qd = ref.qd, tau(7);
-  const double dt = 1e-6;
+  // one sample per period, so the composite record and the metric's refresh come every tenth
+  // sample as in a run; the state at rest at one q is restarted each 1000 samples (1 s), outside
+  // the timing (held that long, the least-squares term drives theta_hat to overflow in ~27 s)
+  const double dt = 1e-3;
   double t = 0.0;
+  long k = 0;
+  s.reset(0.0);
   for (auto _ : st) {
+    if (++k == 1000) {
+      st.PauseTiming();
+      k = 0;
+      t = 0.0;
+      s.reset(0.0);
+      st.ResumeTiming();
+    }
     if (s.update(t, q, qd, ref, tau) != Status::Ok) {
       st.SkipWithError("the update failed");
       break;
@@ -160,6 +173,32 @@ void BM_ModelMultiplierAffine_Iiwa14(benchmark::State& st) {
   st.SetLabel(general ? "M^-1 J^T and S's factor (baseline)" : "r = 1 closed form");
 }
 BENCHMARK(BM_ModelMultiplierAffine_Iiwa14)->Arg(0)->Arg(1)->ArgName("general");
+
+// The composite filter's evaluate on the iiwa's table (n 7, r 1, l 70) after a sampled step at a
+// state of the reference: the columns in one pass (Arg 0) and through projectedRegressors() and
+// whole-matrix updates (Arg 1, the baseline).
+void BM_TangentFilter_Iiwa14(benchmark::State& st) {
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  refgen->evaluate(0.5, ref);
+  TangentPredictionFilter f(*sc->model, *sc->constraint, 20.0);
+  f.setFusedColumns(st.range(0) == 0);
+  const int n = f.nq(), l = f.numParameters();
+  Eigen::VectorXd x(f.stateSize()), xdot(f.stateSize()), tau = Eigen::VectorXd::Ones(n), tf(n);
+  Eigen::MatrixXd Yf(n, l);
+  f.initialState(ref.q, ref.qd, x);
+  x[x.size() - 1] = 1e-3;
+  for (auto _ : st) {
+    if (f.evaluate(ref.q, ref.qd, tau, x, Yf, tf, xdot) != Status::Ok) {
+      st.SkipWithError("the filter failed");
+      break;
+    }
+    benchmark::DoNotOptimize(xdot.data());
+  }
+  st.SetLabel(st.range(0) ? "projectedRegressors (baseline)" : "one pass");
+}
+BENCHMARK(BM_TangentFilter_Iiwa14)->Arg(0)->Arg(1)->ArgName("previous");
 #endif
 
 // The composite filter's projected regressors N Phi and N Xi - Ndot Phi at the iiwa's sizes
