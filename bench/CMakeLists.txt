@@ -1,5 +1,5 @@
 find_package(benchmark REQUIRED)
-add_executable(bench_core bench_core.cpp composite_metric.cpp)
+add_executable(bench_core bench_core.cpp composite_metric.cpp sensorless_kernels.cpp)
 target_link_libraries(bench_core PRIVATE apfc_scenario benchmark::benchmark)
 target_compile_definitions(bench_core PRIVATE APFC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 foreach(sub rbd mujoco)

@@ -23,6 +23,7 @@ std::string model(const std::string& f) { return std::string(APFC_MODELS_DIR) + 
 struct Case {
   std::string urdf, tip;
 };
+void PrintTo(const Case& c, std::ostream* os) { *os << c.urdf; }
 
 class JointFriction : public ::testing::TestWithParam<Case> {
  protected:
@@ -110,7 +111,10 @@ TEST_P(JointFriction, RegressorIdentityMassAndSkewProperty) {
 
 INSTANTIATE_TEST_SUITE_P(Models, JointFriction,
                          ::testing::Values(Case{"iiwa14.urdf", "iiwa_link_ee"},
-                                           Case{"planar3.urdf", ""}));
+                                           Case{"planar3.urdf", ""}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return info.param.urdf.substr(0, info.param.urdf.find('.'));
+                         });
 
 TEST(JointDynamicsReader, IiwaDampingFromTheUrdf) {
   const auto dyn = urdf::readJointDynamics(model("iiwa14.urdf"), "base", "iiwa_link_ee");
