@@ -4,6 +4,23 @@
 
 namespace apfc {
 
+namespace {
+
+// C(q, qd) qd + G(q) (eq. 60) from the base parameters pi and sin q2: bias() and massAndBias()
+void biasOf(const Eigen::Matrix<double, 5, 1>& pi, double g, double s2, const VectorCRef& q,
+            const VectorCRef& qd, VectorRef h) {
+  const double hh = pi[1] * s2;
+  h[0] = -hh * (2.0 * qd[0] + qd[1]) * qd[1];
+  h[1] = hh * qd[0] * qd[0];
+  // out of gravity (the paper's horizontal table) the gravity terms and their cosines vanish
+  if (g == 0.0) return;
+  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
+  h[0] += g * (pi[3] * c1 + pi[4] * c12);
+  h[1] += g * pi[4] * c12;
+}
+
+}  // namespace
+
 TwoLinkModel::TwoLinkModel(const TwoLinkParams& params, TwoLinkParameterization parameterization)
     : p_(params), kind_(parameterization), k1_(params.I1 / params.m1), k2_(params.I2 / params.m2) {
   K_ << p_.lc1 * p_.lc1 + k1_, p_.l1 * p_.l1, 0.0, p_.l1 * p_.lc2, 0.0, p_.lc2 * p_.lc2 + k2_,
@@ -81,16 +98,7 @@ void TwoLinkModel::gravity(const VectorCRef& theta, const VectorCRef& q, RobotDa
 void TwoLinkModel::bias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
                         RobotData&, VectorRef h) const {
   // C qd + G in closed form
-  const auto pi = baseParameters(theta);
-  const double s2 = std::sin(q[1]);
-  const double hh = pi[1] * s2;
-  h[0] = -hh * (2.0 * qd[0] + qd[1]) * qd[1];
-  h[1] = hh * qd[0] * qd[0];
-  // out of gravity (the paper's horizontal table) the gravity terms and their cosines vanish
-  if (p_.g == 0.0) return;
-  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
-  h[0] += p_.g * (pi[3] * c1 + pi[4] * c12);
-  h[1] += p_.g * pi[4] * c12;
+  biasOf(baseParameters(theta), p_.g, std::sin(q[1]), q, qd, h);
 }
 
 void TwoLinkModel::massAndBias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
@@ -102,13 +110,7 @@ void TwoLinkModel::massAndBias(const VectorCRef& theta, const VectorCRef& q, con
   M(0, 1) = pi[2] + pi[1] * c2;
   M(1, 0) = M(0, 1);
   M(1, 1) = pi[2];
-  const double hh = pi[1] * s2;
-  h[0] = -hh * (2.0 * qd[0] + qd[1]) * qd[1];
-  h[1] = hh * qd[0] * qd[0];
-  if (p_.g == 0.0) return;
-  const double c1 = std::cos(q[0]), c12 = std::cos(q[0] + q[1]);
-  h[0] += p_.g * (pi[3] * c1 + pi[4] * c12);
-  h[1] += p_.g * pi[4] * c12;
+  biasOf(pi, p_.g, s2, q, qd, h);
 }
 
 void TwoLinkModel::regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& v,
