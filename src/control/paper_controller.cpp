@@ -280,13 +280,6 @@ void PaperController::applyEvent(VectorRef z) noexcept {
 void PaperController::advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept {
   // each part over the sample: its own exact step (eps by its exponential, eq. 35)
   const Block a = adapt_blk_, s = source_blk_;
-  if (fixed_) {
-    // the gradient law and the Taylor source step by explicit Euler (their advance), one block
-    const int m = a.size + s.size;
-    z.segment(a.offset, m).noalias() += h * zdot.segment(a.offset, m);
-    z[eps_blk_.offset] = law_.advanceEps(h, z[eps_blk_.offset]);
-    return;
-  }
   adaptation_->advance(h, zdot.segment(a.offset, a.size), z.segment(a.offset, a.size));
   source_->advance(h, zdot.segment(s.offset, s.size), z.segment(s.offset, s.size));
   z[eps_blk_.offset] = law_.advanceEps(h, z[eps_blk_.offset]);
