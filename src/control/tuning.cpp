@@ -201,9 +201,10 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
 
   // K_v = omega_v M_s, half the budget to K_v along the path. The shape M_s: M_hat(q0) (the
   // velocity loop's poles at omega_v on every joint at the start), or the path's harmonic mean
-  // H = (mean_path M_hat^-1)^-1 when M_hat(q0) is below the cap and H allows more: an inertia with a small
-  // eigenvalue whose direction turns along the path (a thin wrist) makes lambda_max(M_hat^-1 M0)
-  // large (random arm 15: omega_v 0.84 rad/s), while H is small along every such direction
+  // H = (mean_path M_hat^-1)^-1 when M_hat(q0) is below the cap and H allows more: an inertia with
+  // a small eigenvalue whose direction turns along the path (a thin wrist) makes
+  // lambda_max(M_hat^-1 M0) large (random arm 15: omega_v 0.84 rad/s), while H is small along
+  // every such direction
   double c_path = 0.0, c_harm = 0.0, minv_path = 0.0;
   Matrix Minv_mean = Matrix::Zero(n, n);
   for (const Matrix& M : d.M) {

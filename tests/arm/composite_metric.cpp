@@ -124,8 +124,8 @@ TEST(CompositeMetric, InverseGainStaysSymmetricPositiveDefiniteAndBounded) {
 }
 
 TEST(CompositeMetric, NaturalLawKeepsThePseudoInertiasPositiveDefinite) {
-  // random arm 2 with the normalised composite term and a far-off start (half the parameters): every
-  // step's pseudo-inertias stay positive definite (the exponential map of the combined rate)
+  // random arm 2 with the normalised composite term and a far-off start (half the parameters):
+  // every step's pseudo-inertias stay positive definite (the exponential map of the combined rate)
   const rbd::RandomArm arm = rbd::randomArm(2);
   auto chain = std::make_shared<const rbd::Chain>(arm.chain);
   rbd::ChainRobotModelOptions opt;

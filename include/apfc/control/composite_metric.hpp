@@ -21,7 +21,8 @@
 // Cost: R is updated on a 10 ms grid of the evaluations (a rank-n update, O(n l^2)) and P^-1
 // factorised there (O(l^3 / 3), one Cholesky of l x l), so the sample that records costs that once
 // in ten; every sample applies P by the factor's two triangular solves (O(l^2), written out on the
-// factor's columns with the pivots' reciprocals kept), P itself is never formed. Real-time safe after construction; a factorisation that fails keeps the last P.
+// factor's columns with the pivots' reciprocals kept), P itself is never formed. Real-time safe
+// after construction; a factorisation that fails keeps the last P.
 #pragma once
 
 #include <Eigen/Cholesky>

@@ -9,9 +9,10 @@
 // move theta_hat towards the truth when the truth is above the floor.
 //
 // Above the floor (M_hat - delta I has a Cholesky factor) the call costs M_hat and that test; the
-// eigen-solve runs below it only. v comes from inverse iteration on M_hat - mu I (mu just below lambda_min), warm-started from the
-// previous call's v; reset() restarts it from (1, ..., 1) / sqrt(n). If the shifted Cholesky fails
-// the warm start is restarted too and the rate is left unchanged for that call.
+// eigen-solve runs below it only. v comes from inverse iteration on M_hat - mu I (mu just below
+// lambda_min), warm-started from the previous call's v; reset() restarts it from (1, ..., 1) /
+// sqrt(n). If the shifted Cholesky fails the warm start is restarted too and the rate is left
+// unchanged for that call.
 #pragma once
 
 #include <Eigen/Cholesky>

@@ -82,8 +82,8 @@ class PaperController final : public Controller {
 
   const PaperControllerParams& params() const { return law_.params(); }
   // The fixed-size path (paper_law.hpp's PaperLawFixedData) runs the paper's parts (Taylor source,
-  // gradient law, no projection) when n, r, l and r p fit it; on by default. false: the dynamic-size
-  // parts (the baseline). Configuration time.
+  // gradient law, no projection) when n, r, l and r p fit it; on by default. false: the
+  // dynamic-size parts (the baseline). Configuration time.
   void setFixedSize(bool on);
   bool fixedSize() const { return fixed_on_; }
   // Identifiability of theta on the constrained motion so far (composite law's record; rank 0
