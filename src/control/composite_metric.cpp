@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "apfc/control/lower_cholesky.hpp"
+
 namespace apfc {
 
 namespace {
@@ -18,7 +20,8 @@ CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double c
       R_(Matrix::Zero(l, l)),
       A_(Matrix::Zero(l, l)),
       pv_(Vector::Zero(l)),
-      llt_{Eigen::LLT<Matrix>(l), Eigen::LLT<Matrix>(l)},
+      L_{Matrix::Zero(l, l), Matrix::Zero(l, l)},
+      Lt_{Matrix::Zero(l, l), Matrix::Zero(l, l)},
       pivot_inv_{Vector::Zero(l), Vector::Zero(l)} {}
 
 void CompositeMetric::reset(double t0) noexcept {
@@ -42,11 +45,14 @@ void CompositeMetric::record(double t, const MatrixCRef& Yf) noexcept {
 bool CompositeMetric::refresh(const MatrixCRef& De) noexcept {
   // P^-1 = (R + w0 D_e) / (w + w0) + rho D_e (lower triangle; the factor reads only that)
   const double c = 1.0 / (w_ + w0_);
-  A_.triangularView<Eigen::Lower>() = c * R_ + (c * w0_ + rho_) * De;
+  const double s = c * w0_ + rho_;
+  for (int j = 0; j < l_; ++j) {
+    const int m = l_ - j;
+    A_.col(j).tail(m) = c * R_.col(j).tail(m) + s * De.col(j).tail(m);
+  }
   const int next = 1 - cur_;
-  llt_[next].compute(A_);
-  if (llt_[next].info() != Eigen::Success) return false;
-  pivot_inv_[next] = llt_[next].matrixLLT().diagonal().cwiseInverse();
+  if (!lowerCholesky(A_.data(), l_, l_, L_[next].data(), Lt_[next].data(), pivot_inv_[next].data()))
+    return false;
   cur_ = next;
   have_ = true;
   return true;
@@ -54,25 +60,12 @@ bool CompositeMetric::refresh(const MatrixCRef& De) noexcept {
 
 bool CompositeMetric::apply(VectorRef v) noexcept {
   if (!have_) return false;
-  // P v = L^-T L^-1 v by the factor's two triangular solves, written out on L's columns (each
-  // contiguous, column-major): forward by axpys, back by dot products, the pivots' reciprocals
-  // from the refresh; the same O(l^2) per sample as a product with P and no O(l^3) inverse at the
-  // refresh (Eigen's blocked solveInPlace was the previous route, bench/composite_metric.cpp)
-  const Matrix& L = llt_[cur_].matrixLLT();
-  const Vector& d = pivot_inv_[cur_];
-  double* y = pv_.data();
-  for (int i = 0; i < l_; ++i) y[i] = v[i];
-  for (int j = 0; j < l_; ++j) {
-    const double yj = y[j] * d[j];
-    y[j] = yj;
-    const double* c = L.data() + static_cast<Eigen::Index>(j) * l_;
-    for (int i = j + 1; i < l_; ++i) y[i] -= yj * c[i];
-  }
-  for (int j = l_ - 1; j >= 0; --j) {
-    const int m = l_ - 1 - j;
-    const double s = m > 0 ? L.col(j).tail(m).dot(pv_.tail(m)) : 0.0;
-    y[j] = (y[j] - s) * d[j];
-  }
+  // P v = L^-T L^-1 v by the factor's two triangular solves, forward on L's columns and back on
+  // those of L^T, the pivots' reciprocals from the refresh; the same O(l^2) per sample as a product
+  // with P and no O(l^3) inverse at the refresh (Eigen's blocked solveInPlace was the previous
+  // route, bench/composite_metric.cpp)
+  pv_ = v;
+  lowerCholeskySolve(L_[cur_].data(), Lt_[cur_].data(), pivot_inv_[cur_].data(), l_, pv_.data());
   v = rate_ * pv_;
   return true;
 }

@@ -20,9 +20,10 @@
 //
 // Cost: R is updated on a 10 ms grid of the evaluations (a rank-n update, O(n l^2)) and P^-1
 // factorised there (O(l^3 / 3), one Cholesky of l x l), so the sample that records costs that once
-// in ten; every sample applies P by the factor's two triangular solves (O(l^2), written out on the
-// factor's columns with the pivots' reciprocals kept), P itself is never formed. Real-time safe
-// after construction; a factorisation that fails keeps the last P.
+// in ten; every sample applies P by the factor's two triangular solves (O(l^2), on the columns of
+// the factor and of its transpose with the pivots' reciprocals kept: control/lower_cholesky.hpp),
+// P itself is never formed. Real-time safe after construction; a factorisation that fails keeps
+// the last P.
 #pragma once
 
 #include <Eigen/Cholesky>
@@ -58,9 +59,9 @@ class CompositeMetric {
   int l_;
   double rate_, beta_, rho_;
   double t0_ = 0.0, t_next_ = 0.0, w_ = 0.0, w0_ = 0.0;
-  Matrix R_, A_;  // forgetting Gram record, P^-1 (lower triangle)
-  Vector pv_;     // P v (l)
-  Eigen::LLT<Matrix> llt_[2];
+  Matrix R_, A_;         // forgetting Gram record, P^-1 (lower triangle)
+  Vector pv_;            // P v (l)
+  Matrix L_[2], Lt_[2];  // two factors of P^-1 (lower triangles) and their transposes
   Vector pivot_inv_[2];  // 1 / L_ii of each factor
   int cur_ = 0;
   bool have_ = false;
