@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "apfc/core/finite_sum.hpp"
+
 namespace apfc {
 
 SampledController::SampledController(Controller& controller, double period)
@@ -97,7 +99,7 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
   // events due at or before t (tolerance: a millionth of a sample)
   while (c_.nextEventTime() <= t + 1e-6 * h_) c_.applyEvent(z_);
   const Status s = c_.evaluate(t, q, qd, ref, z_, tau, zdot_);
-  if (s != Status::Ok || !tau.allFinite() || !zdot_.allFinite()) {
+  if (s != Status::Ok || !tau.allFinite() || !allFiniteBySum(zdot_)) {
     faults_.law_failed = true;
     ++counters_.law_failures;
     safeTorque(tau);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "apfc/control/pseudo_inertia_step.hpp"
+#include "apfc/core/finite_sum.hpp"
 #include "apfc/model/rbd/pseudo_inertia.hpp"
 
 namespace apfc {
@@ -152,12 +153,12 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
         metric_->refresh(De_);
       }
       metric_->apply(gc_);
-      if (!gc_.allFinite()) return Status::NonFinite;
+      if (!allFiniteBySum(gc_)) return Status::NonFinite;
     } else {
       g_.noalias() += k_e_ * (Yf_.transpose() * pe_);
     }
   }
-  if (!g_.allFinite()) return Status::NonFinite;
+  if (!allFiniteBySum(g_)) return Status::NonFinite;
   // the natural gradient: J_dot = -gamma^-1 J G J per link, x_dot = -x^2 g / gamma per scalar
   for (int i = 0; i < links_; ++i) {
     const Eigen::Matrix4d J = rbd::pseudoInertia(x.segment<10>(10 * i));

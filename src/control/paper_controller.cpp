@@ -7,6 +7,7 @@
 #include "apfc/control/inertia_floor.hpp"
 #include "apfc/control/natural_adaptation_law.hpp"
 #include "apfc/control/paper_controller_failure.hpp"
+#include "apfc/core/finite_sum.hpp"
 #include "apfc/estimation/blend_source.hpp"
 #include "apfc/estimation/filtered_source.hpp"
 #include "apfc/estimation/measured_source.hpp"
@@ -299,7 +300,7 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   if (st == Status::Ok)
     st = fixed_ ? evaluateFixed(t, q, qd, ref, z, tau, zdot)
                 : evaluateParts(t, q, qd, ref, z, tau, zdot);
-  if (st == Status::Ok && !(tau.allFinite() && zdot.allFinite())) st = Status::NonFinite;
+  if (st == Status::Ok && !(tau.allFinite() && allFiniteBySum(zdot))) st = Status::NonFinite;
   if (st != Status::Ok) {
     // a defined output on failure: no torque, no change of state
     tau.setZero();

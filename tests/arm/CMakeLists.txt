@@ -23,6 +23,7 @@ add_executable(test_arm
   sampled_prediction.cpp
   composite_metric.cpp
   lower_cholesky.cpp
+  finite_sum.cpp
   ${PROJECT_SOURCE_DIR}/apps/apfc/tune_command.cpp)
 target_include_directories(test_arm PRIVATE ${PROJECT_SOURCE_DIR}/apps/apfc)
 target_link_libraries(test_arm PRIVATE apfc apfc_urdf apfc_scenario GTest::gtest_main)
