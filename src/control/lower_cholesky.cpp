@@ -14,15 +14,39 @@ namespace apfc {
 
 namespace {
 
-// four doubles, lowered to two SSE2 registers where AVX is absent
-typedef double Four __attribute__((vector_size(32)));
-
-// (by reference: a vector of four passed by value would change the ABI without AVX)
-inline void load(Four& v, const double* p) { std::memcpy(&v, p, sizeof v); }
-
-inline void store(double* p, const Four& v) { std::memcpy(p, &v, sizeof v); }
+// four doubles, lowered to two SSE2 registers where AVX is absent; aligned as a double, so that
+// *reinterpret_cast<const Four*>(p) loads any four in a row (a vector aliases its element type)
+typedef double Four __attribute__((vector_size(32), aligned(8)));
 
 inline std::ptrdiff_t at(int i, int j, int ld) { return static_cast<std::ptrdiff_t>(j) * ld + i; }
+
+// rows i..i+4V+S-1 of column j of L before its scaling: col(i) = A(i, j) - sum_k L(j, k) L(i, k),
+// k = 0..j-1 in order, the rows' sums side by side in registers (V vectors of four, S scalars) so
+// that each k's subtraction waits on none of the others; compiled into each version
+template <int V, int S>
+inline __attribute__((always_inline)) void columnRows(const double* a, const double* row,
+                                                      const double* L, int n, int i, int j,
+                                                      double* col) {
+  Four s[V > 0 ? V : 1];
+  double t[S > 0 ? S : 1];
+#pragma GCC unroll 4
+  for (int v = 0; v < V; ++v) s[v] = *reinterpret_cast<const Four*>(a + i + 4 * v);
+#pragma GCC unroll 4
+  for (int u = 0; u < S; ++u) t[u] = a[i + 4 * V + u];
+  for (int k = 0; k < j; ++k) {
+    const double* lk = L + at(i, k, n);
+    const double r = row[k];
+    const Four f = {r, r, r, r};
+#pragma GCC unroll 4
+    for (int v = 0; v < V; ++v) s[v] -= f * *reinterpret_cast<const Four*>(lk + 4 * v);
+#pragma GCC unroll 4
+    for (int u = 0; u < S; ++u) t[u] -= r * lk[4 * V + u];
+  }
+#pragma GCC unroll 4
+  for (int v = 0; v < V; ++v) *reinterpret_cast<Four*>(col + i + 4 * v) = s[v];
+#pragma GCC unroll 4
+  for (int u = 0; u < S; ++u) col[i + 4 * V + u] = t[u];
+}
 
 }  // namespace
 
@@ -32,27 +56,57 @@ bool lowerCholesky(const double* A, int lda, int n, double* L, double* Lt, doubl
     const double* row = Lt + at(0, j, n);  // L(j, 0..j-1)
     double* col = L + at(0, j, n);
     const double* a = A + at(0, j, lda);
-    // col(i) = A(i, j) - sum_k L(j, k) L(i, k), i >= j, k = 0..j-1 in order
+    // rows j..n-1: sixteen at a time, then the last 0-15 in one pass
     int i = j;
-    for (; i + 8 <= n; i += 8) {
-      Four s0, s1, c0, c1;
-      load(s0, a + i);
-      load(s1, a + i + 4);
-      for (int k = 0; k < j; ++k) {
-        const double* c = L + at(i, k, n);
-        const Four f = {row[k], row[k], row[k], row[k]};
-        load(c0, c);
-        load(c1, c + 4);
-        s0 -= f * c0;
-        s1 -= f * c1;
-      }
-      store(col + i, s0);
-      store(col + i + 4, s1);
-    }
-    for (; i < n; ++i) {
-      double s = a[i];
-      for (int k = 0; k < j; ++k) s -= row[k] * L[at(i, k, n)];
-      col[i] = s;
+    for (; i + 16 <= n; i += 16) columnRows<4, 0>(a, row, L, n, i, j, col);
+    switch (n - i) {
+      case 1:
+        columnRows<0, 1>(a, row, L, n, i, j, col);
+        break;
+      case 2:
+        columnRows<0, 2>(a, row, L, n, i, j, col);
+        break;
+      case 3:
+        columnRows<0, 3>(a, row, L, n, i, j, col);
+        break;
+      case 4:
+        columnRows<1, 0>(a, row, L, n, i, j, col);
+        break;
+      case 5:
+        columnRows<1, 1>(a, row, L, n, i, j, col);
+        break;
+      case 6:
+        columnRows<1, 2>(a, row, L, n, i, j, col);
+        break;
+      case 7:
+        columnRows<1, 3>(a, row, L, n, i, j, col);
+        break;
+      case 8:
+        columnRows<2, 0>(a, row, L, n, i, j, col);
+        break;
+      case 9:
+        columnRows<2, 1>(a, row, L, n, i, j, col);
+        break;
+      case 10:
+        columnRows<2, 2>(a, row, L, n, i, j, col);
+        break;
+      case 11:
+        columnRows<2, 3>(a, row, L, n, i, j, col);
+        break;
+      case 12:
+        columnRows<3, 0>(a, row, L, n, i, j, col);
+        break;
+      case 13:
+        columnRows<3, 1>(a, row, L, n, i, j, col);
+        break;
+      case 14:
+        columnRows<3, 2>(a, row, L, n, i, j, col);
+        break;
+      case 15:
+        columnRows<3, 3>(a, row, L, n, i, j, col);
+        break;
+      default:
+        break;
     }
     const double pivot = col[j];
     if (!(pivot > 0.0) || !std::isfinite(pivot)) return false;
@@ -61,7 +115,7 @@ bool lowerCholesky(const double* A, int lda, int n, double* L, double* Lt, doubl
     col[j] = ljj;
     d[j] = dj;
     Lt[at(j, j, n)] = ljj;
-    for (i = j + 1; i < n; ++i) {
+    for (int i = j + 1; i < n; ++i) {
       const double lij = col[i] * dj;
       col[i] = lij;
       Lt[at(j, i, n)] = lij;
