@@ -199,30 +199,33 @@ void TangentPredictionFilter::columns(const VectorCRef& x, MatrixRef Yf,
   Psi_dot = lf_ * Ytmp_;
 }
 
-void TangentPredictionFilter::filterColumnsOne(const VectorCRef& x, MatrixRef Yf,
-                                               MatrixRef Psi_dot) noexcept {
-  // columns() for r = 1 in one pass over the l columns, each n long: a = J Phi_k,
-  // b = J Xi_k - Jdot Phi_k, N Phi_k = Phi_k - J^+ a, N Xi_k - Ndot Phi_k = Xi_k - J^+ b +
-  // Jp_dot a (projected_regressors.hpp), then Y_f and Psi_dot as columns() forms them
-  const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
-  const bool sampled = x[2 * nl + 2 * n_] > 0.0;
-  const double half = 0.5 * lf_, lf = lf_;
-  const double *J = J_.data(), *Jd = Jd_.data(), *Jp = Jp_.data(), *Jpd = Jpd_.data();
-  for (int k = 0; k < l_; ++k) {
-    const Eigen::Index o = static_cast<Eigen::Index>(k) * n_;
-    const double *phi = Phi_.data() + o, *xi = Xi_.data() + o, *psi = x.data() + o;
-    const double* p = x.data() + nl + n_ + o;
-    double* np = NPhi_.data() + o;
-    double* yf = Yf.data() + k * Yf.outerStride();
-    double* pd = Psi_dot.data() + k * Psi_dot.outerStride();
+namespace {
+
+// filterColumnsOne's pass, N > 0 the joint count fixed at compile time (its loops unrolled, the same
+// operations in the same order), N = 0 the count n at run time
+template <int N>
+void columnsOne(int n, int l, bool sampled, double lf, const double* J, const double* Jd,
+                const double* Jp, const double* Jpd, const double* Phi, const double* Xi,
+                const double* x, double* NPhi, double* Yf, Eigen::Index yfs, double* Pd,
+                Eigen::Index pds) noexcept {
+  const int m = N > 0 ? N : n;
+  const Eigen::Index nl = static_cast<Eigen::Index>(m) * l;
+  const double half = 0.5 * lf;
+  for (int k = 0; k < l; ++k) {
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * m;
+    const double *phi = Phi + o, *xi = Xi + o, *psi = x + o;
+    const double* p = x + nl + m + o;
+    double* np = NPhi + o;
+    double* yf = Yf + k * yfs;
+    double* pd = Pd + k * pds;
     double a = 0.0, bx = 0.0, bd = 0.0;
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < m; ++i) {
       a += J[i] * phi[i];
       bx += J[i] * xi[i];
       bd += Jd[i] * phi[i];
     }
     const double b = bx - bd;
-    for (int i = 0; i < n_; ++i) {
+    for (int i = 0; i < m; ++i) {
       const double npi = phi[i] - Jp[i] * a;
       const double oi = (xi[i] - Jp[i] * b) + Jpd[i] * a;
       np[i] = npi;
@@ -230,6 +233,22 @@ void TangentPredictionFilter::filterColumnsOne(const VectorCRef& x, MatrixRef Yf
       pd[i] = lf * ((oi - lf * npi) - psi[i]);
     }
   }
+}
+
+}  // namespace
+
+void TangentPredictionFilter::filterColumnsOne(const VectorCRef& x, MatrixRef Yf,
+                                               MatrixRef Psi_dot) noexcept {
+  // columns() for r = 1 in one pass over the l columns, each n long: a = J Phi_k,
+  // b = J Xi_k - Jdot Phi_k, N Phi_k = Phi_k - J^+ a, N Xi_k - Ndot Phi_k = Xi_k - J^+ b +
+  // Jp_dot a (projected_regressors.hpp), then Y_f and Psi_dot as columns() forms them; the
+  // iiwa's n = 7 unrolled
+  const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
+  const bool sampled = x[2 * nl + 2 * n_] > 0.0;
+  const auto pass = n_ == 7 ? &columnsOne<7> : &columnsOne<0>;
+  pass(n_, l_, sampled, lf_, J_.data(), Jd_.data(), Jp_.data(), Jpd_.data(), Phi_.data(),
+       Xi_.data(), x.data(), NPhi_.data(), Yf.data(), Yf.outerStride(), Psi_dot.data(),
+       Psi_dot.outerStride());
 }
 
 void TangentPredictionFilter::advance(double h, const VectorCRef& xdot,
