@@ -3,10 +3,11 @@
 // dimension n) for the composite term's metric (control/composite_metric.hpp, l = 70 on the iiwa).
 // Both run on contiguous columns in vector registers: the factor left-looking (each column of L the
 // column of A less the earlier columns scaled by row j of L, summed in the order of the columns,
-// eight rows per step), the forward solve on L's columns and the backward one on those of L^T,
-// which the factor also writes. Each entry's operations run in the same order whatever the vector
-// width, and no FMA is used, so the AVX2 and SSE2 versions (chosen at load time, GCC on x86-64
-// ELF) give the same bits. Real-time safe: no allocation, no exceptions.
+// sixteen rows at a time and the last 0-15 in one pass), the forward solve on L's columns and the
+// backward one on those of L^T, which the factor also writes, four columns a pass. Each entry's
+// operations run in the same order whatever the vector width, and no FMA is used, so the AVX2
+// and SSE2 versions (chosen at load time, GCC on x86-64 ELF) give the same bits. Real-time safe:
+// no allocation, no exceptions.
 #pragma once
 
 namespace apfc {
