@@ -133,12 +133,14 @@ BENCHMARK(BM_ConstrainedReference_TwoLink);
 
 // The plant's KKT solve (one right-hand-side evaluation) on the same state: r = 1 in closed form
 // (Arg 0) and the general path through S's Cholesky factor (Arg 1, the baseline), each with the
-// fixed-maximum-size workspace (second Arg 1) and the dynamic-size one (0, the baseline). The time
+// two-link on its table in scalars (second Arg 1; its general path the fixed-size one), the
+// fixed-maximum-size workspace (2) and the dynamic-size one (0, the baseline). The time
 // moves by 1e-12 s per call, so that the kept last solve is never reused.
 void BM_ConstrainedDynamicsSolve_TwoLink(benchmark::State& st) {
   auto sc = paper();
   DynamicsOptions o;
-  o.fixed_size = st.range(1) == 1;
+  o.fixed_size = st.range(1) >= 1;
+  o.closed_form_two_link = st.range(1) == 1;
   ConstrainedDynamics dyn(*sc->model, sc->model->parameters(), *sc->constraint, nullptr, o);
   Eigen::VectorXd q = sc->q0, qd(2), tau(2), qdd(2), lambda(1);
   qd << 0.3, -0.6;
@@ -155,18 +157,22 @@ void BM_ConstrainedDynamicsSolve_TwoLink(benchmark::State& st) {
     t += 1e-12;
   }
   st.SetLabel(std::string(general ? "general (baseline)" : "r = 1 closed form") +
-              (dyn.fixedSize() ? ", fixed-size" : ", dynamic-size (baseline)"));
+              (dyn.twoLinkTable() ? ", two-link in scalars"
+               : dyn.fixedSize()  ? ", fixed-size"
+                                  : ", dynamic-size (baseline)"));
 }
 BENCHMARK(BM_ConstrainedDynamicsSolve_TwoLink)
-    ->ArgsProduct({{0, 1}, {1, 0}})
+    ->ArgsProduct({{0, 1}, {1, 2, 0}})
     ->ArgNames({"general", "fixed"});
 
 // The whole 20 s paper run, sampled at 1 kHz, the plant by RK4 at `dt` (1 ms: one step a sample),
-// with the plant's fixed-size workspace (second Arg 1) or the dynamic-size one (0, the baseline).
+// with the plant's two-link-on-table solve in scalars (second Arg 1), the fixed-size workspace
+// (2, the baseline) or the dynamic-size one (0, the baseline).
 void BM_PaperRun_Sampled1kHz(benchmark::State& st) {
   const double dt = st.range(0) == 0 ? 1e-3 : 1e-4;
   auto sc = paper({"simulation.mode=sampled", "simulation.dt=" + std::to_string(dt)});
-  sc->dynamics.fixed_size = st.range(1) == 1;
+  sc->dynamics.fixed_size = st.range(1) >= 1;
+  sc->dynamics.closed_form_two_link = st.range(1) == 1;
   for (auto _ : st) {
     RunOutput out = runScenario(*sc);
     if (!out.result.ok()) st.SkipWithError(out.result.message.c_str());
@@ -174,11 +180,13 @@ void BM_PaperRun_Sampled1kHz(benchmark::State& st) {
   }
   st.counters["real_time_factor"] =
       benchmark::Counter(20.0, benchmark::Counter::kIsIterationInvariantRate);
+  static const char* const plant[] = {", dynamic-size plant (baseline)", ", two-link in scalars",
+                                      ", fixed-size plant (baseline)"};
   st.SetLabel(std::string(st.range(0) == 0 ? "plant dt 1 ms" : "plant dt 0.1 ms") +
-              (st.range(1) == 1 ? ", fixed-size plant" : ", dynamic-size plant (baseline)"));
+              plant[st.range(1)]);
 }
 BENCHMARK(BM_PaperRun_Sampled1kHz)
-    ->ArgsProduct({{0, 1}, {1, 0}})
+    ->ArgsProduct({{0, 1}, {1, 2, 0}})
     ->ArgNames({"dt", "fixed"})
     ->Unit(benchmark::kMillisecond);
 

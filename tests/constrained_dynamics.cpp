@@ -192,6 +192,39 @@ TEST(ConstrainedDynamics, FixedSizeWorkspaceAndTwoJointFactorGiveTheDynamicSizeB
   }
 }
 
+TEST(ConstrainedDynamics, TwoLinkTableKernelGivesTheSizedKernelBits) {
+  // the paper's arm on its table in scalars against the fixed-size workspace, with gravity, a
+  // disturbance and each Baumgarte term: the same operations, so the same bits
+  const TwoLinkParams p = gravityArm();
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({p.l1, p.l2}, 0.2);
+  DisturbanceParams dp;
+  dp.kind = DisturbanceParams::Kind::Sinusoidal;
+  dp.amplitude = Eigen::Vector2d(0.3, -0.2);
+  Disturbance dist(dp);
+  for (int stab = 0; stab < 3; ++stab) {
+    DynamicsOptions closed, sized;
+    closed.baumgarte_alpha = sized.baumgarte_alpha = stab == 1 ? 5.0 : 0.0;
+    closed.baumgarte_beta = sized.baumgarte_beta = stab == 2 ? 3.0 : 0.0;
+    sized.closed_form_two_link = false;
+    ConstrainedDynamics a(model, model.parameters(), table, &dist, closed);
+    ConstrainedDynamics b(model, model.parameters(), table, &dist, sized);
+    ASSERT_TRUE(a.twoLinkTable());
+    ASSERT_FALSE(b.twoLinkTable());
+    test::Rng rng(7 + stab);
+    for (int k = 0; k < 300; ++k) {
+      const Eigen::VectorXd q = rng.vec(2, 1.5), qd = rng.vec(2, 2.0), tau = rng.vec(2, 20.0);
+      const double t = 0.01 * k;
+      Eigen::VectorXd qdd_a(2), lambda_a(1), qdd_b(2), lambda_b(1);
+      const Status s = a.solve(t, q, qd, tau, qdd_a, lambda_a);
+      ASSERT_EQ(s, b.solve(t, q, qd, tau, qdd_b, lambda_b));
+      if (s != Status::Ok) continue;
+      EXPECT_EQ(qdd_a, qdd_b) << "stab " << stab << " k " << k;
+      EXPECT_EQ(lambda_a, lambda_b) << "stab " << stab << " k " << k;
+    }
+  }
+}
+
 TEST(ConstrainedDynamics, LastSolveIsReusedOnlyForTheSameInputs) {
   const TwoLinkParams p = gravityArm();
   TwoLinkModel model(p, TwoLinkParameterization::Masses);
@@ -213,4 +246,36 @@ TEST(ConstrainedDynamics, LastSolveIsReusedOnlyForTheSameInputs) {
   ASSERT_EQ(fresh.solve(0.0, q, qd, tau, qdd, lambda), Status::Ok);
   EXPECT_EQ(qdd2, qdd);
   EXPECT_EQ(lambda2, lambda);
+}
+
+TEST(AnalyticPlant, TwoLinkTableProjectionGivesTheProjectorBits) {
+  // the plant's scalar solve and projection for the arm on its table against the sized kernel and
+  // ManifoldProjector: started off the manifold, under a varying torque, the same bits each step
+  const TwoLinkParams p = gravityArm();
+  TwoLinkModel model(p, TwoLinkParameterization::Masses);
+  PlanarWorktable table({p.l1, p.l2}, 0.2);
+  DynamicsOptions closed, sized;
+  sized.closed_form_two_link = false;
+  ConstrainedDynamics da(model, model.parameters(), table, nullptr, closed);
+  ConstrainedDynamics db(model, model.parameters(), table, nullptr, sized);
+  ASSERT_TRUE(da.twoLinkTable());
+  IntegratorOptions io;
+  io.dt = 1e-3;
+  AnalyticPlant a(da, io), b(db, io);
+  Eigen::VectorXd q(2), qd(2), tau(2);
+  q << 0.6, -0.1;  // off the table: the first projection iterates
+  qd << 0.5, -0.3;
+  a.reset(0.0, q, qd);
+  b.reset(0.0, q, qd);
+  Eigen::VectorXd lambda_a(1), lambda_b(1);
+  for (int k = 0; k < 400; ++k) {
+    tau << 3.0 * std::sin(0.05 * k), -2.0 + std::cos(0.03 * k);
+    ASSERT_EQ(a.advance(1e-3, tau), b.advance(1e-3, tau));
+    ASSERT_EQ(a.q(), b.q()) << "step " << k;
+    ASSERT_EQ(a.qd(), b.qd()) << "step " << k;
+    ASSERT_EQ(a.multipliers(tau, lambda_a), b.multipliers(tau, lambda_b));
+    ASSERT_EQ(lambda_a, lambda_b) << "step " << k;
+  }
+  EXPECT_LE(a.constraintResidual(), 1e-12);
+  EXPECT_GT(std::abs(a.q()[0] - q[0]), 0.01);  // the arm moved
 }

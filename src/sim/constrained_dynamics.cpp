@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "apfc/constraint/worktable.hpp"
 #include "apfc/model/two_link.hpp"
 
 namespace apfc {
@@ -220,6 +221,143 @@ struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
   }
 };
 
+// The paper's arm on its worktable (TwoLinkModel, PlanarWorktable of two links, r = 1): M, C qd + G
+// (eq. 60), J, Jdot qd and Phi (eq. 61, 63) from one sine and cosine of q2, q1 and q1 + q2, in
+// scalars, by the operations of SizedKernel's r = 1 path and of the model's and the constraint's
+// functions in the same order, so the results are the same bits (test
+// ConstrainedDynamics.TwoLinkTableKernelGivesTheSizedKernelBits); solveGeneral() is SizedKernel's.
+struct ConstrainedDynamics::TwoLinkTableKernel final : ConstrainedDynamics::Kernel {
+  const ConstrainedDynamics& d;
+  SizedKernel<7, 3> general;
+  Eigen::Matrix<double, 5, 1> pi;  // the true base parameters (constant)
+  double g, l0, l1, y0;
+  Eigen::Vector2d Td = Eigen::Vector2d::Zero();
+  bool memo = false;
+  double memo_t = 0.0, mq0 = 0, mq1 = 0, mqd0 = 0, mqd1 = 0, mtau0 = 0, mtau1 = 0;
+  double mqdd0 = 0, mqdd1 = 0, mlambda = 0;
+  Status memo_status = Status::Ok;
+
+  TwoLinkTableKernel(const ConstrainedDynamics& dyn, const TwoLinkModel& model,
+                     const PlanarWorktable& table)
+      : d(dyn),
+        general(dyn),
+        pi(model.baseParameters(dyn.theta_)),
+        g(model.params().g),
+        l0(table.lengths()[0]),
+        l1(table.lengths()[1]),
+        y0(table.height()) {}
+
+  Status solveGeneral(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                      VectorRef qdd, VectorRef lambda) noexcept override {
+    return general.solveGeneral(t, q, qd, tau, qdd, lambda);
+  }
+
+  Status solve(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+               VectorRef qdd, VectorRef lambda) noexcept override {
+    // the same inputs as the last call: its outputs
+    if (memo && t == memo_t && q[0] == mq0 && q[1] == mq1 && qd[0] == mqd0 && qd[1] == mqd1 &&
+        tau[0] == mtau0 && tau[1] == mtau1) {
+      qdd[0] = mqdd0;
+      qdd[1] = mqdd1;
+      lambda[0] = mlambda;
+      return memo_status;
+    }
+    const Status s = solveOne(t, q, qd, tau, qdd, lambda);
+    memo = true;
+    memo_t = t;
+    mq0 = q[0], mq1 = q[1], mqd0 = qd[0], mqd1 = qd[1], mtau0 = tau[0], mtau1 = tau[1];
+    mqdd0 = qdd[0], mqdd1 = qdd[1], mlambda = lambda[0];
+    memo_status = s;
+    return s;
+  }
+
+  Status solveOne(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                  VectorRef qdd, VectorRef lambda) noexcept {
+    // the angles of the constraint's loops: theta_1 = 0 + q1, theta_2 = theta_1 + q2
+    double th = 0.0;
+    th += q[0];
+    const double th1 = th;
+    th += q[1];
+    const double th2 = th;
+    const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
+    const double c1 = std::cos(th1), s1 = std::sin(th1), c12 = std::cos(th2), s12 = std::sin(th2);
+    // M and C qd + G (eq. 60), TwoLinkModel::massAndBias
+    const double M00 = pi[0] + pi[2] + 2.0 * pi[1] * c2, M01 = pi[2] + pi[1] * c2, M11 = pi[2];
+    const double hh = pi[1] * s2;
+    double h0 = -hh * (2.0 * qd[0] + qd[1]) * qd[1];
+    double h1 = hh * qd[0] * qd[0];
+    if (g != 0.0) {
+      h0 += g * (pi[3] * c1 + pi[4] * c12);
+      h1 += g * pi[4] * c12;
+    }
+    double rhs0 = tau[0] - h0, rhs1 = tau[1] - h1;
+    if (d.dist_ != nullptr && d.dist_->active()) {
+      d.dist_->torque(t, q, qd, Td);
+      rhs0 -= Td[0];
+      rhs1 -= Td[1];
+    }
+    // M = L L^T and a_free = M^-1 rhs: SizedKernel::factorTwo
+    const double x0 = M00;
+    if (x0 <= 0.0) return Status::NonFinite;
+    const double L00 = std::sqrt(x0), L10 = M01 / L00;
+    const double x1 = M11 - L10 * L10;
+    if (x1 <= 0.0) return Status::NonFinite;
+    const double L11 = std::sqrt(x1);
+    double y0f = rhs0, y1f = rhs1;
+    if (y0f != 0.0) {
+      y0f /= L00;
+      y1f -= y0f * L10;
+    }
+    if (y1f != 0.0) y1f /= L11;
+    if (y1f != 0.0) y1f /= L11;
+    y0f -= L10 * y1f;
+    if (y0f != 0.0) y0f /= L00;
+    const double a0 = y0f, a1 = y1f;
+    // J (PlanarWorktable::jacobian) and M^-1 J^T
+    double J0 = l0 * c1;
+    const double J1 = l1 * c12;
+    J0 += J1;
+    const double i00 = 1.0 / L00, i11 = 1.0 / L11;
+    double u0 = J0 * i00;
+    double u1 = (J1 - u0 * L10) * i11;
+    u1 *= i11;
+    u0 = (u0 - L10 * u1) * i00;
+    // S = J M^-1 J^T and its tests (SizedKernel::solveOne)
+    const double Ss = J0 * u0 + J1 * u1;
+    if (!(Ss > 0.0) || !(Ss > d.opt_.min_rcond * Ss)) return Status::SingularConstraint;
+    if (!(Ss * (M00 + M11) > d.opt_.min_sigma * d.opt_.min_sigma))
+      return Status::SingularConstraint;
+    // b = J a_free + Jdot qd + 2 alpha J qd + beta^2 Phi (PlanarWorktable::jdotQd, phi)
+    double thd = 0.0, acc = 0.0;
+    thd += qd[0];
+    acc -= l0 * s1 * thd * thd;
+    thd += qd[1];
+    acc -= l1 * s12 * thd * thd;
+    double b = J0 * a0 + J1 * a1;
+    b += acc;
+    const DynamicsOptions& o = d.opt_;
+    if (o.baumgarte_alpha > 0.0) {
+      // Eigen's (2 alpha) * (J * qd): the factor folded into J's entries
+      const double a2 = 2.0 * o.baumgarte_alpha;
+      b += (a2 * J0) * qd[0] + (a2 * J1) * qd[1];
+    }
+    if (o.baumgarte_beta > 0.0) {
+      double y = 0.0;
+      y += l0 * s1;
+      y += l1 * s12;
+      b += (o.baumgarte_beta * o.baumgarte_beta) * (y - y0);
+    }
+    const double L = std::sqrt(Ss);
+    const double lam = (b / L) / L;
+    lambda[0] = lam;
+    qdd[0] = a0 - lam * u0;
+    qdd[1] = a1 - lam * u1;
+    if (!std::isfinite(qdd[0]) || !std::isfinite(qdd[1]) || !std::isfinite(lam))
+      return Status::NonFinite;
+    return Status::Ok;
+  }
+};
+
 ConstrainedDynamics::ConstrainedDynamics(const RobotModel& model, const Vector& theta,
                                          const HolonomicConstraint& constraint,
                                          const Disturbance* disturbance,
@@ -232,10 +370,17 @@ ConstrainedDynamics::ConstrainedDynamics(const RobotModel& model, const Vector& 
       n_(model.nq()),
       r_(constraint.dim()),
       fixed_(options.fixed_size && n_ <= 7 && r_ <= 3) {
-  if (fixed_)
+  const auto* two_link = dynamic_cast<const TwoLinkModel*>(&model);
+  const auto* table = dynamic_cast<const PlanarWorktable*>(&constraint);
+  if (fixed_ && options.closed_form_two_link && two_link != nullptr && table != nullptr &&
+      n_ == 2 && table->nq() == 2) {
+    kernel_ = std::make_unique<TwoLinkTableKernel>(*this, *two_link, *table);
+    two_link_table_ = true;
+  } else if (fixed_) {
     kernel_ = std::make_unique<SizedKernel<7, 3>>(*this);
-  else
+  } else {
     kernel_ = std::make_unique<SizedKernel<Eigen::Dynamic, Eigen::Dynamic>>(*this);
+  }
 }
 
 ConstrainedDynamics::~ConstrainedDynamics() = default;

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "apfc/constraint/worktable.hpp"
+
 namespace apfc {
 
 ConstrainedReference::ConstrainedReference(const HolonomicConstraint& constraint,
@@ -38,6 +40,49 @@ ConstrainedReference::ConstrainedReference(const HolonomicConstraint& constraint
   }
   for (int i = 0; i < n; ++i)
     if (!fixed_[i]) dep_.push_back(i);
+  table_ = dynamic_cast<const PlanarWorktable*>(&constraint);
+  if (table_ != nullptr && table_->nq() != 2) table_ = nullptr;
+}
+
+void ConstrainedReference::anglesAt(const VectorCRef& q) noexcept {
+  if (have_trig_ && q[0] == trig_q_[0] && q[1] == trig_q_[1]) return;
+  // PlanarWorktable's angles theta_1 = 0 + q1, theta_2 = theta_1 + q2
+  double th = 0.0;
+  th += q[0];
+  c1_ = std::cos(th), s1_ = std::sin(th);
+  th += q[1];
+  c12_ = std::cos(th), s12_ = std::sin(th);
+  trig_q_[0] = q[0], trig_q_[1] = q[1];
+  have_trig_ = true;
+}
+
+void ConstrainedReference::phiAt(const VectorCRef& q) noexcept {
+  if (table_ == nullptr || generic_) return c_.phi(q, *data_, phi_);
+  anglesAt(q);
+  const std::vector<double>& l = table_->lengths();
+  double y = 0.0;
+  y += l[0] * s1_;
+  y += l[1] * s12_;
+  phi_[0] = y - table_->height();
+}
+
+void ConstrainedReference::jacobianAt(const VectorCRef& q) noexcept {
+  if (table_ == nullptr || generic_) return c_.jacobian(q, *data_, J_);
+  anglesAt(q);
+  // PlanarWorktable::jacobian: J_2 = l2 cos theta_2, J_1 = l1 cos theta_1 + J_2
+  table_->jacobian2(c1_, c12_, J_);
+}
+
+void ConstrainedReference::jdotQdAt(const VectorCRef& q, const VectorCRef& qd) noexcept {
+  if (table_ == nullptr || generic_) return c_.jdotQd(q, qd, *data_, jdqd_);
+  anglesAt(q);
+  const std::vector<double>& l = table_->lengths();
+  double thd = 0.0, acc = 0.0;
+  thd += qd[0];
+  acc -= l[0] * s1_ * thd * thd;
+  thd += qd[1];
+  acc -= l[1] * s12_ * thd * thd;
+  jdqd_[0] = acc;
 }
 
 Status ConstrainedReference::complete(VectorRef q, VectorRef qd) noexcept {
@@ -48,7 +93,7 @@ Status ConstrainedReference::complete(VectorRef q, VectorRef qd) noexcept {
   if (s != Status::Ok) return s;
   q_last_ = q;
   // dependent velocities from J_2 qd^2 = -J_1 qd^1
-  c_.jacobian(q, *data_, J_);
+  jacobianAt(q);
   rhs_.setZero();
   for (int i : indep_) rhs_.noalias() -= J_.col(i) * qd[i];
   for (int k = 0; k < static_cast<int>(dep_.size()); ++k) J2_.col(k) = J_.col(dep_[k]);
@@ -74,12 +119,12 @@ Status ConstrainedReference::solveOneDependent(VectorRef q) noexcept {
   constexpr int max_iter = 50;
   const int d = dep_[0];
   for (int it = 0; it <= max_iter; ++it) {
-    c_.phi(q, *data_, phi_);
+    phiAt(q);
     const double phi = phi_[0];
     if (!std::isfinite(phi)) return Status::NonFinite;
     if (std::abs(phi) <= tol) return Status::Ok;
     if (it == max_iter) break;
-    c_.jacobian(q, *data_, J_);
+    jacobianAt(q);
     const double Jd = J_(0, d), a = Jd * Jd;
     if (a <= 0.0) return Status::SingularConstraint;  // the LLT's test (NaN passes it)
     const double L = std::sqrt(a), y = phi / L / L;
@@ -111,7 +156,7 @@ Status ConstrainedReference::evaluate(double t, Reference& ref) noexcept {
   qd_last_ = ref.qd;
   have_last_ = true;
   // dependent accelerations: J_2 qdd^2 = -J_1 qdd^1 - Jdot qd (J2_ and lu_ hold J_2 at ref.q)
-  c_.jdotQd(ref.q, ref.qd, *data_, jdqd_);
+  jdotQdAt(ref.q, ref.qd);
   rhs_ = -jdqd_;
   for (int i : indep_) rhs_.noalias() -= J_.col(i) * ref.qdd[i];
   if (dep_.size() == 1) {

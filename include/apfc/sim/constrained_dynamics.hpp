@@ -34,6 +34,8 @@ struct DynamicsOptions {
   double min_rcond = 1e-12;      // pivot ratio of S's Cholesky factor below which S is singular
   double min_sigma = 1e-9;       // smallest singular value of J accepted (units of J), > 0
   bool fixed_size = true;        // fixed-maximum-size workspace when n <= 7 and r <= 3
+  // with fixed_size, the paper's arm on its worktable (TwoLinkModel, PlanarWorktable) in scalars
+  bool closed_form_two_link = true;
 };
 
 class ConstrainedDynamics {
@@ -63,11 +65,14 @@ class ConstrainedDynamics {
   const Vector& theta() const { return theta_; }
   // The workspace has fixed maximum sizes (see above).
   bool fixedSize() const { return fixed_; }
+  // The solve is the two-link-on-worktable one in scalars (DynamicsOptions::closed_form_two_link).
+  bool twoLinkTable() const { return two_link_table_; }
 
  private:
   struct Kernel;  // the workspace and the solve (.cpp)
   template <int MaxN, int MaxR>
   struct SizedKernel;
+  struct TwoLinkTableKernel;  // the paper's arm on its worktable
 
   const RobotModel& model_;
   Vector theta_;
@@ -76,6 +81,7 @@ class ConstrainedDynamics {
   DynamicsOptions opt_;
   int n_, r_;
   bool fixed_;
+  bool two_link_table_ = false;
   std::unique_ptr<Kernel> kernel_;
 };
 

@@ -19,6 +19,8 @@
 
 namespace apfc {
 
+class PlanarWorktable;
+
 class ConstrainedReference final : public ReferenceGenerator {
  public:
   // independent: indices of the n - r independent joints, in the order of `law`'s coordinates.
@@ -42,6 +44,12 @@ class ConstrainedReference final : public ReferenceGenerator {
 
  private:
   Status solveOneDependent(VectorRef q) noexcept;
+  // Phi, J and Jdot qd (into phi_, J_, jdqd_): the constraint's, or for a two-link worktable its
+  // functions' operations on one sine and cosine of q1 and q1 + q2 kept for the last q
+  void phiAt(const VectorCRef& q) noexcept;
+  void jacobianAt(const VectorCRef& q) noexcept;
+  void jdotQdAt(const VectorCRef& q, const VectorCRef& qd) noexcept;
+  void anglesAt(const VectorCRef& q) noexcept;
 
   const HolonomicConstraint& c_;
   std::vector<int> indep_, dep_;
@@ -53,6 +61,9 @@ class ConstrainedReference final : public ReferenceGenerator {
   double t_last_ = 0.0;
   bool have_last_ = false;
   bool generic_ = false;
+  const PlanarWorktable* table_ = nullptr;  // a two-link worktable (else null)
+  double trig_q_[2] = {0.0, 0.0}, c1_ = 0, s1_ = 0, c12_ = 0, s12_ = 0;
+  bool have_trig_ = false;
   Matrix J_, J2_;
   Eigen::PartialPivLU<Matrix> lu_;
 };
