@@ -51,10 +51,14 @@ ObservabilityFloor observabilityFloor(const RobotModel& model,
   // S^-1 J M^-1 Y (r x l, stacked); the factorizations' storage reused from sample to sample
   Matrix W(N * n, l), M(n, n), Y(n, l), J(r, n), Nk(n, n), MinvJt(n, r), S(r, r);
   Matrix sens(N * r, l);
+  // the products' storage: J J^T, (J J^T)^-1 J, sqrt(dt) Nk Y, M^-1 J^T^T Y (no allocation per
+  // sample; the same products and solves as the expressions they stand for)
+  Matrix JJtM(r, r), X(r, n), NY(n, l), SY(r, l);
   Eigen::LLT<Matrix> Mllt(n);
   Eigen::LDLT<Matrix> JJt(r), Sldlt(r);
   Eigen::SelfAdjointEigenSolver<Matrix> eig(n);
   double mmax = 0.0;
+  const double sdt = std::sqrt(dt);
   for (Eigen::Index k = 0; k < N; ++k) {
     const PathSample& p = path[static_cast<std::size_t>(k)];
     model.mass(theta, p.q, *rd, M);
@@ -63,13 +67,20 @@ ObservabilityFloor observabilityFloor(const RobotModel& model,
     Mllt.compute(M);
     if (Mllt.info() != Eigen::Success) throw std::invalid_argument("observabilityFloor: M not SPD");
     mmax = std::max(mmax, largestEigenvalue(M, eig));
-    JJt.compute(J * J.transpose());
-    Nk = Matrix::Identity(n, n) - J.transpose() * JJt.solve(J);
-    W.middleRows(k * n, n).noalias() = std::sqrt(dt) * Nk * Y * s.asDiagonal();
+    JJtM.noalias() = J * J.transpose();
+    JJt.compute(JJtM);
+    X = J;
+    JJt.solveInPlace(X);
+    Nk.noalias() = J.transpose() * X;  // Nk = I - J^T (J J^T)^-1 J
+    Nk = Matrix::Identity(n, n) - Nk;
+    NY.noalias() = sdt * Nk * Y;
+    W.middleRows(k * n, n).noalias() = NY * s.asDiagonal();
     MinvJt = Mllt.solve(J.transpose());
     S.noalias() = J * MinvJt;
     Sldlt.compute(S);
-    sens.middleRows(k * r, r) = Sldlt.solve(MinvJt.transpose() * Y);
+    SY.noalias() = MinvJt.transpose() * Y;
+    Sldlt.solveInPlace(SY);
+    sens.middleRows(k * r, r) = SY;
   }
 
   // cutoff from the encoder noise
