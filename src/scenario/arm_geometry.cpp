@@ -81,6 +81,22 @@ namespace {
 // planar arm of three joints, whose J_p has a zero row: the decomposition then).
 template <typename Impl>
 bool gramMap(Impl& m) {
+  if (m.Jp.cols() == 2 && m.J.rows() == 1) {
+    // n = 2, r = 1 in scalars (no temporaries): G = J_p^T J_p = L L^T, z = G^-1 J^T, F = J_p z
+    const auto a = m.Jp.col(0), b = m.Jp.col(1);
+    const double g00 = a.dot(a), g10 = b.dot(a), g11 = b.dot(b);
+    if (!(g00 > 0.0)) return false;
+    const double L00 = std::sqrt(g00), L10 = g10 / L00, x = g11 - L10 * L10;
+    if (!(x > 0.0)) return false;
+    const double L11 = std::sqrt(x);
+    if (!(std::min(L00, L11) > 1e-3 * std::max(L00, L11))) return false;
+    double z0 = m.J(0, 0) / L00, z1 = (m.J(0, 1) - L10 * z0) / L11;
+    z1 /= L11;
+    z0 = (z0 - L10 * z1) / L00;
+    m.JpTJt.resize(3, 1);
+    m.JpTJt.col(0) = a * z0 + b * z1;
+    return true;
+  }
   using Small = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
   const Eigen::Index n = m.Jp.cols();
   const bool wide = n <= 3;
