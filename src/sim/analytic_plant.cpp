@@ -1,5 +1,6 @@
 #include "apfc/sim/analytic_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "apfc/constraint/worktable.hpp"
@@ -94,6 +95,7 @@ AnalyticPlant::AnalyticPlant(ConstrainedDynamics& dynamics, const IntegratorOpti
     post_ = [this, proj](OdeIntegrator::State& x, double) mutable {
       return project_ ? proj.project(x.data(), x.data() + 2) : Status::Ok;
     };
+    scalar_rk4_ = integrator.kind == IntegratorOptions::Kind::Rk4;
     return;
   }
   post_ = [this](OdeIntegrator::State& x, double) {
@@ -112,8 +114,52 @@ Status AnalyticPlant::reset(double t0, const Vector& q0, const Vector& qd0) {
   return Status::Ok;
 }
 
+Status AnalyticPlant::advanceScalar(double dt) {
+  // OdeIntegrator::integrate's RK4 steps from t0 to t1
+  const double t0 = t_, t1 = t_ + dt, span = t1 - t0;
+  const long nsteps = std::max(1L, static_cast<long>(std::ceil(span / integ_.options().dt - 1e-9)));
+  const double h = span / static_cast<double>(nsteps);
+  // odeint's runge_kutta4 coefficients (explicit_generic_rk)
+  const double a = 1.0 / 2.0, b0 = 1.0 / 6.0, b1 = 1.0 / 3.0, c1 = 1.0 / 2.0;
+  double x[4] = {q_[0], q_[1], qd_[0], qd_[1]}, xt[4], k0[4], k1[4], k2[4], k3[4];
+  Status status = Status::Ok;
+  auto f = [&](const double* s, double* ds, double t) {
+    ds[0] = s[2];
+    ds[1] = s[3];
+    const Eigen::Map<const Eigen::Vector2d> q(s), qd(s + 2);
+    Eigen::Map<Eigen::Vector2d> qdd(ds + 2);
+    const Status st = dyn_.solve(t, q, qd, tau_, qdd, lambda_);
+    if (st != Status::Ok && status == Status::Ok) status = st;
+  };
+  double t = t0;
+  for (long k = 0; k < nsteps; ++k) {
+    f(x, k0, t);
+    for (int i = 0; i < 4; ++i) xt[i] = 1.0 * x[i] + (h * a) * k0[i];
+    f(xt, k1, t + c1 * h);
+    for (int i = 0; i < 4; ++i) xt[i] = 1.0 * x[i] + (h * 0.0) * k0[i] + (h * a) * k1[i];
+    f(xt, k2, t + c1 * h);
+    for (int i = 0; i < 4; ++i)
+      xt[i] = 1.0 * x[i] + (h * 0.0) * k0[i] + (h * 0.0) * k1[i] + (h * 1.0) * k2[i];
+    f(xt, k3, t + 1.0 * h);
+    for (int i = 0; i < 4; ++i)
+      x[i] = 1.0 * x[i] + (h * b0) * k0[i] + (h * b1) * k1[i] + (h * b1) * k2[i] + (h * b0) * k3[i];
+    t = (k + 1 == nsteps) ? t1 : t0 + static_cast<double>(k + 1) * h;
+    ++scalar_steps_;
+    if (status != Status::Ok) break;
+    std::copy(x, x + 4, x_.begin());
+    status = post_(x_, t);
+    std::copy(x_.begin(), x_.begin() + 4, x);
+    if (status != Status::Ok) break;
+  }
+  q_ << x[0], x[1];
+  qd_ << x[2], x[3];
+  t_ += dt;
+  return status;
+}
+
 Status AnalyticPlant::advance(double dt, const VectorCRef& tau) {
   tau_ = tau;
+  if (scalar_rk4_) return advanceScalar(dt);
   Eigen::Map<Vector>(x_.data(), n_) = q_;
   Eigen::Map<Vector>(x_.data() + n_, n_) = qd_;
   const Status s = integ_.integrate(x_, t_, t_ + dt, rhs_, post_);

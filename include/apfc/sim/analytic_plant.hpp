@@ -23,10 +23,13 @@ class AnalyticPlant final : public Plant {
   const Vector& qd() const override { return qd_; }
   Status multipliers(const VectorCRef& tau, VectorRef lambda) override;
   double constraintResidual() override { return projector_.residual(q_); }
-  long steps() const override { return integ_.steps(); }
+  long steps() const override { return integ_.steps() + scalar_steps_; }
   std::string name() const override { return "analytic"; }
 
  private:
+  // the two-link on its table with RK4: Odeint's RK4 (its stages and sums in its order) written
+  // out on the four states, with the scalar solve and projection (the same bits)
+  Status advanceScalar(double dt);
   ConstrainedDynamics& dyn_;
   int n_;
   bool project_;
@@ -37,6 +40,8 @@ class AnalyticPlant final : public Plant {
   OdeIntegrator::State x_;
   OdeIntegrator::Rhs rhs_;
   OdeIntegrator::PostStep post_;
+  bool scalar_rk4_ = false;
+  long scalar_steps_ = 0;
 };
 
 }  // namespace apfc
