@@ -16,7 +16,10 @@
 // are the same code (one template, SizedKernel in the .cpp); DynamicsOptions::fixed_size = false
 // forces the dynamic one (bench_core's baseline). The last solve's inputs and outputs are kept: a
 // call with the same (t, q, qd, tau), as the first RK4 stage after the multipliers of the same
-// state, returns them without solving again.
+// state, returns them without solving again. The paper's arm on its table (TwoLinkModel on a
+// two-link PlanarWorktable) is solved in scalars from one sine and cosine per angle, with the
+// sized kernel's operations (the same bits; DynamicsOptions::closed_form_two_link = false: the
+// sized kernel, bench_core's baseline).
 #pragma once
 
 #include <Eigen/Cholesky>
