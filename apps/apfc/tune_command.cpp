@@ -49,7 +49,9 @@ std::string tuningYaml(const TuningResult& t, bool composite) {
   if (composite) {
     os << "  composite: {gain: " << t.composite_gain << ", filter_bandwidth: " << t.filter_bandwidth
        << ", metric: " << (t.composite_least_squares ? "least_squares" : "plain")
-       << ", forgetting: " << t.composite_forgetting << ", cutoff: " << t.composite_cutoff << "}\n";
+       << ", forgetting: " << t.composite_forgetting << ", cutoff: " << t.composite_cutoff
+       << ", cutoff_start: " << t.composite_cutoff_start
+       << ", cutoff_time: " << t.composite_cutoff_time << "}\n";
   }
   return os.str();
 }
@@ -59,6 +61,8 @@ int tuneCommand(const Scenario& s, std::ostream& out) {
     TuningResult t = designGains(tuningProblem(s));
     // the metric in effect with its forgetting and cutoff: the file's, else the designed
     t.composite_cutoff = s.paper.composite.cutoff;
+    t.composite_cutoff_start = s.paper.composite.cutoff_start;
+    t.composite_cutoff_time = s.paper.composite.cutoff_time;
     t.composite_forgetting = s.paper.composite.forgetting;
     t.composite_least_squares = s.paper.composite.least_squares;
     const bool composite = s.paper.adaptation == AdaptationLaw::Composite ||

@@ -20,8 +20,9 @@ namespace apfc::cli {
 TuningProblem tuningProblem(const Scenario& s);
 
 // The YAML text of a design, indented to paste into a controller block: K_v, P, eps_min, Gamma1
-// and, for a composite law, composite {gain, filter_bandwidth, metric, forgetting, cutoff}, at
-// full precision (pasted back, the run's gains are the same doubles); the margins as comments.
+// and, for a composite law, composite {gain, filter_bandwidth, metric, forgetting, cutoff,
+// cutoff_start, cutoff_time}, at full precision (pasted back, the run's gains are the same
+// doubles); the margins as comments.
 std::string tuningYaml(const TuningResult& t, bool composite = true);
 
 // Designs the gains of s and prints them to out; 0 on success, 2 when the design fails (message on

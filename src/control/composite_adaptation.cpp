@@ -34,8 +34,8 @@ CompositeAdaptation::CompositeAdaptation(const RobotModel& model,
   diagonal_ = Gamma1_inv_.isDiagonal(0.0);
   Gamma1_inv_diag_ = Gamma1_inv_.diagonal();
   if (prm_.least_squares && prm_.gain > 0.0) {
-    metric_ =
-        std::make_unique<CompositeMetric>(l_, prm_.filter_bandwidth, prm_.forgetting, prm_.cutoff);
+    metric_ = std::make_unique<CompositeMetric>(l_, prm_.filter_bandwidth, prm_.forgetting,
+                                                prm_.cutoff, prm_.cutoff_start, prm_.cutoff_time);
     De_ = (prm_.filter_bandwidth / prm_.gain) * Gamma1;
   }
 }

@@ -10,11 +10,15 @@ constexpr double kGrid = 0.01;  // record grid [s] (the identifiability record's
 
 }  // namespace
 
-CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double cutoff)
+CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double cutoff,
+                                 double cutoff_start, double cutoff_time)
     : l_(l),
       rate_(rate),
       beta_(forgetting),
-      rho_(cutoff),
+      rho_f_(cutoff),
+      rho0_(cutoff_time > 0.0 ? cutoff_start : cutoff),
+      T_rho_(cutoff_time),
+      rho_(rho0_),
       R_(Matrix::Zero(l, l)),
       A_(Matrix::Zero(l, l)),
       pv_(Vector::Zero(l)),
@@ -26,6 +30,7 @@ void CompositeMetric::reset(double t0) noexcept {
   R_.setZero();
   w_ = 0.0;
   w0_ = 1.0 / rate_;
+  rho_ = rho0_;
   have_ = false;
 }
 
@@ -37,6 +42,8 @@ void CompositeMetric::record(double t, const MatrixCRef& Yf) noexcept {
   w_ = decay * w_ + kGrid;
   w0_ *= std::exp(-rate_ * kGrid);
   t_next_ = t + kGrid;
+  // the cutoff's schedule at the record's time
+  if (T_rho_ > 0.0) rho_ = rho_f_ + (rho0_ - rho_f_) * std::exp(-(t - t0_) / T_rho_);
 }
 
 bool CompositeMetric::refresh(const MatrixCRef& De) noexcept {

@@ -97,8 +97,8 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
     lf_ = composite->filter_bandwidth;
     tpf_ = std::make_unique<TangentPredictionFilter>(model, constraint, lf_);
     if (composite->least_squares && k_e_ > 0.0) {
-      metric_ =
-          std::make_unique<CompositeMetric>(l_, lf_, composite->forgetting, composite->cutoff);
+      metric_ = std::make_unique<CompositeMetric>(l_, lf_, composite->forgetting, composite->cutoff,
+                                                  composite->cutoff_start, composite->cutoff_time);
       De_ = Matrix::Zero(l_, l_);
     }
   }

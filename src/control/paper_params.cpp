@@ -75,7 +75,11 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
        "composite, least_squares: forgetting rate of the Gram average (0: since the start)."},
       {"composite.cutoff", "number", defaultText(d.composite.cutoff), "", "(0, 1e6]",
        "composite, least_squares: the relative eigenvalue below which a direction keeps the "
-       "plain law's pace."},
+       "plain law's pace (the schedule's final value when composite.cutoff_time > 0)."},
+      {"composite.cutoff_start", "number", defaultText(d.composite.cutoff_start), "", "(0, 1e6]",
+       "composite, least_squares: the cutoff at the start, decaying to composite.cutoff."},
+      {"composite.cutoff_time", "number", defaultText(d.composite.cutoff_time), "s", "[0, 1e6]",
+       "composite, least_squares: time constant of the cutoff's schedule (0: constant)."},
       {"natural.gamma", "vector", "(from Gamma1)", "", "> 0",
        "natural: weight of each link's divergence, then of each extra parameter (L + E; a "
        "scalar: all); default Gamma1_mm theta_hat0_m^2 per link (its mass entry)."},
@@ -167,6 +171,8 @@ std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) 
   noteRange(bad, "composite.filter_bandwidth", composite.filter_bandwidth);
   noteRange(bad, "composite.forgetting", composite.forgetting);
   noteRange(bad, "composite.cutoff", composite.cutoff);
+  noteRange(bad, "composite.cutoff_start", composite.cutoff_start);
+  noteRange(bad, "composite.cutoff_time", composite.cutoff_time);
   noteRange(bad, "inertia_floor", inertia_floor);
   if (theta_min.size() != 0 || theta_max.size() != 0) {
     if (theta_min.size() != l) note(bad, "theta_min", "expected " + std::to_string(l) + " entries");

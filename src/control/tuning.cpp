@@ -180,6 +180,17 @@ TuningMargins margins(const TuningProblem& p, const PathData& d, const MatrixCRe
   return m;
 }
 
+// The reference's period: the first return of q_d towards its start, i.e. the first local minimum
+// of |q_d(t) - q_d(0)| after its first local maximum; the path's length when it never returns.
+double pathPeriod(const TuningProblem& p) {
+  const std::size_t m = p.path.size();
+  auto dist = [&p](std::size_t k) { return (p.path[k].q - p.path[0].q).norm(); };
+  std::size_t k = 1;
+  while (k + 1 < m && !(dist(k) > dist(k - 1) && dist(k) >= dist(k + 1))) ++k;  // the maximum
+  while (k + 1 < m && !(dist(k) < dist(k - 1) && dist(k) <= dist(k + 1))) ++k;  // the return
+  return static_cast<double>(k + 1 < m ? k : m) * p.path_dt;
+}
+
 }  // namespace
 
 TuningMargins checkGains(const TuningProblem& problem, const MatrixCRef& K_v, const MatrixCRef& P,
@@ -310,7 +321,14 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
   for (const Matrix& M : d.M) m_max = std::max(m_max, largestEigenvalue(M));
   const double sigma_tau = t.filter_bandwidth * m_max * std::sqrt(2.0) * p.encoder_noise / p.Ts;
   const double T_run = static_cast<double>(d.M.size()) * p.path_dt;
-  t.composite_cutoff = CompositeAdaptationParams{}.cutoff;
+  // the cutoff's start-up schedule (docs/tuning.md, "The cutoff's schedule"): the start's
+  // tracking transient meets the cutoff rho_0, the slow weak directions the final rho_f once the
+  // record has seen a quarter of the motion (the reference's tangent turned through 90 degrees);
+  // constant (T = 0) when rho_0 = rho_f, the default
+  t.composite_cutoff = o.cutoff_final;
+  t.composite_cutoff_start = o.cutoff_start;
+  t.composite_cutoff_time =
+      o.cutoff_start != o.cutoff_final ? o.cutoff_period_fraction * pathPeriod(p) : 0.0;
   t.composite_forgetting = CompositeAdaptationParams{}.forgetting;
   if (p.param_error > 0.0 && Lambda_t > 0.0) {
     const double sigma_c = sigma_tau * std::sqrt(p.Ts) / p.param_error;

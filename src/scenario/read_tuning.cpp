@@ -167,7 +167,16 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
     rd.record("controller.composite.metric", metric);
     p.composite.least_squares = metric == "least_squares";
     p.composite.forgetting = rd.unchecked("controller.composite.forgetting");
-    p.composite.cutoff = rd.unchecked("controller.composite.cutoff");
+    // the cutoff's schedule: designed with the gains (tuning auto), the file's keys win
+    auto cutoff = [&](const char* key, double designed) {
+      const std::string k = std::string("controller.composite.") + key;
+      if (!design || !p.composite.least_squares || rd.has(k)) return rd.unchecked(k);
+      rd.record(k, designed);
+      return designed;
+    };
+    p.composite.cutoff = cutoff("cutoff", g.composite_cutoff);
+    p.composite.cutoff_start = cutoff("cutoff_start", g.composite_cutoff_start);
+    p.composite.cutoff_time = cutoff("cutoff_time", g.composite_cutoff_time);
   }
   if (!have_problem) return;
 

@@ -1,8 +1,8 @@
 // The composite term normalised per direction (control/composite_metric.hpp): on a linear
 // regression whose singular values spread over 1e3, every direction's error decays at the designed
 // rate omega_a where the plain composite term leaves the weak one still; P^-1 stays symmetric
-// positive definite and between its bounds; in the natural law the pseudo-inertias stay positive
-// definite with the normalised term.
+// positive definite and between its bounds; the cutoff follows its start-up schedule; in the
+// natural law the pseudo-inertias stay positive definite with the normalised term.
 #include "apfc/control/composite_metric.hpp"
 
 #include <gtest/gtest.h>
@@ -121,6 +121,38 @@ TEST(CompositeMetric, InverseGainStaysSymmetricPositiveDefiniteAndBounded) {
   Vector w = Vector::Ones(l);
   ASSERT_TRUE(metric.apply(w));
   EXPECT_LT((w - expect).norm(), 1e-9 * expect.norm());
+}
+
+TEST(CompositeMetric, CutoffFollowsItsStartUpSchedule) {
+  // rho(t) = rho_f + (rho_0 - rho_f) e^(-t / T): a direction no data reach has P^-1 = rho(t) D_e
+  // once the start term is forgotten, so the unseen direction's gain is bounded by D_e^-1 / rho_0
+  // at the start and rises to D_e^-1 / rho_f; without a time constant the cutoff stays rho_f
+  const int l = 2;
+  const double rho_f = 1e-4, rho_0 = 1e-3, T = 1.0;
+  CompositeMetric scheduled(l, 25.0, 0.05, rho_f, rho_0, T), constant(l, 25.0, 0.05, rho_f);
+  const Matrix De = Matrix::Identity(l, l);
+  scheduled.reset(0.0);
+  constant.reset(0.0);
+  EXPECT_EQ(scheduled.cutoff(), rho_0);
+  Matrix W(1, l);
+  W << 1.0, 0.0;  // the second direction never seen
+  for (int k = 0; k <= 400; ++k) {
+    const double t = 0.01 * k;
+    for (CompositeMetric* m : {&scheduled, &constant}) {
+      ASSERT_TRUE(m->due(t));
+      m->record(t, W);
+      ASSERT_TRUE(m->refresh(De));
+    }
+    const double rho = rho_f + (rho_0 - rho_f) * std::exp(-t / T);
+    EXPECT_NEAR(scheduled.cutoff(), rho, 1e-15) << "t " << t;
+    EXPECT_EQ(constant.cutoff(), rho_f);
+    if (t < 1.0) continue;  // the start term e^(-25 t) / 25 forgotten
+    EXPECT_NEAR(scheduled.inverseGain()(1, 1), rho, 1e-6 * rho) << "t " << t;
+    EXPECT_NEAR(constant.inverseGain()(1, 1), rho_f, 1e-6 * rho_f) << "t " << t;
+  }
+  // after four time constants within 2 % of rho_f above it
+  EXPECT_LT(scheduled.cutoff(), rho_f + 0.02 * (rho_0 - rho_f) + 1e-12);
+  EXPECT_GT(scheduled.cutoff(), rho_f);
 }
 
 TEST(CompositeMetric, NaturalLawKeepsThePseudoInertiasPositiveDefinite) {

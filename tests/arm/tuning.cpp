@@ -1,6 +1,6 @@
 // Gains designed from the model (control/tuning.hpp): on random arms and their tasks the designed
 // gains satisfy the sampled loop's margins, and explicit gains that violate them are detected
-// with the margin's number.
+// with the margin's number; the cutoff's schedule takes its time from the reference's period.
 #include "apfc/control/tuning.hpp"
 
 #include <gtest/gtest.h>
@@ -117,6 +117,23 @@ TEST(Tuning, HarmonicMeanShapeLiftsTheBandwidthOfATurningWrist) {
   EXPECT_GT(g.omega_v, 5.0 * omega_m0);
   EXPECT_TRUE(g.margins.stable()) << g.margins.violation();
   EXPECT_LE(g.margins.bound, 1.0 + 1e-9);
+}
+
+TEST(Tuning, CutoffScheduleTakesAQuarterOfTheReferencesPeriod) {
+  // two laps: the reference first returns to its start after one period, and the schedule's time
+  // constant is a quarter of it; the default design keeps the cutoff constant (T = 0)
+  auto t = makeTask(4, 1e-3);
+  TuningProblem& p = t->problem;
+  const std::size_t N = p.path.size();
+  p.path_dt = t->arm.period / static_cast<double>(N);
+  for (std::size_t k = 0; k < N; ++k) p.path.push_back(p.path[k]);
+  TuningOptions o;
+  EXPECT_EQ(designGains(p, o).composite_cutoff_time, 0.0);
+  o.cutoff_final = 1e-4;
+  const TuningResult g = designGains(p, o);
+  EXPECT_NEAR(g.composite_cutoff_time, 0.25 * t->arm.period, 1e-9);
+  EXPECT_EQ(g.composite_cutoff, 1e-4);
+  EXPECT_EQ(g.composite_cutoff_start, 1e-3);
 }
 
 TEST(Tuning, ExplicitGainsThatViolateTheMarginAreDetected) {

@@ -94,8 +94,8 @@ TEST(TuningAuto, SummaryHasTheTuningBlockAndTheFloor) {
 TEST(TuningAuto, TunesOutputPastedBackReproducesTheRunsGains) {
   // `apfc tune` on a file without gains (natural composite law, the least-squares metric), its
   // YAML pasted into the controller block: every gain explicit, the same doubles as designed,
-  // and the metric with its forgetting and cutoff kept (a named composite.gain alone selects the
-  // plain metric)
+  // and the metric with its forgetting and cutoff schedule kept (a named composite.gain alone
+  // selects the plain metric)
   const rbd::RandomArm arm = rbd::randomArm(3);
   const auto dir = std::filesystem::temp_directory_path() / "apfc_tuning_auto";
   std::filesystem::create_directories(dir);
@@ -113,6 +113,7 @@ TEST(TuningAuto, TunesOutputPastedBackReproducesTheRunsGains) {
   EXPECT_NE(yaml.str().find("metric: least_squares"), std::string::npos) << yaml.str();
   EXPECT_NE(yaml.str().find("cutoff: "), std::string::npos);
   EXPECT_NE(yaml.str().find("forgetting: "), std::string::npos);
+  EXPECT_NE(yaml.str().find("cutoff_time: "), std::string::npos);
   std::ofstream(dir / "tune_1.yaml") << head << yaml.str() << tail;
   const auto b = loadScenario((dir / "tune_1.yaml").string(), sets);
   EXPECT_EQ(b->values["controller"]["tuning_design"]["designed"].size(), 0u);
@@ -127,6 +128,8 @@ TEST(TuningAuto, TunesOutputPastedBackReproducesTheRunsGains) {
   EXPECT_EQ(a->paper.composite.least_squares, b->paper.composite.least_squares);
   EXPECT_EQ(a->paper.composite.forgetting, b->paper.composite.forgetting);
   EXPECT_EQ(a->paper.composite.cutoff, b->paper.composite.cutoff);
+  EXPECT_EQ(a->paper.composite.cutoff_start, b->paper.composite.cutoff_start);
+  EXPECT_EQ(a->paper.composite.cutoff_time, b->paper.composite.cutoff_time);
   EXPECT_TRUE(b->warnings.empty()) << b->warnings.front();
 }
 

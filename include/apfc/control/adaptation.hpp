@@ -63,8 +63,13 @@ struct CompositeAdaptationParams {
   double forgetting = 0.05;
   // Its cutoff rho, finite, > 0: the generalised eigenvalue (against the plain law's metric, the
   // strongest direction at about 1) below which a direction stays at the plain law's pace.
-  // Scenario key composite.cutoff.
+  // With cutoff_time > 0 it is the final value of a start-up schedule (composite_metric.hpp),
+  // rho(t) = cutoff + (cutoff_start - cutoff) e^(-(t - t0) / cutoff_time); designed with
+  // controller.tuning: auto (docs/tuning.md). Scenario keys composite.cutoff,
+  // composite.cutoff_start (finite, > 0) and composite.cutoff_time [s] (finite, >= 0; 0: constant).
   double cutoff = 1e-3;
+  double cutoff_start = 1e-3;
+  double cutoff_time = 0.0;
 };
 
 // The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);

@@ -18,6 +18,12 @@
 // time constant of the plain law's metric, forgotten with the data) makes the first samples the
 // plain law. P is bounded: rho D_e <= P^-1 <= (lambda_max(G_bar) + rho) D_e.
 //
+// The cutoff's start-up schedule (docs/tuning.md, "The cutoff's schedule"): with a time T > 0,
+//   rho(t) = rho_f + (rho_0 - rho_f) e^(-(t - t0) / T),
+// so that the start's tracking transient, which excites directions the record has not seen yet,
+// meets P <= D_e^-1 / rho_0 along them, and the slow weak directions the small final cutoff rho_f
+// once the record has seen the motion. T = 0: the constant rho_f.
+//
 // Cost: R is updated on a 10 ms grid of the evaluations (a rank-n update, O(n l^2)) and P^-1
 // factorised there (O(l^3 / 3), one Cholesky of l x l), so the sample that records costs that once
 // in ten; every sample applies P by the factor's two triangular solves (O(l^2), written out on the
@@ -33,10 +39,14 @@ namespace apfc {
 
 class CompositeMetric {
  public:
-  // l parameters, rate omega_a [1/s] > 0, forgetting beta [1/s] >= 0, cutoff rho > 0.
-  CompositeMetric(int l, double rate, double forgetting, double cutoff);
+  // l parameters, rate omega_a [1/s] > 0, forgetting beta [1/s] >= 0, final cutoff rho_f > 0,
+  // start cutoff rho_0 > 0 and its time constant T [s] >= 0 (0: the constant rho_f).
+  CompositeMetric(int l, double rate, double forgetting, double cutoff, double cutoff_start = 0.0,
+                  double cutoff_time = 0.0);
 
   double rate() const { return rate_; }
+  // The cutoff the next refresh uses (rho(t) at the last record).
+  double cutoff() const { return rho_; }
   // An empty record at t0 (P = D_e^-1 / (1 + rho) at the first refresh).
   void reset(double t0) noexcept;
   // Whether the record grid has a step due at t (then call record()).
@@ -56,7 +66,7 @@ class CompositeMetric {
 
  private:
   int l_;
-  double rate_, beta_, rho_;
+  double rate_, beta_, rho_f_, rho0_, T_rho_, rho_;
   double t0_ = 0.0, t_next_ = 0.0, w_ = 0.0, w0_ = 0.0;
   Matrix R_, A_;  // forgetting Gram record, P^-1 (lower triangle)
   Vector pv_;     // P v (l)

@@ -53,6 +53,14 @@ struct TuningOptions {
   double adaptation_ratio_gravity = 0.5;  // omega_a / omega_v when the weight dominates, > 0
   double floor_fraction = 0.1;  // parameter scale floor within its kind and link, in (0, 1]
   double torque_floor = 1e-3;   // relative torque resolution for the scale floor, > 0
+  // The least-squares metric's cutoff schedule rho_f + (rho_0 - rho_f) e^(-t / T), T a fraction of
+  // the reference's period (its first return; the path's length without one). Designed constant
+  // (rho_0 = rho_f, T = 0): on the 50 arms no schedule measured removed a miss without adding one
+  // (docs/tuning.md, "The cutoff's schedule"; 1e-3 -> 1e-4 over a quarter period: 28 off, 16, 37,
+  // 47 on pass, 42 and 48 on fail).
+  double cutoff_final = 1e-3;            // rho_f, > 0
+  double cutoff_start = 1e-3;            // rho_0, > 0
+  double cutoff_period_fraction = 0.25;  // T over the reference's period, > 0
 };
 
 // The sampled loop's margins of a set of gains.
@@ -80,9 +88,11 @@ struct TuningResult {
   double filter_bandwidth = 0.0;  // lambda_f [1/s]
   // The least-squares metric's cutoff derived as the observability floor's (docs/tuning.md,
   // "The metric's cutoff"): sigma_c^2 / (T Lambda_t), sigma_c = sigma_tau sqrt(T_s) / delta.
-  // Reported, not used: the metric keeps composite_cutoff.
+  // Reported, not used: the metric's cutoff is the schedule below.
   double cutoff_noise = 0.0;
-  double composite_cutoff = 0.0;        // the metric's cutoff rho (composite.cutoff)
+  double composite_cutoff = 0.0;        // the metric's final cutoff rho_f (composite.cutoff)
+  double composite_cutoff_start = 0.0;  // its start rho_0 (composite.cutoff_start)
+  double composite_cutoff_time = 0.0;   // its time constant T [s] (composite.cutoff_time)
   double composite_forgetting = 0.0;    // its forgetting rate beta [1/s] (composite.forgetting)
   bool composite_least_squares = true;  // the metric: least_squares (designed) or plain
   TuningMargins margins;
