@@ -69,7 +69,10 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // ten misses"): slow weak directions, passed by a smaller cutoff (28 off, 16, 28, 37, 47 on); the
 // least-squares gain on the start's transient, worse with a smaller cutoff (44 off, 10, 15 on);
 // slower than the run (2 on: 0.098 N over the second half of 24 s); 37 off, whose floor takes
-// 0.107 of its 0.25 N. No single cutoff removes a miss without adding one (1e-4: arm 15 off).
+// 0.107 of its 0.25 N. No single cutoff removes a miss without adding one (1e-4: arm 15 off), nor
+// does a start-up schedule of it (docs/tuning.md, "The cutoff's schedule"; the best, 1e-3 -> 1e-4
+// over a quarter lap, passes 28 off, 16, 37, 47 on and fails 42 and 48 on), so the design keeps
+// the constant cutoff and this list.
 const std::set<std::pair<int, bool>> kKnownMisses = {
     {28, false}, {37, false}, {44, false}, {2, true},  {10, true},
     {15, true},  {16, true},  {28, true},  {37, true}, {47, true}};
