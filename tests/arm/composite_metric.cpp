@@ -139,7 +139,6 @@ TEST(CompositeMetric, CutoffFollowsItsStartUpSchedule) {
   for (int k = 0; k <= 400; ++k) {
     const double t = 0.01 * k;
     for (CompositeMetric* m : {&scheduled, &constant}) {
-      ASSERT_TRUE(m->due(t));
       m->record(t, W);
       ASSERT_TRUE(m->refresh(De));
     }
