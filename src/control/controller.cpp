@@ -12,7 +12,8 @@ SampledController::SampledController(Controller& controller, double period)
       z_(controller.stateSize()),
       zdot_(controller.stateSize()),
       theta_keep_(controller.numParameters()),
-      qd_last_(Vector::Zero(controller.nq())) {
+      qd_last_(Vector::Zero(controller.nq())),
+      outputs_checked_(controller.checksFiniteOutputs()) {
   c_.initialState(0.0, z_);
 }
 
@@ -87,7 +88,7 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
   t_prev_ = t;
   have_prev_ = true;
 
-  if (!q.allFinite() || !qd.allFinite()) {
+  if (!allEntriesFinite(q, qd)) {
     faults_.nonfinite_measurement = true;
     ++counters_.nonfinite_measurements;
     safeTorque(tau);
@@ -97,7 +98,7 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
   // events due at or before t (tolerance: a millionth of a sample)
   while (c_.nextEventTime() <= t + 1e-6 * h_) c_.applyEvent(z_);
   const Status s = c_.evaluate(t, q, qd, ref, z_, tau, zdot_);
-  if (s != Status::Ok || !tau.allFinite() || !zdot_.allFinite()) {
+  if (s != Status::Ok || (!outputs_checked_ && !allEntriesFinite(tau, zdot_))) {
     faults_.law_failed = true;
     ++counters_.law_failures;
     safeTorque(tau);

@@ -3,55 +3,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "apfc/control/composite_adaptation.hpp"
-#include "apfc/control/inertia_floor.hpp"
-#include "apfc/control/natural_adaptation_law.hpp"
 #include "apfc/control/paper_controller_failure.hpp"
-#include "apfc/estimation/blend_source.hpp"
-#include "apfc/estimation/filtered_source.hpp"
-#include "apfc/estimation/measured_source.hpp"
-#include "apfc/estimation/model_multiplier_source.hpp"
-#include "apfc/estimation/observer_source.hpp"
 #include "apfc/estimation/taylor_source.hpp"
 
 namespace apfc {
-
-namespace {
-
-// the model multiplier of the current or the held torque, filtered when time_constant > 0
-std::unique_ptr<MultiplierSource> modelMultiplier(const RobotModel& model,
-                                                  const HolonomicConstraint& constraint,
-                                                  const ModelMultiplierParams& p) {
-  std::unique_ptr<MultiplierSource> raw;
-  if (p.torque == MultiplierTorque::Held)
-    raw = std::make_unique<HeldTorqueMultiplier>(model, constraint);
-  else
-    raw = std::make_unique<CurrentTorqueMultiplier>(model, constraint);
-  if (p.time_constant <= 0.0) return raw;
-  return std::make_unique<FilteredSource>(constraint.dim(), model.nq(), p.time_constant,
-                                          std::move(raw));
-}
-
-std::unique_ptr<MultiplierSource> source(const RobotModel& model,
-                                         const HolonomicConstraint& constraint,
-                                         const PaperControllerParams& p, MultiplierEstimator e) {
-  const int r = constraint.dim();
-  switch (e) {
-    case MultiplierEstimator::Taylor:
-      return std::make_unique<TaylorSource>(r, p.taylor, p.K_f, p.Gamma3);
-    case MultiplierEstimator::ModelMultiplier:
-      return modelMultiplier(model, constraint, p.model_multiplier);
-    case MultiplierEstimator::MomentumObserver:
-      return std::make_unique<ObserverSource>(model, constraint, p.momentum_observer);
-    case MultiplierEstimator::Measured:
-      return std::make_unique<MeasuredSource>(r);
-    case MultiplierEstimator::Blend:
-      break;
-  }
-  throw std::invalid_argument(std::string("blend.source: cannot be ") + toString(e));
-}
-
-}  // namespace
 
 // The fixed-size path: the law's fixed-size workspace and the parts' gains and scratch at fixed
 // maximum sizes (all below 8: products written out inline) or at exact ones, run by the same
@@ -63,6 +18,9 @@ struct PaperController::FixedPath {
                           const Reference& ref, const VectorCRef& z, const Block& adapt,
                           const Block& src, const Block& eps, VectorRef tau,
                           VectorRef zdot) noexcept = 0;
+  // advance() of the two parts, called on their final types (no virtual call)
+  virtual void advanceParts(double h, const VectorCRef& zdot, VectorRef z, const Block& adapt,
+                            const Block& src) const noexcept = 0;
   virtual const Vector& lambdaHat() const = 0;
   virtual const Vector& lambdaDesired() const = 0;
   virtual Vector& actuatorTorque() = 0;
@@ -78,7 +36,7 @@ template <class Work>
 void lawSignalsOf(const Work& d, int r, VectorRef out) {
   out[0] = d.eps;
   out[1] = d.rho;
-  out[2] = d.xb2.norm();
+  out[2] = d.xb2_norm;  // |xb2| of eq. 32, as the law computed it
   out[3] = d.du.norm();
   out.segment(4, r) = d.Jxb2;
 }
@@ -95,45 +53,61 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
   static constexpr int kN = Work::VecN::MaxRowsAtCompileTime;
   static constexpr int kR = Work::VecR::MaxRowsAtCompileTime;
   static constexpr int kL = Work::MatNL::MaxColsAtCompileTime;
+  // r and p at compile time on the exact sizes (else Eigen::Dynamic: the source's own)
+  static constexpr int kRx = Work::VecR::SizeAtCompileTime;
+  static constexpr int kRpx = Vec<Rp>::SizeAtCompileTime;
+  static constexpr int kPx = kRx > 0 && kRpx > 0 ? kRpx / kRx : Eigen::Dynamic;
 
-  FixedPathOf(const PaperLaw& law, TaylorSource& source, const GradientAdaptation& gradient)
+  FixedPathOf(const PaperLaw& law, TaylorSource& source, const GradientAdaptation& adaptation)
       : work(law),
         taylor(source),
+        gradient(adaptation),
         K_f(source.gainKf()),
         Gamma3_inv(source.inverseGamma3()),
-        Gamma1_inv(gradient.inverseGamma1()),
+        Gamma1_inv(adaptation.inverseGamma1()),
         Kfxb2(Vec<kN>::Zero(law.nq())),
         s(Vec<kR>::Zero(law.numMultipliers())),
         wts(Vec<Rp>::Zero(source.stateSize())),
-        ytx(Vec<kL>::Zero(law.numParameters())) {}
+        ytx(Vec<kL>::Zero(law.numParameters())),
+        theta_dot(Vec<kL>::Zero(law.numParameters())),
+        psi_dot(Vec<Rp>::Zero(source.stateSize())) {}
 
   Status evaluate(const PaperLaw& law, double t, const VectorCRef& q, const VectorCRef& qd,
                   const Reference& ref, const VectorCRef& z, const Block& adapt, const Block& src,
                   const Block& eps_blk, VectorRef tau, VectorRef zdot) noexcept override {
     const int l = adapt.size;
-    const VectorCRef xs = z.segment(src.offset, src.size);
-    const VectorCRef theta_hat = z.head(l);
     const double eps = z[eps_blk.offset];
-    // lambda_hat = W_lambda psi_hat (eq. 10), then the torque of eq. 30
-    Status st = taylor.estimate(t, q, qd, theta_hat, xs, work.a, work.B_tau);
-    if (st == Status::Ok) st = law.update(q, qd, ref, theta_hat, eps, false, work, tau);
+    // lambda_hat = W_lambda psi_hat (eq. 10), r and p fixed on the exact sizes, then the torque
+    // of eq. 30
+    taylor.estimateOf<kRx, kPx>(t, z.segment(src.offset, src.size), work.a);
+    const Status st = law.update(q, qd, ref, z.head(l), eps, false, work, tau);
     if (st != Status::Ok) return st;
     // theta_hat_dot (eq. 31); psi_hat_dot (eq. 33); eps_dot (eq. 35)
-    gradientRate(Gamma1_inv, work.Y, work.xb2, ytx, zdot.segment(adapt.offset, l));
-    taylorRate(taylor.series(), t, K_f, work.J, work.xb2, Kfxb2, s, wts, Gamma3_inv,
-               zdot.segment(src.offset, src.size));
-    zdot[eps_blk.offset] = law.epsRate(eps);
+    gradientRate(Gamma1_inv, work.Y, work.xb2, ytx, theta_dot);
+    taylorRate(taylor.series(), t, K_f, work.J, work.xb2, Kfxb2, s, wts, Gamma3_inv, psi_dot);
+    const double eps_dot = law.epsRate(eps);
+    // the outputs checked here, once (checksFiniteOutputs), zdot on its fixed-size parts
+    if (!allEntriesFinite(tau, theta_dot, psi_dot, eps_dot)) return Status::NonFinite;
+    zdot.segment(adapt.offset, l) = theta_dot;
+    zdot.segment(src.offset, src.size) = psi_dot;
+    zdot[eps_blk.offset] = eps_dot;
     return Status::Ok;
+  }
+  void advanceParts(double h, const VectorCRef& zdot, VectorRef z, const Block& a,
+                    const Block& s) const noexcept override {
+    gradient.advance(h, zdot.segment(a.offset, a.size), z.segment(a.offset, a.size));
+    taylor.advance(h, zdot.segment(s.offset, s.size), z.segment(s.offset, s.size));
   }
   const Vector& lambdaHat() const override { return work.lambda_hat; }
   const Vector& lambdaDesired() const override { return work.desired.lambdaD(); }
   Vector& actuatorTorque() override { return work.Gamma; }
   double rho() const override { return work.rho; }
-  double xb2Norm() const override { return work.xb2.norm(); }
+  double xb2Norm() const override { return work.xb2_norm; }
   void lawSignals(int r, VectorRef out) const noexcept override { lawSignalsOf(work, r, out); }
 
   Work work;
   TaylorSource& taylor;
+  const GradientAdaptation& gradient;
   Mat<kN, kN> K_f;         // K_f (n x n, eq. 33)
   Mat<Rp, Rp> Gamma3_inv;  // Gamma3^-1 (r p x r p, eq. 33)
   Mat<kL, kL> Gamma1_inv;  // Gamma1^-1 (l x l, eq. 31)
@@ -141,48 +115,9 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
   Vec<kR> s;               // J K_f xb2 (r)
   Vec<Rp> wts;             // W_lambda^T s (r p)
   Vec<kL> ytx;             // Y^T xb2 (l)
+  Vec<kL> theta_dot;       // theta_hat_dot (l, eq. 31)
+  Vec<Rp> psi_dot;         // psi_hat_dot (r p, eq. 33)
 };
-
-std::unique_ptr<MultiplierSource> makeMultiplierSource(const RobotModel& model,
-                                                       const HolonomicConstraint& constraint,
-                                                       const PaperControllerParams& p) {
-  if (p.estimator != MultiplierEstimator::Blend) return source(model, constraint, p, p.estimator);
-  // (1 - w) W_lambda psi_hat + w lambda_obs
-  return std::make_unique<BlendSource>(constraint.dim(), model.nq(), p.blend.weight,
-                                       source(model, constraint, p, MultiplierEstimator::Taylor),
-                                       source(model, constraint, p, p.blend.source));
-}
-
-std::unique_ptr<ParameterAdaptation> makeParameterAdaptation(const RobotModel& model,
-                                                             const HolonomicConstraint& constraint,
-                                                             const PaperControllerParams& p) {
-  if (p.adaptation == AdaptationLaw::Composite)
-    return std::make_unique<CompositeAdaptation>(model, constraint, p.theta_hat0, p.Gamma1,
-                                                 p.composite);
-  if (p.adaptation == AdaptationLaw::Natural || p.adaptation == AdaptationLaw::NaturalComposite) {
-    // the log-det law on the pseudo-inertias; gamma from Gamma1 unless given
-    int links = 0, extra = 0;
-    naturalLayout(model, links, extra);
-    const Vector gamma = p.natural_gamma.size() > 0
-                             ? p.natural_gamma
-                             : naturalGammaFromGamma1(p.Gamma1, p.theta_hat0, links, extra);
-    const bool comp = p.adaptation == AdaptationLaw::NaturalComposite;
-    return std::make_unique<NaturalAdaptationLaw>(model, constraint, p.theta_hat0, gamma,
-                                                  comp ? &p.composite : nullptr);
-  }
-  return std::make_unique<GradientAdaptation>(p.theta_hat0, p.Gamma1);
-}
-
-std::vector<std::unique_ptr<ParameterProjector>> makeParameterProjectors(
-    const RobotModel& model, const PaperControllerParams& p) {
-  // the inertia floor acts on the law's rate, the box last (it must have the final word)
-  std::vector<std::unique_ptr<ParameterProjector>> out;
-  if (p.inertia_floor > 0.0)
-    out.push_back(std::make_unique<InertiaFloor>(model, p.inertia_floor, p.Gamma1));
-  if (p.theta_min.size() == model.numParameters())
-    out.push_back(std::make_unique<BoxProjector>(p.theta_min, p.theta_max));
-  return out;
-}
 
 PaperController::PaperController(const RobotModel& model, const HolonomicConstraint& constraint,
                                  const PaperControllerParams& params)
@@ -280,8 +215,12 @@ void PaperController::applyEvent(VectorRef z) noexcept {
 void PaperController::advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept {
   // each part over the sample: its own exact step (eps by its exponential, eq. 35)
   const Block a = adapt_blk_, s = source_blk_;
-  adaptation_->advance(h, zdot.segment(a.offset, a.size), z.segment(a.offset, a.size));
-  source_->advance(h, zdot.segment(s.offset, s.size), z.segment(s.offset, s.size));
+  if (fixed_) {
+    fixed_->advanceParts(h, zdot, z, a, s);
+  } else {
+    adaptation_->advance(h, zdot.segment(a.offset, a.size), z.segment(a.offset, a.size));
+    source_->advance(h, zdot.segment(s.offset, s.size), z.segment(s.offset, s.size));
+  }
   z[eps_blk_.offset] = law_.advanceEps(h, z[eps_blk_.offset]);
 }
 
@@ -299,7 +238,8 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   if (st == Status::Ok)
     st = fixed_ ? evaluateFixed(t, q, qd, ref, z, tau, zdot)
                 : evaluateParts(t, q, qd, ref, z, tau, zdot);
-  if (st == Status::Ok && !(tau.allFinite() && zdot.allFinite())) st = Status::NonFinite;
+  // the parts' outputs checked here (the fixed path checks its own)
+  if (st == Status::Ok && !fixed_ && !allEntriesFinite(tau, zdot)) st = Status::NonFinite;
   if (st != Status::Ok) {
     // a defined output on failure: no torque, no change of state
     tau.setZero();
@@ -356,7 +296,7 @@ Status PaperController::evaluateFixed(double t, const VectorCRef& q, const Vecto
 Status PaperController::explainFailure(double Ts, std::string& why) const {
   const FailureCause c = explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_,
                                              last_eps_, fixed_ ? fixed_->rho() : data_.rho,
-                                             fixed_ ? fixed_->xb2Norm() : data_.xb2.norm(), Ts);
+                                             fixed_ ? fixed_->xb2Norm() : data_.xb2_norm, Ts);
   why = c.what;
   return c.status;
 }

@@ -108,6 +108,7 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
     d.qr_d.noalias() -= prm_.P * d.xb1;
     d.qr_dd.noalias() -= prm_.P * d.tmp_n;
   }
+  d.xb2_norm = d.xb2.norm();  // |xb2| of eq. 32
 
   // the regressor Y(q, qd, qr_d, qr_dd) (eq. 26) and J: the fixed sizes in one call
   if constexpr (Work::kDynamic) {
@@ -147,7 +148,7 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
     y2norm = std::sqrt(std::max(0.0, d.eig.eigenvalues().maxCoeff()));
   }
   d.rho = prm_.rho_lambda * y2norm + prm_.rho_f + prm_.eta;
-  const double denom = d.rho * d.xb2.norm() + eps * eps;
+  const double denom = d.rho * d.xb2_norm + eps * eps;
   if (denom > 0.0)
     d.du = (-d.rho * d.rho / denom) * d.xb2;
   else

@@ -44,29 +44,12 @@ void TaylorSeriesEstimator::basis(double t, VectorRef g) const noexcept {
 
 void TaylorSeriesEstimator::estimate(double t, const VectorCRef& psi,
                                      VectorRef lambda_hat) const noexcept {
-  const int p = prm_.p;
-  const double s = t - intervalStart();
-  for (int i = 0; i < r_; ++i) {
-    double acc = 0.0, w = 1.0;
-    for (int k = 0; k < p; ++k) {
-      acc += psi[i * p + k] * w;
-      w *= s / static_cast<double>(k + 1);
-    }
-    lambda_hat[i] = acc;
-  }
+  estimateOf(t, psi, lambda_hat);
 }
 
 void TaylorSeriesEstimator::regressorTransposeTimes(double t, const VectorCRef& s_in,
                                                     VectorRef out) const noexcept {
-  const int p = prm_.p;
-  const double s = t - intervalStart();
-  for (int i = 0; i < r_; ++i) {
-    double w = 1.0;
-    for (int k = 0; k < p; ++k) {
-      out[i * p + k] = w * s_in[i];
-      w *= s / static_cast<double>(k + 1);
-    }
-  }
+  regressorTransposeTimesOf(t, s_in, out);
 }
 
 void TaylorSeriesEstimator::regressor(double t, MatrixRef W) const noexcept {

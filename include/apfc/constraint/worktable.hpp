@@ -32,11 +32,11 @@ class PlanarWorktable final : public HolonomicConstraint {
   // jacobian() of a two-link chain (nq() == 2) from cos q1 and cos(q1 + q2), by the same
   // operations, into J (1 x 2) of any Eigen type: the paper law's fixed-size path shares the
   // cosines with the model (law_terms.hpp).
+  // (J in one store: the law reads it as one packet, which two scalar stores would not forward to)
   template <class MJ>
   void jacobian2(double c1, double c12, MJ& J) const {
-    J(0, 0) = l_[0] * c1;
-    J(0, 1) = l_[1] * c12;
-    J(0, 0) += J(0, 1);
+    const double j1 = l_[1] * c12;
+    J = Eigen::RowVector2d(l_[0] * c1 + j1, j1);
   }
 
   // Tip position [x, y] in the base frame.

@@ -42,6 +42,9 @@ class Controller {
   }
   // Keeps z in its domain after an integration step (e.g. eps >= eps_min).
   virtual void normalize(VectorRef /*z*/) const noexcept {}
+  // True when an evaluate() that returns Ok has checked that tau and zdot are finite (and fails
+  // with NonFinite otherwise): SampledController then does not check them again.
+  virtual bool checksFiniteOutputs() const { return false; }
 
   // Force measurement (controllers with a force sensor, docs/baselines.md). When
   // usesForceMeasurement(), the loop passes the sensor's reading of the multipliers (r) before
@@ -107,6 +110,7 @@ class SampledController {
   Vector theta_keep_, qd_last_;
   double t_prev_ = 0.0, t_fault_ = 0.0;
   bool have_prev_ = false;
+  bool outputs_checked_;  // c_.checksFiniteOutputs()
   SampleFaults faults_;
   FaultCounters counters_;
 };

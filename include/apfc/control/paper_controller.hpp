@@ -63,6 +63,8 @@ class PaperController final : public Controller {
   void applyEvent(VectorRef z) noexcept override;
   void advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept override;
   void normalize(VectorRef z) const noexcept override;
+  // evaluate() fails with NonFinite on a non-finite tau or zdot.
+  bool checksFiniteOutputs() const override { return true; }
   // The measured source: lambda_meas (r) for the next evaluate(); a reading of the wrong size is
   // dropped and the next evaluate() fails (NonFinite; tau zero). Real-time safe.
   bool usesForceMeasurement() const override { return source_->usesForceMeasurement(); }

@@ -82,8 +82,9 @@ struct PaperLawWork {
   Vector Gamma;          // actuator torques B^-1 tau (n, eq. 15)
   DesiredForce desired;  // lambda_d (r) and f_d (n), eq. 37
   Eigen::SelfAdjointEigenSolver<MatRR> eig;
-  double rho = 0.0;  // eq. 34
-  double eps = 0.0;  // eq. 35
+  double rho = 0.0;       // eq. 34
+  double xb2_norm = 0.0;  // |xb2| of eq. 32, kept for the signals
+  double eps = 0.0;       // eq. 35
 };
 
 // Any size (the baseline of the fixed-size path, and every model that does not fit it).

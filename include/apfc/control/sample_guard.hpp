@@ -18,6 +18,10 @@
 // joint; empty: D = 0, i.e. zero torque) on the last finite velocity read, decaying with the time
 // t_fault spent in the fault (one period per faulty sample), and clamped to the torque limits. It
 // is bounded by |D_i qd_last_i| and never NaN.
+//
+// The finite checks are one reduction over the values checked (allEntriesFinite below); a
+// controller whose evaluate() checks its own outputs (Controller::checksFiniteOutputs) is not
+// checked again.
 #pragma once
 
 #include "apfc/core/types.hpp"
@@ -52,5 +56,24 @@ struct FaultCounters {
   long missed_samples = 0;
   double max_gap = 0.0;  // [s]
 };
+
+namespace detail {
+inline double finiteZero(double x) noexcept { return x - x; }
+template <class Derived>
+double finiteZero(const Eigen::DenseBase<Derived>& v) noexcept {
+  double acc = 0.0;
+  for (Eigen::Index i = 0; i < v.size(); ++i) acc += v.derived().coeff(i) - v.derived().coeff(i);
+  return acc;
+}
+}  // namespace detail
+
+// Every entry of the vectors (Eigen vectors or scalars) finite, by one reduction: x - x is +0 for
+// a finite x and NaN for an infinite or NaN one, and a sum of +0s is +0 while one NaN addend
+// makes it NaN. Unlike a sum of the entries themselves this cannot overflow (every addend is 0
+// or NaN), so it is exact: no finite input reads as non-finite. Real-time safe.
+template <class... V>
+bool allEntriesFinite(const V&... v) noexcept {
+  return (0.0 + ... + detail::finiteZero(v)) == 0.0;
+}
 
 }  // namespace apfc

@@ -49,6 +49,36 @@ class TaylorSeriesEstimator {
   // The dense W_lambda(t) (r x r p) for tests and logs.
   void regressor(double t, MatrixRef W) const noexcept;
 
+  // estimate() and regressorTransposeTimes() on vectors of any Eigen type, with r and p fixed at
+  // compile time when R, P > 0 (the paper controller's exact-size path: no Ref, and the divisions
+  // by the constants k + 1 folded where exact, i.e. by 1 and 2) or read here (Eigen::Dynamic).
+  // The out-of-line calls above run these; the same operations either way.
+  template <int R = Eigen::Dynamic, int P = Eigen::Dynamic, class VPsi, class VOut>
+  void estimateOf(double t, const VPsi& psi, VOut& lambda_hat) const noexcept {
+    const int r = R > 0 ? R : r_, p = P > 0 ? P : prm_.p;
+    const double s = t - intervalStart();
+    for (int i = 0; i < r; ++i) {
+      double acc = 0.0, w = 1.0;
+      for (int k = 0; k < p; ++k) {
+        acc += psi[i * p + k] * w;
+        w *= s / static_cast<double>(k + 1);
+      }
+      lambda_hat[i] = acc;
+    }
+  }
+  template <int R = Eigen::Dynamic, int P = Eigen::Dynamic, class VS, class VOut>
+  void regressorTransposeTimesOf(double t, const VS& s_in, VOut& out) const noexcept {
+    const int r = R > 0 ? R : r_, p = P > 0 ? P : prm_.p;
+    const double s = t - intervalStart();
+    for (int i = 0; i < r; ++i) {
+      double w = 1.0;
+      for (int k = 0; k < p; ++k) {
+        out[i * p + k] = w * s_in[i];
+        w *= s / static_cast<double>(k + 1);
+      }
+    }
+  }
+
  private:
   int r_;
   TaylorParams prm_;

@@ -11,14 +11,17 @@ namespace apfc {
 
 // psi_hat_dot = Gamma3^-1 W_lambda(t)^T (J K_f xb2) (eq. 29, 33) for workspaces of any sizes (the
 // dynamic TaylorSource and the paper controller's fixed-size path): Kfxb2 (n), s (r) and wts
-// (r p) are scratch, xdot (r p) the rate.
+// (r p) are scratch, xdot (r p) the rate; r and p fixed at compile time when s and wts have
+// fixed sizes.
 template <class MKf, class MJ, class VX, class VN, class VR, class VW, class MG, class Out>
 void taylorRate(const TaylorSeriesEstimator& series, double t, const MKf& K_f, const MJ& J,
                 const VX& xb2, VN& Kfxb2, VR& s, VW& wts, const MG& Gamma3_inv,
                 Out&& xdot) noexcept {
+  constexpr int R = VR::SizeAtCompileTime, RP = VW::SizeAtCompileTime;
+  constexpr int P = R > 0 && RP > 0 ? RP / R : Eigen::Dynamic;
   Kfxb2.noalias() = K_f * xb2;
   s.noalias() = J * Kfxb2;
-  series.regressorTransposeTimes(t, s, wts);
+  series.regressorTransposeTimesOf<R, P>(t, s, wts);
   xdot.noalias() = Gamma3_inv * wts;
 }
 
@@ -35,6 +38,14 @@ class TaylorSource final : public MultiplierSource {
   const Vector& value() const override { return lambda_; }
   double nextEventTime() const override { return taylor_.nextBoundary(); }
   void applyEvent(VectorRef x) noexcept override { taylor_.startNextInterval(x); }
+
+  // estimate() into a of any Eigen type, r and p fixed at compile time when R, P > 0 (the paper
+  // controller's exact-size path: no virtual call, no Ref); value() recorded as by estimate().
+  template <int R, int P, class VX, class VA>
+  void estimateOf(double t, const VX& x, VA& a) noexcept {
+    taylor_.estimateOf<R, P>(t, x, a);
+    for (int i = 0; i < (R > 0 ? R : taylor_.numMultipliers()); ++i) lambda_[i] = a[i];
+  }
 
   const TaylorSeriesEstimator& series() const { return taylor_; }
   const Matrix& gainKf() const { return K_f_; }                // K_f (n x n)

@@ -120,10 +120,12 @@ void TwoLinkModel::regressorAt(const TwoLinkAngles& an, const VQd& qd, const VV&
     // chain rule through pi(theta) = K theta (linear in the masses): Y = Yb K, each entry summed
     // over the five columns in order (the order of Eigen's product Yb * K: the same bits)
     const auto& K = K_;
-    for (int j = 0; j < 2; ++j) {
-      Y(0, j) = y00 * K(0, j) + y01 * K(1, j) + y02 * K(2, j) + y03 * K(3, j) + y04 * K(4, j);
-      Y(1, j) = y10 * K(0, j) + y11 * K(1, j) + y12 * K(2, j) + y13 * K(3, j) + y14 * K(4, j);
-    }
+    // (a column in one store: the law's product reads it as one packet, which two scalar stores
+    // would not forward to)
+    for (int j = 0; j < 2; ++j)
+      Y.col(j) = Eigen::Vector2d(
+          y00 * K(0, j) + y01 * K(1, j) + y02 * K(2, j) + y03 * K(3, j) + y04 * K(4, j),
+          y10 * K(0, j) + y11 * K(1, j) + y12 * K(2, j) + y13 * K(3, j) + y14 * K(4, j));
   }
 }
 
