@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "apfc/control/paper_controller.hpp"
 #include "apfc/scenario/scenario.hpp"
@@ -95,5 +96,85 @@ TEST(PaperLaw, FixedSizePathGivesTheDynamicSizeBits) {
     SCOPED_TRACE(sets.empty() ? "paper" : sets[0]);
     expectTheSameBits(sets);
     if (HasFatalFailure()) return;
+  }
+}
+
+namespace {
+
+// one evaluate() of each path at a state off the reference, after `bad` spoils an input
+template <class Spoil>
+void expectBothPathsFail(Spoil bad) {
+  auto sc = paperScenario();
+  for (const bool fixed : {true, false}) {
+    SCOPED_TRACE(fixed ? "fixed-size path" : "dynamic-size parts");
+    auto c = sc->makeController();
+    auto& pc = dynamic_cast<PaperController&>(*c);
+    pc.setFixedSize(fixed);
+    ASSERT_EQ(pc.fixedSize(), fixed);
+    EXPECT_TRUE(pc.checksFiniteOutputs());
+    Eigen::VectorXd z(pc.stateSize()), zdot(pc.stateSize()), tau(2);
+    pc.initialState(0.0, z);
+    auto refgen = sc->makeReference();
+    Reference ref = sc->ref_template;
+    ASSERT_EQ(refgen->evaluate(0.5, ref), Status::Ok);
+    Eigen::VectorXd q = ref.q + Eigen::Vector2d(0.01, -0.02), qd = ref.qd;
+    z.head(pc.numParameters()) << 1.5, 0.8;
+    ASSERT_EQ(pc.evaluate(0.5, q, qd, ref, z, tau, zdot), Status::Ok);
+    ASSERT_GT(tau.norm(), 0.0);
+    bad(q, ref, z, pc);
+    tau.setConstant(7.0);
+    zdot.setConstant(7.0);
+    EXPECT_EQ(pc.evaluate(0.5, q, qd, ref, z, tau, zdot), Status::NonFinite);
+    EXPECT_EQ(tau.norm(), 0.0) << "no torque on a failure";
+    EXPECT_EQ(zdot.norm(), 0.0) << "no change of state on a failure";
+    EXPECT_EQ(pc.actuatorTorque().norm(), 0.0);
+  }
+}
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+}  // namespace
+
+// A NaN in q, in theta_hat, in the Taylor coefficients or in the torque (through the reference)
+// named NonFinite by both paths, with the defined output of a failure (the fixed path checks its
+// outputs once, on its fixed-size rates: PaperController::checksFiniteOutputs).
+TEST(PaperLaw, BothPathsNameANonFiniteInput) {
+  using V = Eigen::VectorXd;
+  expectBothPathsFail([](V& q, Reference&, V&, PaperController&) { q[1] = kNaN; });
+  expectBothPathsFail([](V&, Reference&, V& z, PaperController&) { z[1] = kNaN; });
+  expectBothPathsFail([](V&, Reference&, V& z, PaperController& pc) {
+    z[pc.numParameters()] = std::numeric_limits<double>::infinity();
+  });
+  expectBothPathsFail([](V&, Reference& ref, V&, PaperController&) { ref.qdd[0] = kNaN; });
+  expectBothPathsFail([](V&, Reference& ref, V&, PaperController&) { ref.lambda_d[0] = kNaN; });
+}
+
+// Through the sampled controller: a NaN theta_hat is a law failure (the safe torque, z kept), a NaN
+// q a measurement fault, on the fixed path as on the parts.
+TEST(PaperLaw, SampledFixedPathReportsTheFault) {
+  auto sc = paperScenario();
+  for (const bool fixed : {true, false}) {
+    SCOPED_TRACE(fixed ? "fixed-size path" : "dynamic-size parts");
+    auto c = sc->makeController();
+    auto& pc = dynamic_cast<PaperController&>(*c);
+    pc.setFixedSize(fixed);
+    SampledController s(pc, 1e-3);
+    auto refgen = sc->makeReference();
+    Reference ref = sc->ref_template;
+    ASSERT_EQ(refgen->evaluate(0.0, ref), Status::Ok);
+    Eigen::VectorXd q = ref.q, qd = ref.qd, tau(2);
+    ASSERT_EQ(s.update(0.0, q, qd, ref, tau), Status::Ok);
+    q[0] = kNaN;
+    EXPECT_EQ(s.update(1e-3, q, qd, ref, tau), Status::NonFinite);
+    EXPECT_TRUE(s.faults().nonfinite_measurement);
+    EXPECT_FALSE(s.faults().law_failed);
+    q = ref.q;
+    ref.qd[1] = kNaN;  // xb2, hence tau and the rates, NaN
+    const Eigen::VectorXd z = s.state();
+    EXPECT_EQ(s.update(2e-3, q, qd, ref, tau), Status::NonFinite);
+    EXPECT_TRUE(s.faults().law_failed);
+    EXPECT_EQ(s.counters().law_failures, 1);
+    EXPECT_TRUE(tau.allFinite());
+    EXPECT_EQ(s.state(), z) << "the law's state must not move on a failed sample";
   }
 }

@@ -171,3 +171,30 @@ TEST(SampleGuard, AntiWindupOnASaturatingRun) {
   EXPECT_LE(frozen.max_tau, 0.11 * 320 + 1e-9);
   EXPECT_LT(frozen.drift, free.drift);
 }
+
+// The guard's one-reduction finite check: exact at the edges a sum of the entries would get wrong
+// (finite entries whose sum overflows), and any NaN or infinity, anywhere, seen.
+TEST(SampleGuard, AllEntriesFiniteIsExact) {
+  const double big = std::numeric_limits<double>::max();
+  Vector a(3), b(2);
+  a << big, big, -0.0;
+  b << big, std::numeric_limits<double>::denorm_min();
+  EXPECT_TRUE(allEntriesFinite(a, b, big));
+  EXPECT_TRUE(allEntriesFinite(Vector(), 0.0));
+  for (const double bad : {kNaN, kInf, -kInf}) {
+    for (int i = 0; i < 6; ++i) {
+      Vector x = a, y = b;
+      double s = 1.0;
+      if (i < 3)
+        x[i] = bad;
+      else if (i < 5)
+        y[i - 3] = bad;
+      else
+        s = bad;
+      EXPECT_FALSE(allEntriesFinite(x, y, s)) << bad << " at " << i;
+    }
+  }
+  const Eigen::Vector2d fixed(1.0, kNaN);
+  EXPECT_FALSE(allEntriesFinite(fixed));
+  EXPECT_TRUE(allEntriesFinite(fixed.head<1>()));
+}
