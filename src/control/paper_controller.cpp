@@ -13,13 +13,16 @@ namespace apfc {
 // kernels as the dynamic parts (paper_law.hpp, taylorRate, gradientRate).
 struct PaperController::FixedPath {
   virtual ~FixedPath() = default;
-  // evaluateParts() on the fixed-size workspaces, the parts' kernels called directly
+  // evaluateParts() on the fixed-size workspaces, the parts' kernels called directly (tau and
+  // zdot by reference: a copy of a Ref just built by the caller, read as one packet, stalls on
+  // its two stores)
   virtual Status evaluate(const PaperLaw& law, double t, const VectorCRef& q, const VectorCRef& qd,
                           const Reference& ref, const VectorCRef& z, const Block& adapt,
-                          const Block& src, const Block& eps, VectorRef tau,
-                          VectorRef zdot) noexcept = 0;
-  // advance() of the two parts, called on their final types (no virtual call)
-  virtual void advanceParts(double h, const VectorCRef& zdot, VectorRef z, const Block& adapt,
+                          const Block& src, const Block& eps, VectorRef& tau,
+                          VectorRef& zdot) noexcept = 0;
+  // advance() of the two parts, called on their final types (no virtual call), on z's and zdot's
+  // storage (no copy of their Refs)
+  virtual void advanceParts(double h, const double* zdot, double* z, const Block& adapt,
                             const Block& src) const noexcept = 0;
   virtual const Vector& lambdaHat() const = 0;
   virtual const Vector& lambdaDesired() const = 0;
@@ -56,6 +59,7 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
   // r and p at compile time on the exact sizes (else Eigen::Dynamic: the source's own)
   static constexpr int kRx = Work::VecR::SizeAtCompileTime;
   static constexpr int kRpx = Vec<Rp>::SizeAtCompileTime;
+  static constexpr int kLx = Vec<kL>::SizeAtCompileTime;
   static constexpr int kPx = kRx > 0 && kRpx > 0 ? kRpx / kRx : Eigen::Dynamic;
 
   FixedPathOf(const PaperLaw& law, TaylorSource& source, const GradientAdaptation& adaptation)
@@ -74,7 +78,7 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
 
   Status evaluate(const PaperLaw& law, double t, const VectorCRef& q, const VectorCRef& qd,
                   const Reference& ref, const VectorCRef& z, const Block& adapt, const Block& src,
-                  const Block& eps_blk, VectorRef tau, VectorRef zdot) noexcept override {
+                  const Block& eps_blk, VectorRef& tau, VectorRef& zdot) noexcept override {
     const int l = adapt.size;
     const double eps = z[eps_blk.offset];
     // lambda_hat = W_lambda psi_hat (eq. 10), r and p fixed on the exact sizes, then the torque
@@ -88,15 +92,23 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
     const double eps_dot = law.epsRate(eps);
     // the outputs checked here, once (checksFiniteOutputs), zdot on its fixed-size parts
     if (!allEntriesFinite(tau, theta_dot, psi_dot, eps_dot)) return Status::NonFinite;
-    zdot.segment(adapt.offset, l) = theta_dot;
-    zdot.segment(src.offset, src.size) = psi_dot;
+    if constexpr (kLx > 0 && kRpx > 0) {
+      // each rate in one store, as advance() reads it (scalar stores would not forward to it)
+      zdot.segment<kLx>(adapt.offset) = theta_dot;
+      zdot.segment<kRpx>(src.offset) = psi_dot;
+    } else {
+      zdot.segment(adapt.offset, l) = theta_dot;
+      zdot.segment(src.offset, src.size) = psi_dot;
+    }
     zdot[eps_blk.offset] = eps_dot;
     return Status::Ok;
   }
-  void advanceParts(double h, const VectorCRef& zdot, VectorRef z, const Block& a,
+  void advanceParts(double h, const double* zdot, double* z, const Block& a,
                     const Block& s) const noexcept override {
-    gradient.advance(h, zdot.segment(a.offset, a.size), z.segment(a.offset, a.size));
-    taylor.advance(h, zdot.segment(s.offset, s.size), z.segment(s.offset, s.size));
+    using Seg = Eigen::Map<Vector>;
+    using ConstSeg = Eigen::Map<const Vector>;
+    gradient.advance(h, ConstSeg(zdot + a.offset, a.size), Seg(z + a.offset, a.size));
+    taylor.advance(h, ConstSeg(zdot + s.offset, s.size), Seg(z + s.offset, s.size));
   }
   const Vector& lambdaHat() const override { return work.lambda_hat; }
   const Vector& lambdaDesired() const override { return work.desired.lambdaD(); }
@@ -216,7 +228,7 @@ void PaperController::advance(double h, const VectorCRef& zdot, VectorRef z) con
   // each part over the sample: its own exact step (eps by its exponential, eq. 35)
   const Block a = adapt_blk_, s = source_blk_;
   if (fixed_) {
-    fixed_->advanceParts(h, zdot, z, a, s);
+    fixed_->advanceParts(h, zdot.data(), z.data(), a, s);
   } else {
     adaptation_->advance(h, zdot.segment(a.offset, a.size), z.segment(a.offset, a.size));
     source_->advance(h, zdot.segment(s.offset, s.size), z.segment(s.offset, s.size));
@@ -285,8 +297,8 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
 }
 
 Status PaperController::evaluateFixed(double t, const VectorCRef& q, const VectorCRef& qd,
-                                      const Reference& ref, const VectorCRef& z, VectorRef tau,
-                                      VectorRef zdot) noexcept {
+                                      const Reference& ref, const VectorCRef& z, VectorRef& tau,
+                                      VectorRef& zdot) noexcept {
   last_q_ = q;
   last_theta_ = z.head(numParameters());
   last_eps_ = z[eps_blk_.offset];

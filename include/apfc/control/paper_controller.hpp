@@ -100,8 +100,9 @@ class PaperController final : public Controller {
 
   Status evaluateParts(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                        const VectorCRef& z, VectorRef tau, VectorRef zdot) noexcept;
+  // (tau and zdot by reference: see FixedPath::evaluate)
   Status evaluateFixed(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
-                       const VectorCRef& z, VectorRef tau, VectorRef zdot) noexcept;
+                       const VectorCRef& z, VectorRef& tau, VectorRef& zdot) noexcept;
   struct FixedPath;
   template <class Work, int Rp>
   struct FixedPathOf;
