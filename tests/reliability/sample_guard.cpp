@@ -171,3 +171,6 @@ TEST(SampleGuard, AntiWindupOnASaturatingRun) {
   EXPECT_LE(frozen.max_tau, 0.11 * 320 + 1e-9);
   EXPECT_LT(frozen.drift, free.drift);
 }
+
+// The guard's one-reduction finite check: exact at the edges a sum of the entries would get wrong
+// (finite entries whose sum overflows), and any NaN or infinity, anywhere, seen.

@@ -18,6 +18,10 @@
 // joint; empty: D = 0, i.e. zero torque) on the last finite velocity read, decaying with the time
 // t_fault spent in the fault (one period per faulty sample), and clamped to the torque limits. It
 // is bounded by |D_i qd_last_i| and never NaN.
+//
+// The finite checks are one reduction over the values checked (core/finite_sum.hpp); a
+// controller whose evaluate() checks its own outputs (Controller::checksFiniteOutputs) is not
+// checked again.
 #pragma once
 
 #include "apfc/core/types.hpp"
