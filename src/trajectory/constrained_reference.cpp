@@ -111,12 +111,12 @@ Status ConstrainedReference::complete(VectorRef q, VectorRef qd) noexcept {
 }
 
 Status ConstrainedReference::solveOneDependent(VectorRef q) noexcept {
-  // ManifoldProjector::solveDependent's damped Newton with its defaults (tol 1e-13, 50 iterations,
-  // steps of at most 0.3 rad), its operations in its order: with one free coordinate d, J J^T is
-  // J_d^2 (the held columns zeroed add exact zeros), its Cholesky factor sqrt(J_d^2), the step
-  // J^T (J J^T)^-1 Phi is (Phi / L) / L times J_d
-  constexpr double tol = 1e-13, max_step = 0.3;
-  constexpr int max_iter = 50;
+  // ManifoldProjector::solveDependent's damped Newton with its defaults (DependentSolveDefaults),
+  // its operations in its order: with one free coordinate d, J J^T is J_d^2 (the held columns
+  // zeroed add exact zeros), its Cholesky factor sqrt(J_d^2), the step J^T (J J^T)^-1 Phi is
+  // (Phi / L) / L times J_d
+  constexpr double tol = DependentSolveDefaults::tol, max_step = DependentSolveDefaults::max_step;
+  constexpr int max_iter = DependentSolveDefaults::max_iter;
   const int d = dep_[0];
   for (int it = 0; it <= max_iter; ++it) {
     phiAt(q);

@@ -11,6 +11,15 @@
 
 namespace apfc {
 
+// ManifoldProjector::solveDependent's defaults, shared with the reference's one-coordinate Newton
+// (trajectory/constrained_reference.hpp), which must take the same steps: the tolerance on
+// |Phi|_inf, the iteration limit and the largest step [rad].
+struct DependentSolveDefaults {
+  static constexpr double tol = 1e-13;
+  static constexpr int max_iter = 50;
+  static constexpr double max_step = 0.3;
+};
+
 class ManifoldProjector {
  public:
   explicit ManifoldProjector(const HolonomicConstraint& constraint);
@@ -23,7 +32,9 @@ class ManifoldProjector {
   // Used to complete the dependent coordinates from the independent ones (eq. 61). Steps are
   // limited to max_step rad so that a poor seed does not jump to another branch or turn.
   Status solveDependent(const Eigen::Array<bool, Eigen::Dynamic, 1>& fixed, VectorRef q,
-                        double tol = 1e-13, int max_iter = 50, double max_step = 0.3) noexcept;
+                        double tol = DependentSolveDefaults::tol,
+                        int max_iter = DependentSolveDefaults::max_iter,
+                        double max_step = DependentSolveDefaults::max_step) noexcept;
 
   // The residual |Phi(q)|_inf (for logs).
   double residual(const VectorCRef& q) noexcept;
