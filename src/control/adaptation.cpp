@@ -67,30 +67,72 @@ TangentPredictionFilter::TangentPredictionFilter(const RobotModel& model,
       tau_k_(Vector::Zero(n_)),
       JJt_llt_(r_) {}
 
+namespace {
+
+// r = 1: A = 1 / (J J^T), J^+ = J^T A, N = I - J^+ J, written out (the 1 x 1 factor and the small
+// dynamic-size products cost more than these few dozen flops); false when J J^T <= 0, as the
+// factor's test
+bool projectorOne(int n, const double* J, double& A, double* Jp, double* N) noexcept {
+  double s = 0.0;
+  for (int i = 0; i < n; ++i) s += J[i] * J[i];
+  if (s <= 0.0) return false;
+  // (1 / sqrt(s))^2: the 1 x 1 factor's two solves on I, each a product with its pivot's
+  // reciprocal (Eigen's triangular solve), the same bits as the route for r > 1
+  const double inv = 1.0 / std::sqrt(s);
+  A = inv * inv;
+  for (int i = 0; i < n; ++i) Jp[i] = J[i] * A;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) N[j * n + i] = (i == j ? 1.0 : 0.0) - Jp[i] * J[j];
+  return true;
+}
+
+// r = 1: Adot = -A (2 Jdot J^T) A, Jp_dot = Jdot^T A + J^T Adot, Ndot = -(Jp_dot J + J^+ Jdot)
+void projectorRateOne(int n, const double* J, const double* Jd, double A, const double* Jp,
+                      double& Ad, double* Jpd, double* Nd) noexcept {
+  double d = 0.0;
+  for (int i = 0; i < n; ++i) d += Jd[i] * J[i];
+  Ad = -(A * (d + d)) * A;
+  for (int i = 0; i < n; ++i) Jpd[i] = Jd[i] * A + J[i] * Ad;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) Nd[j * n + i] = -(Jpd[i] * J[j]) - Jp[i] * Jd[j];
+}
+
+}  // namespace
+
 Status TangentPredictionFilter::kinematics(const VectorCRef& q, const VectorCRef& qd) noexcept {
   // A = (J J^T)^-1, J^+ = J^T A, N = I - J^+ J
   constraint_.jacobian(q, *cdata_, J_);
-  rr_.noalias() = J_ * J_.transpose();
-  JJt_llt_.compute(rr_);
-  if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
-  A_.setIdentity();
-  JJt_llt_.solveInPlace(A_);
-  Jp_.noalias() = J_.transpose() * A_;
-  N_.setIdentity();
-  N_.noalias() -= Jp_ * J_;
+  if (r_ == 1) {
+    if (!projectorOne(n_, J_.data(), A_(0, 0), Jp_.data(), N_.data()))
+      return Status::SingularConstraint;
+  } else {
+    rr_.noalias() = J_ * J_.transpose();
+    JJt_llt_.compute(rr_);
+    if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
+    A_.setIdentity();
+    JJt_llt_.solveInPlace(A_);
+    Jp_.noalias() = J_.transpose() * A_;
+    N_.setIdentity();
+    N_.noalias() -= Jp_ * J_;
+  }
 
   // Jdot from the constraint's kinematics at q (task constraints), else by polarization of its
   // Jdot qd, exact (constraint/jacobian_rate.hpp)
   apfc::jacobianRate(constraint_, q, qd, *cdata_, Jd_, v_n_, jp_, jm_);
   // Adot = -A (Jdot J^T + J Jdot^T) A, Jp_dot = Jdot^T A + J^T Adot, Ndot = -(Jp_dot J + J^+ Jdot)
-  rr_.noalias() = Jd_ * J_.transpose();
-  Ad_ = rr_ + rr_.transpose();
-  rr_.noalias() = A_ * Ad_;
-  Ad_.noalias() = -rr_ * A_;
-  Jpd_.noalias() = Jd_.transpose() * A_;
-  Jpd_.noalias() += J_.transpose() * Ad_;
-  Nd_.noalias() = -Jpd_ * J_;
-  Nd_.noalias() -= Jp_ * Jd_;
+  if (r_ == 1) {
+    projectorRateOne(n_, J_.data(), Jd_.data(), A_(0, 0), Jp_.data(), Ad_(0, 0), Jpd_.data(),
+                     Nd_.data());
+  } else {
+    rr_.noalias() = Jd_ * J_.transpose();
+    Ad_ = rr_ + rr_.transpose();
+    rr_.noalias() = A_ * Ad_;
+    Ad_.noalias() = -rr_ * A_;
+    Jpd_.noalias() = Jd_.transpose() * A_;
+    Jpd_.noalias() += J_.transpose() * Ad_;
+    Nd_.noalias() = -Jpd_ * J_;
+    Nd_.noalias() -= Jp_ * Jd_;
+  }
 
   // regressors from Y(q, qd, v, a) theta = M a + C(q, qd) v + G:
   //   G: Y(q, qd, 0, 0);  p = M qd: Y(q, qd, 0, qd) - Y_G;  (C^T qd)_i = qd^T (Y(q, qd, e_i, 0) -

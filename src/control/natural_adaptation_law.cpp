@@ -20,6 +20,40 @@ constexpr double kMaxLog = 10.0;
 // smallest ratio of a pseudo-inertia's eigenvalues kept
 constexpr double kMinRatio = 1e-10;
 
+// out = Y^T v for Y (N x l, column-major, N fixed at compile time): one N-long dot product a
+// column, unrolled (Eigen's dynamic-size gemv spends more on its dispatch and blocking than on the
+// iiwa's seven products a column). The sums in the order of Eigen's row-major gemv kernel with
+// two-double packets (Eigen 3.4, SSE2, no FMA): even and odd terms in two lanes from 0, the lanes
+// added, then the odd last term, then 0 + the sum (the product's assignment): the same bits.
+template <int N>
+void productTransposed(int l, const double* Y, const double* v, double* out) noexcept {
+  for (int k = 0; k < l; ++k) {
+    const double* y = Y + static_cast<Eigen::Index>(k) * N;
+    double s0 = 0.0, s1 = 0.0;
+    int i = 0;
+    for (; i + 2 <= N; i += 2) {
+      s0 += y[i] * v[i];
+      s1 += y[i + 1] * v[i + 1];
+    }
+    double s = s0 + s1;
+    for (; i < N; ++i) s += y[i] * v[i];
+    out[k] = 0.0 + s;
+  }
+}
+
+// out = Y x - t for Y (N x l, column-major), each row's sum over the columns in order from 0, as
+// Eigen's column-major gemv kernel (the same bits)
+template <int N>
+void productMinus(int l, const double* Y, const double* x, const double* t, double* out) noexcept {
+  double acc[N] = {};
+  for (int k = 0; k < l; ++k) {
+    const double* y = Y + static_cast<Eigen::Index>(k) * N;
+    const double xk = x[k];
+    for (int i = 0; i < N; ++i) acc[i] += y[i] * xk;
+  }
+  for (int i = 0; i < N; ++i) out[i] = (0.0 + acc[i]) - t[i];
+}
+
 }  // namespace
 
 void naturalLayout(const RobotModel& model, int& links, int& extra) {
@@ -137,16 +171,30 @@ void NaturalAdaptationLaw::plainMetric(const VectorCRef& x) noexcept {
 Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
                                   VectorRef xdot) noexcept {
   // the Euclidean gradient: tracking term Y^T xb2 (eq. 31), + k_e Y_f^T e (composite)
-  g_.noalias() = p.Y.transpose() * p.xb2;
+  // (the iiwa's n = 7 by the fixed-size products above, the same sums in their own order)
+  const bool seven = n_ == 7;
+  if (seven) {
+    productTransposed<7>(l_, p.Y.data(), p.xb2.data(), g_.data());
+  } else {
+    g_.noalias() = p.Y.transpose() * p.xb2;
+  }
   if (tpf_) {
     const int nx = tpf_->stateSize();
     const Status st = tpf_->evaluate(p.q, p.qd, p.tau, x.tail(nx), Yf_, tf_, xdot.tail(nx));
     if (st != Status::Ok) return st;
-    pe_.noalias() = Yf_ * x.head(l_);
-    pe_ -= tf_;
+    if (seven) {
+      productMinus<7>(l_, Yf_.data(), x.data(), tf_.data(), pe_.data());
+    } else {
+      pe_.noalias() = Yf_ * x.head(l_);
+      pe_ -= tf_;
+    }
     if (metric_) {
       // normalised per direction: its rate lambda_f P Y_f^T e, added after the tracking term's
-      gc_.noalias() = Yf_.transpose() * pe_;
+      if (seven) {
+        productTransposed<7>(l_, Yf_.data(), pe_.data(), gc_.data());
+      } else {
+        gc_.noalias() = Yf_.transpose() * pe_;
+      }
       if (metric_->due(p.t)) {
         metric_->record(p.t, Yf_);
         plainMetric(x.head(l_));
@@ -155,7 +203,12 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
       metric_->apply(gc_);
       if (!allEntriesFinite(gc_)) return Status::NonFinite;
     } else {
-      g_.noalias() += k_e_ * (Yf_.transpose() * pe_);
+      if (seven) {
+        productTransposed<7>(l_, Yf_.data(), pe_.data(), gc_.data());
+        g_ += k_e_ * gc_;
+      } else {
+        g_.noalias() += k_e_ * (Yf_.transpose() * pe_);
+      }
     }
   }
   if (!allEntriesFinite(g_)) return Status::NonFinite;

@@ -1,5 +1,7 @@
 #include "apfc/estimation/model_multiplier.hpp"
 
+#include <cmath>
+
 namespace apfc {
 
 namespace {
@@ -20,6 +22,35 @@ double rcondEstimate(const Eigen::PartialPivLU<Matrix>& lu) noexcept {
   const auto d = lu.matrixLU().diagonal().cwiseAbs();
   const double hi = d.maxCoeff();
   return hi > 0.0 ? d.minCoeff() / hi : 0.0;
+}
+
+// M = L L^T in place (L in the lower triangle of the column-major n x n M), row by row as Eigen's
+// unblocked LLT: L_kk = sqrt(M_kk - s_kk), L_ik = (M_ik - s_ik) / L_kk (i > k), s_ik = sum_j L_ij L_kj
+// over j < k summed in order; written out for the multiplier's small n (Eigen's dynamic-size LLT
+// spends more on its gemv calls and its norm than on these n^3 / 6 products), the same operations
+// in the same order, so the same bits; false on a pivot <= 0, as Eigen's test
+bool choleskyInPlace(int n, double* M) noexcept {
+  for (int k = 0; k < n; ++k) {
+    double* ck = M + static_cast<Eigen::Index>(k) * n;
+    double x = ck[k];
+    if (k > 0) {
+      double s = M[k] * M[k];
+      for (int j = 1; j < k; ++j) s += M[j * n + k] * M[j * n + k];
+      x -= s;
+    }
+    if (x <= 0.0) return false;
+    x = std::sqrt(x);
+    ck[k] = x;
+    for (int i = k + 1; i < n; ++i) {
+      if (k > 0) {
+        double s = M[i] * M[k];
+        for (int j = 1; j < k; ++j) s += M[j * n + i] * M[j * n + k];
+        ck[i] -= s;
+      }
+      ck[i] /= x;
+    }
+  }
+  return true;
 }
 
 }  // namespace
@@ -74,17 +105,16 @@ Status ModelMultiplierEstimator::prepare(const VectorCRef& theta, const VectorCR
 
 Status ModelMultiplierEstimator::prepareOne(const VectorCRef& theta, const VectorCRef& q,
                                             const VectorCRef& qd, const VectorCRef& tau) noexcept {
-  // M_hat = L L^T
+  // M_hat = L L^T, L in M_'s lower triangle (choleskyInPlace(); minvJt() reads it)
   model_.mass(theta, q, *rdata_, M_);
-  Mllt_.compute(M_);
-  if (Mllt_.info() != Eigen::Success) return Status::IndefiniteInertia;
+  if (!choleskyInPlace(n_, M_.data())) return Status::IndefiniteInertia;
   model_.bias(theta, q, qd, *rdata_, h_);
   // w = L^-1 J^T, z = L^-1 (tau - h_hat): S_hat = w . w, J M_hat^-1 (tau - h_hat) = w . z
   constraint_.jacobian(q, *cdata_, J_);
   w_ = J_.row(0).transpose();
-  Mllt_.matrixL().solveInPlace(w_);
+  M_.triangularView<Eigen::Lower>().solveInPlace(w_);
   a_ = tau - h_;
-  Mllt_.matrixL().solveInPlace(a_);
+  M_.triangularView<Eigen::Lower>().solveInPlace(a_);
   S_(0, 0) = w_.squaredNorm();
   // b = J M_hat^-1 (tau - h_hat) + Jdot qd
   constraint_.jdotQd(q, qd, *cdata_, jdqd_);
@@ -95,9 +125,9 @@ Status ModelMultiplierEstimator::prepareOne(const VectorCRef& theta, const Vecto
 
 const Matrix& ModelMultiplierEstimator::minvJt() noexcept {
   if (!minvjt_valid_) {
-    // M_hat^-1 J^T = L^-T w
+    // M_hat^-1 J^T = L^-T w (prepareOne()'s factor; prepare() sets the flag itself)
     MinvJt_.col(0) = w_;
-    Mllt_.matrixU().solveInPlace(MinvJt_.col(0));
+    M_.adjoint().triangularView<Eigen::Upper>().solveInPlace(MinvJt_.col(0));
     minvjt_valid_ = true;
   }
   return MinvJt_;
