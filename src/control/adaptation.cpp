@@ -1,6 +1,9 @@
 #include "apfc/control/adaptation.hpp"
 
 #include <cmath>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 #include <limits>
 #include <stdexcept>
 
@@ -248,15 +251,14 @@ namespace {
 template <int N>
 void columnsOne(int n, int l, bool sampled, double lf, const double* J, const double* Jd,
                 const double* Jp, const double* Jpd, const double* Phi, const double* Xi,
-                const double* x, double* NPhi, double* Yf, Eigen::Index yfs, double* Pd,
-                Eigen::Index pds) noexcept {
+                const double* Psi, const double* P, double* NPhi, double* Yf, Eigen::Index yfs,
+                double* Pd, Eigen::Index pds) noexcept {
   const int m = N > 0 ? N : n;
-  const Eigen::Index nl = static_cast<Eigen::Index>(m) * l;
   const double half = 0.5 * lf;
   for (int k = 0; k < l; ++k) {
     const Eigen::Index o = static_cast<Eigen::Index>(k) * m;
-    const double *phi = Phi + o, *xi = Xi + o, *psi = x + o;
-    const double* p = x + nl + m + o;
+    const double *phi = Phi + o, *xi = Xi + o, *psi = Psi + o;
+    const double* p = P + o;
     double* np = NPhi + o;
     double* yf = Yf + k * yfs;
     double* pd = Pd + k * pds;
@@ -277,6 +279,53 @@ void columnsOne(int n, int l, bool sampled, double lf, const double* J, const do
   }
 }
 
+#ifdef __SSE2__
+// columnsOne<N> on the column pairs (k, k + 1), k < l - 1 even, one column in each lane of a
+// two-double packet: every lane does its column's operations in columnsOne's order (the sums over
+// i in order from 0, no FMA), so the same bits at half the instructions; returns the columns done
+template <int N>
+int columnsOnePairs(int l, bool sampled, double lf, const double* J, const double* Jd,
+                    const double* Jp, const double* Jpd, const double* Phi, const double* Xi,
+                    const double* Psi, const double* P, double* NPhi, double* Yf, Eigen::Index yfs,
+                    double* Pd, Eigen::Index pds) noexcept {
+  const __m128d lfv = _mm_set1_pd(lf), half = _mm_set1_pd(0.5 * lf);
+  const auto pair = [](const double* c, Eigen::Index s) {
+    return _mm_loadh_pd(_mm_load_sd(c), c + s);
+  };
+  int k = 0;
+  for (; k + 1 < l; k += 2) {
+    const Eigen::Index o = static_cast<Eigen::Index>(k) * N;
+    const double *phi = Phi + o, *xi = Xi + o, *psi = Psi + o, *p = P + o;
+    double *np = NPhi + o, *yf = Yf + k * yfs, *pd = Pd + k * pds;
+    __m128d a = _mm_setzero_pd(), bx = _mm_setzero_pd(), bd = _mm_setzero_pd();
+    for (int i = 0; i < N; ++i) {
+      const __m128d ph = pair(phi + i, N), ji = _mm_set1_pd(J[i]);
+      a = _mm_add_pd(a, _mm_mul_pd(ji, ph));
+      bx = _mm_add_pd(bx, _mm_mul_pd(ji, pair(xi + i, N)));
+      bd = _mm_add_pd(bd, _mm_mul_pd(_mm_set1_pd(Jd[i]), ph));
+    }
+    const __m128d b = _mm_sub_pd(bx, bd);
+    for (int i = 0; i < N; ++i) {
+      const __m128d jp = _mm_set1_pd(Jp[i]), ps = pair(psi + i, N);
+      const __m128d npi = _mm_sub_pd(pair(phi + i, N), _mm_mul_pd(jp, a));
+      const __m128d oi = _mm_add_pd(_mm_sub_pd(pair(xi + i, N), _mm_mul_pd(jp, b)),
+                                    _mm_mul_pd(_mm_set1_pd(Jpd[i]), a));
+      const __m128d y = sampled ? _mm_add_pd(_mm_add_pd(ps, _mm_mul_pd(half, npi)),
+                                             _mm_mul_pd(half, pair(p + i, N)))
+                                : _mm_add_pd(ps, _mm_mul_pd(lfv, npi));
+      const __m128d d = _mm_mul_pd(lfv, _mm_sub_pd(_mm_sub_pd(oi, _mm_mul_pd(lfv, npi)), ps));
+      _mm_store_sd(np + i, npi);
+      _mm_storeh_pd(np + N + i, npi);
+      _mm_store_sd(yf + i, y);
+      _mm_storeh_pd(yf + yfs + i, y);
+      _mm_store_sd(pd + i, d);
+      _mm_storeh_pd(pd + pds + i, d);
+    }
+  }
+  return k;
+}
+#endif
+
 }  // namespace
 
 void TangentPredictionFilter::filterColumnsOne(const VectorCRef& x, MatrixRef Yf,
@@ -287,10 +336,25 @@ void TangentPredictionFilter::filterColumnsOne(const VectorCRef& x, MatrixRef Yf
   // iiwa's n = 7 unrolled
   const Eigen::Index nl = static_cast<Eigen::Index>(n_) * l_;
   const bool sampled = x[2 * nl + 2 * n_] > 0.0;
-  const auto pass = n_ == 7 ? &columnsOne<7> : &columnsOne<0>;
-  pass(n_, l_, sampled, lf_, J_.data(), Jd_.data(), Jp_.data(), Jpd_.data(), Phi_.data(),
-       Xi_.data(), x.data(), NPhi_.data(), Yf.data(), Yf.outerStride(), Psi_dot.data(),
-       Psi_dot.outerStride());
+  const double *psi = x.data(), *P = x.data() + nl + n_;
+  if (n_ != 7) {
+    columnsOne<0>(n_, l_, sampled, lf_, J_.data(), Jd_.data(), Jp_.data(), Jpd_.data(), Phi_.data(),
+                  Xi_.data(), psi, P, NPhi_.data(), Yf.data(), Yf.outerStride(), Psi_dot.data(),
+                  Psi_dot.outerStride());
+    return;
+  }
+  int k = 0;
+#ifdef __SSE2__
+  k = columnsOnePairs<7>(l_, sampled, lf_, J_.data(), Jd_.data(), Jp_.data(), Jpd_.data(),
+                         Phi_.data(), Xi_.data(), psi, P, NPhi_.data(), Yf.data(), Yf.outerStride(),
+                         Psi_dot.data(), Psi_dot.outerStride());
+#endif
+  // the columns left (the last of an odd l, or all without SSE2), one at a time
+  const Eigen::Index o = static_cast<Eigen::Index>(k) * 7;
+  columnsOne<7>(7, l_ - k, sampled, lf_, J_.data(), Jd_.data(), Jp_.data(), Jpd_.data(),
+                Phi_.data() + o, Xi_.data() + o, psi + o, P + o, NPhi_.data() + o,
+                Yf.data() + k * Yf.outerStride(), Yf.outerStride(),
+                Psi_dot.data() + k * Psi_dot.outerStride(), Psi_dot.outerStride());
 }
 
 void TangentPredictionFilter::advance(double h, const VectorCRef& xdot,
