@@ -9,9 +9,12 @@
 
 #include <cmath>
 #include <iostream>
+#include <random>
 
 #include "../test_support.hpp"
+#include "apfc/control/adaptation.hpp"
 #include "apfc/scenario/run.hpp"
+#include "apfc/scenario/scenario.hpp"
 
 using namespace apfc;
 
@@ -110,4 +113,33 @@ TEST(IiwaSensorless, InertiaFloorKeepsTheModelMultiplierAlive) {
   std::cout << "gradient law with the inertia floor: min lambda(M_hat) = " << s.mhat_min << "\n";
   EXPECT_GT(s.mhat_min, 0.9 * 2e-4);
   EXPECT_LT(s.mhat_min, 2e-4);  // it did engage
+}
+
+// The tangent filter's r = 1 column pass at n = 7 (column pairs in SSE2 lanes; the last column of
+// an odd l alone, as the controller's l = 77 in the scenario runs) against the
+// projectedRegressors() route, on the designed scenario's plant model, continuous and after a
+// sampled step, from random filter states at states of the reference
+TEST(TangentPredictionFilter, IiwaColumnPairsGiveTheProjectedRegressorsRoute) {
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + "/scenarios/iiwa14_table_sensorless.yaml");
+  const int n = sc->model->nq(), l = sc->model->numParameters();
+  ASSERT_EQ(n, 7);
+  TangentPredictionFilter fused(*sc->model, *sc->constraint, 10.0),
+      plain(*sc->model, *sc->constraint, 10.0);
+  plain.setFusedColumns(false);
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> nd;
+  for (int trial = 0; trial < 6; ++trial) {
+    refgen->evaluate(0.3 + 0.7 * trial, ref);
+    Vector x = Vector::NullaryExpr(fused.stateSize(), [&] { return nd(rng); });
+    x[x.size() - 1] = trial % 2 ? 1e-3 : 0.0;
+    const Vector tau = Vector::NullaryExpr(n, [&] { return nd(rng); });
+    Vector xa(x.size()), xb(x.size()), ta(n), tb(n);
+    Matrix Ya(n, l), Yb(n, l);
+    ASSERT_EQ(fused.evaluate(ref.q, ref.qd, tau, x, Ya, ta, xa), Status::Ok);
+    ASSERT_EQ(plain.evaluate(ref.q, ref.qd, tau, x, Yb, tb, xb), Status::Ok);
+    EXPECT_LT((Ya - Yb).norm(), 1e-13 * Yb.norm()) << "trial " << trial;
+    EXPECT_LT((xa - xb).norm(), 1e-13 * xb.norm()) << "trial " << trial;
+  }
 }
