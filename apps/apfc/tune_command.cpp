@@ -51,7 +51,8 @@ std::string tuningYaml(const TuningResult& t, bool composite) {
        << ", metric: " << (t.composite_least_squares ? "least_squares" : "plain")
        << ", forgetting: " << t.composite_forgetting << ", cutoff: " << t.composite_cutoff
        << ", cutoff_start: " << t.composite_cutoff_start
-       << ", cutoff_time: " << t.composite_cutoff_time << "}\n";
+       << ", cutoff_time: " << t.composite_cutoff_time
+       << ", cutoff_excitation: " << t.composite_cutoff_excitation << "}\n";
   }
   return os.str();
 }
@@ -63,6 +64,7 @@ int tuneCommand(const Scenario& s, std::ostream& out) {
     t.composite_cutoff = s.paper.composite.cutoff;
     t.composite_cutoff_start = s.paper.composite.cutoff_start;
     t.composite_cutoff_time = s.paper.composite.cutoff_time;
+    t.composite_cutoff_excitation = s.paper.composite.cutoff_excitation;
     t.composite_forgetting = s.paper.composite.forgetting;
     t.composite_least_squares = s.paper.composite.least_squares;
     const bool composite = s.paper.adaptation == AdaptationLaw::Composite ||

@@ -35,7 +35,8 @@ CompositeAdaptation::CompositeAdaptation(const RobotModel& model,
   Gamma1_inv_diag_ = Gamma1_inv_.diagonal();
   if (prm_.least_squares && prm_.gain > 0.0) {
     metric_ = std::make_unique<CompositeMetric>(l_, prm_.filter_bandwidth, prm_.forgetting,
-                                                prm_.cutoff, prm_.cutoff_start, prm_.cutoff_time);
+                                                prm_.cutoff, prm_.cutoff_start, prm_.cutoff_time,
+                                                prm_.cutoff_excitation);
     De_ = (prm_.filter_bandwidth / prm_.gain) * Gamma1;
   }
 }

@@ -1,5 +1,6 @@
 #include "apfc/control/composite_metric.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "apfc/control/lower_cholesky.hpp"
@@ -13,27 +14,35 @@ constexpr double kGrid = 0.01;  // record grid [s] (the identifiability record's
 }  // namespace
 
 CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double cutoff,
-                                 double cutoff_start, double cutoff_time)
+                                 double cutoff_start, double cutoff_time, double cutoff_excitation)
     : l_(l),
       rate_(rate),
       beta_(forgetting),
       rho_f_(cutoff),
-      rho0_(cutoff_time > 0.0 ? cutoff_start : cutoff),
-      T_rho_(cutoff_time),
-      rho_(rho0_),
+      rho0_(cutoff_time > 0.0 || cutoff_excitation > 0.0 ? cutoff_start : cutoff),
+      T_rho_(cutoff_excitation > 0.0 ? 0.0 : cutoff_time),
+      rho_(cutoff_excitation > 0.0 ? cutoff : rho0_),
+      e_c_(cutoff_excitation),
       R_(Matrix::Zero(l, l)),
       A_(Matrix::Zero(l, l)),
       pv_(Vector::Zero(l)),
       L_{Matrix::Zero(l, l), Matrix::Zero(l, l)},
       Lt_{Matrix::Zero(l, l), Matrix::Zero(l, l)},
-      pivot_inv_{Vector::Zero(l), Vector::Zero(l)} {}
+      pivot_inv_{Vector::Zero(l), Vector::Zero(l)} {
+  if (e_c_ > 0.0) {
+    de_llt_ = Eigen::LLT<Matrix>(l);
+    eig_ = Eigen::SelfAdjointEigenSolver<Matrix>(l);
+    W_ = Matrix::Zero(l, l);
+    d_ = Vector::Zero(l);
+  }
+}
 
 void CompositeMetric::reset(double t0) noexcept {
   t0_ = t_next_ = t0;
   R_.setZero();
   w_ = 0.0;
   w0_ = 1.0 / rate_;
-  rho_ = rho0_;
+  rho_ = e_c_ > 0.0 ? rho_f_ : rho0_;
   have_ = false;
 }
 
@@ -53,15 +62,42 @@ bool CompositeMetric::refresh(const MatrixCRef& De) noexcept {
   // P^-1 = (R + w0 D_e) / (w + w0) + rho D_e (lower triangle; the factor reads only that)
   const double c = 1.0 / (w_ + w0_);
   const double s = c * w0_ + rho_;
-  for (int j = 0; j < l_; ++j) {
-    const int m = l_ - j;
-    A_.col(j).tail(m) = c * R_.col(j).tail(m) + s * De.col(j).tail(m);
+  if (e_c_ > 0.0) {
+    if (!perDirection(De, c, c * w0_)) return false;
+  } else {
+    for (int j = 0; j < l_; ++j) {
+      const int m = l_ - j;
+      A_.col(j).tail(m) = c * R_.col(j).tail(m) + s * De.col(j).tail(m);
+    }
   }
   const int next = 1 - cur_;
   if (!lowerCholesky(A_.data(), l_, l_, L_[next].data(), Lt_[next].data(), pivot_inv_[next].data()))
     return false;
   cur_ = next;
   have_ = true;
+  return true;
+}
+
+bool CompositeMetric::perDirection(const MatrixCRef& De, double c, double start) noexcept {
+  // D_e = L L^T; the record in D_e's units, W = L^-1 (c R) L^-T = V diag(e) V^T
+  de_llt_.compute(De);
+  if (de_llt_.info() != Eigen::Success) return false;
+  W_ = c * R_.selfadjointView<Eigen::Lower>();
+  de_llt_.matrixL().solveInPlace(W_);
+  W_.transposeInPlace();
+  de_llt_.matrixL().solveInPlace(W_);
+  eig_.compute(W_);
+  if (eig_.info() != Eigen::Success) return false;
+  // each direction's cutoff from its excitation, then P^-1 = (L V) diag(d) (L V)^T
+  const auto& e = eig_.eigenvalues();
+  for (int i = 0; i < l_; ++i) {
+    const double ei = std::max(0.0, e[i]);
+    d_[i] = ei + start + rho_f_ + (rho0_ - rho_f_) * e_c_ / (e_c_ + ei);
+  }
+  W_.noalias() = de_llt_.matrixL() * eig_.eigenvectors();
+  W_.array().rowwise() *= d_.cwiseSqrt().transpose().array();
+  A_.setZero();
+  A_.selfadjointView<Eigen::Lower>().rankUpdate(W_);
   return true;
 }
 

@@ -99,7 +99,8 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
     tpf_ = std::make_unique<TangentPredictionFilter>(model, constraint, lf_);
     if (composite->least_squares && k_e_ > 0.0) {
       metric_ = std::make_unique<CompositeMetric>(l_, lf_, composite->forgetting, composite->cutoff,
-                                                  composite->cutoff_start, composite->cutoff_time);
+                                                  composite->cutoff_start, composite->cutoff_time,
+                                                  composite->cutoff_excitation);
       De_ = Matrix::Zero(l_, l_);
     }
   }

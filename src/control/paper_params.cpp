@@ -80,6 +80,11 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
        "composite, least_squares: the cutoff at the start, decaying to composite.cutoff."},
       {"composite.cutoff_time", "number", defaultText(d.composite.cutoff_time), "s", "[0, 1e6]",
        "composite, least_squares: time constant of the cutoff's schedule (0: constant)."},
+      {"composite.cutoff_excitation", "number", defaultText(d.composite.cutoff_excitation), "",
+       "[0, 1e6]",
+       "composite, least_squares: a cutoff per direction (0: off), falling from "
+       "composite.cutoff_start to composite.cutoff as the direction's recorded excitation passes "
+       "this (docs/tuning.md); the schedule is then off."},
       {"natural.gamma", "vector", "(from Gamma1)", "", "> 0",
        "natural: weight of each link's divergence, then of each extra parameter (L + E; a "
        "scalar: all); default Gamma1_mm theta_hat0_m^2 per link (its mass entry)."},
@@ -173,6 +178,7 @@ std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) 
   noteRange(bad, "composite.cutoff", composite.cutoff);
   noteRange(bad, "composite.cutoff_start", composite.cutoff_start);
   noteRange(bad, "composite.cutoff_time", composite.cutoff_time);
+  noteRange(bad, "composite.cutoff_excitation", composite.cutoff_excitation);
   noteRange(bad, "inertia_floor", inertia_floor);
   if (theta_min.size() != 0 || theta_max.size() != 0) {
     if (theta_min.size() != l) note(bad, "theta_min", "expected " + std::to_string(l) + " entries");

@@ -177,6 +177,7 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
     p.composite.cutoff = cutoff("cutoff", g.composite_cutoff);
     p.composite.cutoff_start = cutoff("cutoff_start", g.composite_cutoff_start);
     p.composite.cutoff_time = cutoff("cutoff_time", g.composite_cutoff_time);
+    p.composite.cutoff_excitation = cutoff("cutoff_excitation", g.composite_cutoff_excitation);
   }
   if (!have_problem) return;
 

@@ -10,9 +10,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <utility>
 
 #include "apfc/model/rbd/random_chain.hpp"
@@ -45,6 +47,12 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
                       << kDuration << "\n  output_dt: 0.002\nreport:\n  t_transient: 2.0\n";
   std::vector<std::string> sets = {"robot.parameterization=full"};
   if (!gravity) sets.push_back("robot.gravity=[0, 0, 0]");
+  // a design measured over the suite (docs/tuning.md): APFC_ARM_SUITE_SET="KEY=VALUE;KEY=VALUE"
+  if (const char* extra = std::getenv("APFC_ARM_SUITE_SET")) {
+    std::stringstream ss(extra);
+    for (std::string kv; std::getline(ss, kv, ';');)
+      if (!kv.empty()) sets.push_back(kv);
+  }
   ArmRun r;
   const auto sc = loadScenario(file, sets);
   const RunOutput out = runScenario(*sc);

@@ -70,6 +70,10 @@ struct CompositeAdaptationParams {
   double cutoff = 1e-3;
   double cutoff_start = 1e-3;
   double cutoff_time = 0.0;
+  // The per-direction cutoff's excitation threshold e_c, finite, >= 0 (0: off, one cutoff for
+  // every direction): each direction's cutoff falls from cutoff_start to cutoff as its recorded
+  // excitation passes e_c (composite_metric.hpp). Scenario key composite.cutoff_excitation.
+  double cutoff_excitation = 0.0;
 };
 
 // The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);

@@ -24,6 +24,14 @@
 // meets P <= D_e^-1 / rho_0 along them, and the slow weak directions the small final cutoff rho_f
 // once the record has seen the motion. T = 0: the constant rho_f.
 //
+// The per-direction cutoff (docs/tuning.md, "The cutoff per direction"): with an excitation
+// threshold e_c > 0, the cutoff of each generalised eigendirection of (R / (w + w_0), D_e), its
+// recorded excitation e_i (the start term excluded), is
+//   rho_i = rho_f + (rho_0 - rho_f) e_c / (e_c + e_i),
+//   P^-1 = D_e^1/2 V diag(e_i + w_0 / (w + w_0) + rho_i) V^T D_e^1/2,
+// so that a direction the record has not seen keeps the start cutoff rho_0 and one seen above
+// e_c reaches rho_f, whatever the time (the schedule then is off).
+//
 // Cost: R is updated on a 10 ms grid of the evaluations (a rank-n update, O(n l^2)) and P^-1
 // factorised there (O(l^3 / 3), one Cholesky of l x l), so the sample that records costs that once
 // in ten; every sample applies P by the factor's two triangular solves (O(l^2), on the columns of
@@ -33,6 +41,7 @@
 #pragma once
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 
 #include "apfc/core/types.hpp"
 
@@ -42,8 +51,10 @@ class CompositeMetric {
  public:
   // l parameters, rate omega_a [1/s] > 0, forgetting beta [1/s] >= 0, final cutoff rho_f > 0,
   // start cutoff rho_0 > 0 and its time constant T [s] >= 0 (0: the constant rho_f).
+  // e_c >= 0 (0: one cutoff for every direction) the excitation threshold of the per-direction
+  // cutoff.
   CompositeMetric(int l, double rate, double forgetting, double cutoff, double cutoff_start = 0.0,
-                  double cutoff_time = 0.0);
+                  double cutoff_time = 0.0, double cutoff_excitation = 0.0);
 
   double rate() const { return rate_; }
   // The cutoff the next refresh uses (rho(t) at the last record).
@@ -66,8 +77,11 @@ class CompositeMetric {
   bool ready() const { return have_; }
 
  private:
+  // P^-1 from the per-direction cutoff (A_'s lower triangle); false when D_e is not definite
+  bool perDirection(const MatrixCRef& De, double c, double start) noexcept;
+
   int l_;
-  double rate_, beta_, rho_f_, rho0_, T_rho_, rho_;
+  double rate_, beta_, rho_f_, rho0_, T_rho_, rho_, e_c_;
   double t0_ = 0.0, t_next_ = 0.0, w_ = 0.0, w0_ = 0.0;
   Matrix R_, A_;         // forgetting Gram record, P^-1 (lower triangle)
   Vector pv_;            // P v (l)
@@ -75,6 +89,11 @@ class CompositeMetric {
   Vector pivot_inv_[2];  // 1 / L_ii of each factor
   int cur_ = 0;
   bool have_ = false;
+  // the per-direction cutoff's work (sized when e_c > 0)
+  Eigen::LLT<Matrix> de_llt_;
+  Eigen::SelfAdjointEigenSolver<Matrix> eig_;
+  Matrix W_;
+  Vector d_;
 };
 
 }  // namespace apfc

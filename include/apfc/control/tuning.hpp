@@ -90,9 +90,10 @@ struct TuningResult {
   // "The metric's cutoff"): sigma_c^2 / (T Lambda_t), sigma_c = sigma_tau sqrt(T_s) / delta.
   // Reported, not used: the metric's cutoff is the schedule below.
   double cutoff_noise = 0.0;
-  double composite_cutoff = 0.0;        // the metric's final cutoff rho_f (composite.cutoff)
-  double composite_cutoff_start = 0.0;  // its start rho_0 (composite.cutoff_start)
-  double composite_cutoff_time = 0.0;   // its time constant T [s] (composite.cutoff_time)
+  double composite_cutoff = 0.0;             // the metric's final cutoff rho_f (composite.cutoff)
+  double composite_cutoff_start = 0.0;       // its start rho_0 (composite.cutoff_start)
+  double composite_cutoff_time = 0.0;        // its time constant T [s] (composite.cutoff_time)
+  double composite_cutoff_excitation = 0.0;  // the per-direction threshold (cutoff_excitation)
   double composite_forgetting = 0.0;    // its forgetting rate beta [1/s] (composite.forgetting)
   bool composite_least_squares = true;  // the metric: least_squares (designed) or plain
   TuningMargins margins;
