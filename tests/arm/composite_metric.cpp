@@ -1,8 +1,9 @@
 // The composite term normalised per direction (control/composite_metric.hpp): on a linear
 // regression whose singular values spread over 1e3, every direction's error decays at the designed
 // rate omega_a where the plain composite term leaves the weak one still; P^-1 stays symmetric
-// positive definite and between its bounds; the cutoff follows its start-up schedule; in the
-// natural law the pseudo-inertias stay positive definite with the normalised term.
+// positive definite and between its bounds; the cutoff follows its start-up schedule, and per
+// direction each direction's recorded excitation; in the natural law the pseudo-inertias stay
+// positive definite with the normalised term.
 #include "apfc/control/composite_metric.hpp"
 
 #include <gtest/gtest.h>
@@ -152,6 +153,52 @@ TEST(CompositeMetric, CutoffFollowsItsStartUpSchedule) {
   // after four time constants within 2 % of rho_f above it
   EXPECT_LT(scheduled.cutoff(), rho_f + 0.02 * (rho_0 - rho_f) + 1e-12);
   EXPECT_GT(scheduled.cutoff(), rho_f);
+}
+
+TEST(CompositeMetric, CutoffPerDirectionFollowsEachDirectionsExcitation) {
+  // rho_i = rho_f + (rho_0 - rho_f) e_c / (e_c + e_i) on the eigendirections of the record
+  // against D_e: a direction never seen keeps rho_0, a strong one e_i + rho_f, one seen at e_c
+  // half-way; the constant cutoff is the same rule with rho_0 = rho_f (same P^-1)
+  const int l = 3;
+  const double rho_f = 1e-4, rho_0 = 1.0, e_c = 1e-5;
+  CompositeMetric rule(l, 25.0, 0.0, rho_f, rho_0, 0.0, e_c),
+      equal(l, 25.0, 0.0, rho_f, rho_f, 0.0, e_c), constant(l, 25.0, 0.0, rho_f);
+  // D_e not diagonal, so the directions are generalised ones
+  Matrix De(l, l);
+  De << 2.0, 0.3, 0.0, 0.3, 1.0, 0.1, 0.0, 0.1, 0.5;
+  for (CompositeMetric* m : {&rule, &equal, &constant}) m->reset(0.0);
+  Matrix W(2, l);
+  W << 1.0, 0.2, 0.0, 0.0, std::sqrt(e_c), 0.0;  // a strong direction, one at about e_c
+  for (int k = 0; k <= 200; ++k)
+    for (CompositeMetric* m : {&rule, &equal, &constant}) {
+      m->record(0.01 * k, W);
+      ASSERT_TRUE(m->refresh(De));
+    }
+  // the start term e^(-50) / 25 is gone: each direction's P^-1 in D_e's units from the record
+  const Eigen::LLT<Matrix> llt(De);
+  Matrix Rn = W.transpose() * W;
+  Rn = llt.matrixL().solve(Rn);
+  Rn = llt.matrixL().solve(Matrix(Rn.transpose()));
+  Eigen::SelfAdjointEigenSolver<Matrix> eig(Rn);
+  auto inUnits = [&](const CompositeMetric& m) {
+    Matrix A = m.inverseGain().selfadjointView<Eigen::Lower>();
+    A = llt.matrixL().solve(A);
+    A = llt.matrixL().solve(Matrix(A.transpose()));
+    return Matrix(eig.eigenvectors().transpose() * A * eig.eigenvectors());
+  };
+  const Matrix Ar = inUnits(rule), Ac = inUnits(constant), Ae = inUnits(equal);
+  for (int i = 0; i < l; ++i) {
+    const double e = std::max(0.0, eig.eigenvalues()(i));
+    const double rho_i = rho_f + (rho_0 - rho_f) * e_c / (e_c + e);
+    EXPECT_NEAR(Ar(i, i), e + rho_i, 1e-9 * (e + rho_i)) << "direction " << i << " e " << e;
+    EXPECT_NEAR(Ac(i, i), e + rho_f, 1e-9 * (e + rho_f)) << "direction " << i;
+    EXPECT_NEAR(Ae(i, i), Ac(i, i), 1e-9 * Ac(i, i)) << "direction " << i;
+  }
+  // diagonal in that basis; the unseen direction at rho_0, the weak one half-way
+  EXPECT_LT((Ar - Matrix(Ar.diagonal().asDiagonal())).norm(), 1e-9 * Ar.norm());
+  EXPECT_NEAR(Ar(0, 0), rho_0, 1e-6);
+  EXPECT_GT(eig.eigenvalues()(1), 0.5 * e_c);
+  EXPECT_LT(eig.eigenvalues()(1), 2.0 * e_c);
 }
 
 TEST(CompositeMetric, NaturalLawKeepsThePseudoInertiasPositiveDefinite) {

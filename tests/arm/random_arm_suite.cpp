@@ -79,8 +79,10 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // slower than the run (2 on: 0.098 N over the second half of 24 s); 37 off, whose floor takes
 // 0.107 of its 0.25 N. No single cutoff removes a miss without adding one (1e-4: arm 15 off), nor
 // does a start-up schedule of it (docs/tuning.md, "The cutoff's schedule"; the best, 1e-3 -> 1e-4
-// over a quarter lap, passes 28 off, 16, 37, 47 on and fails 42 and 48 on), so the design keeps
-// the constant cutoff and this list.
+// over a quarter lap, passes 28 off, 16, 37, 47 on and fails 42 and 48 on), nor a cutoff per
+// direction from its recorded excitation (docs/tuning.md, "The cutoff per direction"; the best,
+// 1 -> 1e-4 at 1e-5, adds 9, 12, 24, 30, 36 on), so the design keeps the constant cutoff and this
+// list.
 const std::set<std::pair<int, bool>> kKnownMisses = {
     {28, false}, {37, false}, {44, false}, {2, true},  {10, true},
     {15, true},  {16, true},  {28, true},  {37, true}, {47, true}};
