@@ -84,7 +84,7 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
        "[0, 1e6]",
        "composite, least_squares: a cutoff per direction (0: off), falling from "
        "composite.cutoff_start to composite.cutoff as the direction's recorded excitation passes "
-       "this (docs/tuning.md); the schedule is then off."},
+       "this (docs/tuning.md); the schedule is then off. Measured, not real-time safe."},
       {"natural.gamma", "vector", "(from Gamma1)", "", "> 0",
        "natural: weight of each link's divergence, then of each extra parameter (L + E; a "
        "scalar: all); default Gamma1_mm theta_hat0_m^2 per link (its mass entry)."},

@@ -30,7 +30,9 @@
 //   rho_i = rho_f + (rho_0 - rho_f) e_c / (e_c + e_i),
 //   P^-1 = D_e^1/2 V diag(e_i + w_0 / (w + w_0) + rho_i) V^T D_e^1/2,
 // so that a direction the record has not seen keeps the start cutoff rho_0 and one seen above
-// e_c reaches rho_f, whatever the time (the schedule then is off).
+// e_c reaches rho_f, whatever the time (the schedule then is off). Measured without a net gain on
+// the random arms (docs/tuning.md), so off by default; its refresh (an l x l eigen-solve) is NOT
+// real-time safe: Eigen's solver allocates in it (measured under tests/arm/realtime.cpp's guard).
 //
 // Cost: R is updated on a 10 ms grid of the evaluations (a rank-n update, O(n l^2)) and P^-1
 // factorised there (O(l^3 / 3), one Cholesky of l x l), so the sample that records costs that once
