@@ -96,7 +96,8 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
     safeTorque(tau);
     return Status::NonFinite;
   }
-  qd_last_ = qd;
+  // (sized once at nq(): written in place, without the resizing assignment's checks)
+  Eigen::Map<Vector>(qd_last_.data(), qd_last_.size()) = qd;
   // events due at or before t (tolerance: a millionth of a sample)
   while (c_.nextEventTime() <= t + 1e-6 * h_) c_.applyEvent(z_);
   const Status s = c_.evaluate(t, q, qd, ref, z_, tau, zdot_);

@@ -12,33 +12,30 @@ DesiredForce::DesiredForce(int n, int r, int sensor_dim)
       lambda_d_(Vector::Zero(r)) {}
 
 template <class MJ>
-Status DesiredForce::evaluate(const HolonomicConstraint& constraint, ConstraintData& data,
-                              const VectorCRef& q, const MJ& J, const Reference& ref) noexcept {
+Status DesiredForce::evaluateCartesian(const HolonomicConstraint& constraint, ConstraintData& data,
+                                       const VectorCRef& q, const MJ& J,
+                                       const Reference& ref) noexcept {
   // real-time safe: preallocated workspace, no exceptions, no I/O
-  if (ref.cartesian_force) {
-    // f_d = J_s^T F_sd and its normal component lambda_d = (J J^T)^-1 J f_d
-    constraint.sensorJacobian(q, data, Js_);
-    f_d_.noalias() = Js_.transpose() * ref.F_sd;
-    JJt_.noalias() = J * J.transpose();
-    JJt_llt_.compute(JJt_);
-    if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
-    lambda_d_.noalias() = J * f_d_;
-    JJt_llt_.solveInPlace(lambda_d_);
-  } else {
-    // f_d = J^T lambda_d (eq. 37)
-    lambda_d_ = ref.lambda_d;
-    f_d_.noalias() = J.transpose() * lambda_d_;
-  }
+  // f_d = J_s^T F_sd and its normal component lambda_d = (J J^T)^-1 J f_d
+  constraint.sensorJacobian(q, data, Js_);
+  f_d_.noalias() = Js_.transpose() * ref.F_sd;
+  JJt_.noalias() = J * J.transpose();
+  JJt_llt_.compute(JJt_);
+  if (JJt_llt_.info() != Eigen::Success) return Status::SingularConstraint;
+  lambda_d_.noalias() = J * f_d_;
+  JJt_llt_.solveInPlace(lambda_d_);
   return Status::Ok;
 }
 
-template Status DesiredForce::evaluate(const HolonomicConstraint&, ConstraintData&,
-                                       const VectorCRef&, const Matrix&, const Reference&) noexcept;
-template Status DesiredForce::evaluate(const HolonomicConstraint&, ConstraintData&,
-                                       const VectorCRef&, const PaperLawFixedData::MatRN&,
-                                       const Reference&) noexcept;
-template Status DesiredForce::evaluate(const HolonomicConstraint&, ConstraintData&,
-                                       const VectorCRef&, const PaperLawTwoLinkData::MatRN&,
-                                       const Reference&) noexcept;
+template Status DesiredForce::evaluateCartesian(const HolonomicConstraint&, ConstraintData&,
+                                                const VectorCRef&, const Matrix&,
+                                                const Reference&) noexcept;
+template Status DesiredForce::evaluateCartesian(const HolonomicConstraint&, ConstraintData&,
+                                                const VectorCRef&, const PaperLawFixedData::MatRN&,
+                                                const Reference&) noexcept;
+template Status DesiredForce::evaluateCartesian(const HolonomicConstraint&, ConstraintData&,
+                                                const VectorCRef&,
+                                                const PaperLawTwoLinkData::MatRN&,
+                                                const Reference&) noexcept;
 
 }  // namespace apfc

@@ -33,14 +33,16 @@ class TwoLinkTableTerms final : public LawTerms<Work> {
  public:
   TwoLinkTableTerms(const TwoLinkModel& model, const PlanarWorktable& table)
       : model_(model), table_(table) {}
-  void evaluate(const VectorCRef& q, const VectorCRef& qd, Work& d) const noexcept override {
+  [[gnu::flatten]] void evaluate(const VectorCRef& q, const VectorCRef& qd,
+                                 Work& d) const noexcept override {
     TwoLinkAngles an;
     an.c1 = std::cos(q[0]);
     an.c12 = std::cos(q[0] + q[1]);
     an.c2 = std::cos(q[1]);
     an.s2 = std::sin(q[1]);
-    model_.regressorAt(an, qd, d.qr_d, d.qr_dd, d.Y);
+    // J first: the law's longest chain (|Y2|, rho, du) starts from it
     table_.jacobian2(an.c1, an.c12, d.J);
+    model_.regressorAt(an, qd, d.qr_d, d.qr_dd, d.Y);
   }
 
  private:

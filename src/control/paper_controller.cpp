@@ -28,8 +28,8 @@ struct PaperController::FixedPath {
   virtual const Vector& lambdaHat() const = 0;
   virtual const Vector& lambdaDesired() const = 0;
   virtual Vector& actuatorTorque() = 0;
-  virtual double rho() const = 0;
-  virtual double xb2Norm() const = 0;
+  // explainPaperFailure() at the last evaluated state, kept here at the fixed sizes
+  virtual FailureCause explain(const PaperLaw& law, double Ts) const = 0;
   virtual void lawSignals(int r, VectorRef out) const noexcept = 0;
 };
 
@@ -70,6 +70,8 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
         K_f(source.gainKf()),
         Gamma3_inv(source.inverseGamma3()),
         Gamma1_inv(adaptation.inverseGamma1()),
+        last_q(Vec<kN>::Zero(law.nq())),
+        last_theta(Vec<kL>::Zero(law.numParameters())),
         Kfxb2(Vec<kN>::Zero(law.nq())),
         s(Vec<kR>::Zero(law.numMultipliers())),
         wts(Vec<Rp>::Zero(source.stateSize())),
@@ -77,11 +79,16 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
         theta_dot(Vec<kL>::Zero(law.numParameters())),
         psi_dot(Vec<Rp>::Zero(source.stateSize())) {}
 
-  Status evaluate(const PaperLaw& law, double t, const VectorCRef& q, const VectorCRef& qd,
-                  const Reference& ref, const VectorCRef& z, const Block& adapt, const Block& src,
-                  const Block& eps_blk, VectorRef& tau, VectorRef& zdot) noexcept override {
+  [[gnu::flatten]] Status evaluate(const PaperLaw& law, double t, const VectorCRef& q,
+                                   const VectorCRef& qd, const Reference& ref, const VectorCRef& z,
+                                   const Block& adapt, const Block& src, const Block& eps_blk,
+                                   VectorRef& tau, VectorRef& zdot) noexcept override {
     const int l = adapt.size;
     const double eps = z[eps_blk.offset];
+    // the state explain() reads, at the fixed sizes (no resizable copy)
+    last_q = q;
+    last_theta = z.head(l);
+    last_eps = eps;
     // lambda_hat = W_lambda psi_hat (eq. 10), r and p fixed on the exact sizes, then the torque
     // of eq. 30
     taylor.estimateOf<kRx, kPx>(t, z.segment(src.offset, src.size), work.a);
@@ -92,7 +99,8 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
     taylorRate(taylor.series(), t, K_f, work.J, work.xb2, Kfxb2, s, wts, Gamma3_inv, psi_dot);
     const double eps_dot = law.epsRate(eps);
     // the outputs checked here, once (checksFiniteOutputs), zdot on its fixed-size parts
-    if (!allEntriesFinite(tau, theta_dot, psi_dot, eps_dot)) return Status::NonFinite;
+    // (tau as the law's fixed-size copy of it, work.tmp_n: the same values, no Ref to read)
+    if (!allEntriesFinite(work.tmp_n, theta_dot, psi_dot, eps_dot)) return Status::NonFinite;
     if constexpr (kLx > 0 && kRpx > 0) {
       // each rate in one store, as advance() reads it (scalar stores would not forward to it)
       zdot.segment<kLx>(adapt.offset) = theta_dot;
@@ -106,16 +114,25 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
   }
   void advanceParts(double h, const double* zdot, double* z, const Block& a,
                     const Block& s) const noexcept override {
-    using Seg = Eigen::Map<Vector>;
-    using ConstSeg = Eigen::Map<const Vector>;
-    gradient.advance(h, ConstSeg(zdot + a.offset, a.size), Seg(z + a.offset, a.size));
-    taylor.advance(h, ConstSeg(zdot + s.offset, s.size), Seg(z + s.offset, s.size));
+    if constexpr (kLx > 0 && kRpx > 0) {
+      // on the exact sizes both parts' advance is the interfaces' default, explicit Euler
+      // x += h xdot (neither overrides it), written here at compile-time l and r p
+      Eigen::Map<Vec<kL>>(z + a.offset) += h * Eigen::Map<const Vec<kL>>(zdot + a.offset);
+      Eigen::Map<Vec<Rp>>(z + s.offset) += h * Eigen::Map<const Vec<Rp>>(zdot + s.offset);
+    } else {
+      using Seg = Eigen::Map<Vector>;
+      using ConstSeg = Eigen::Map<const Vector>;
+      gradient.advance(h, ConstSeg(zdot + a.offset, a.size), Seg(z + a.offset, a.size));
+      taylor.advance(h, ConstSeg(zdot + s.offset, s.size), Seg(z + s.offset, s.size));
+    }
   }
   const Vector& lambdaHat() const override { return work.lambda_hat; }
   const Vector& lambdaDesired() const override { return work.desired.lambdaD(); }
   Vector& actuatorTorque() override { return work.Gamma; }
-  double rho() const override { return work.rho; }
-  double xb2Norm() const override { return work.xb2_norm; }
+  FailureCause explain(const PaperLaw& law, double Ts) const override {
+    return explainPaperFailure(law.model(), law.constraint(), law.params(), last_q, last_theta,
+                               last_eps, work.rho, work.xb2_norm, Ts);
+  }
   void lawSignals(int r, VectorRef out) const noexcept override { lawSignalsOf(work, r, out); }
 
   Work work;
@@ -124,12 +141,15 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
   Mat<kN, kN> K_f;         // K_f (n x n, eq. 33)
   Mat<Rp, Rp> Gamma3_inv;  // Gamma3^-1 (r p x r p, eq. 33)
   Mat<kL, kL> Gamma1_inv;  // Gamma1^-1 (l x l, eq. 31)
-  Vec<kN> Kfxb2;           // K_f xb2 (n)
-  Vec<kR> s;               // J K_f xb2 (r)
-  Vec<Rp> wts;             // W_lambda^T s (r p)
-  Vec<kL> ytx;             // Y^T xb2 (l)
-  Vec<kL> theta_dot;       // theta_hat_dot (l, eq. 31)
-  Vec<Rp> psi_dot;         // psi_hat_dot (r p, eq. 33)
+  Vec<kN> last_q;          // the last evaluated q (n), theta_hat (l) and eps, for explain()
+  Vec<kL> last_theta;
+  double last_eps = 0.0;
+  Vec<kN> Kfxb2;      // K_f xb2 (n)
+  Vec<kR> s;          // J K_f xb2 (r)
+  Vec<Rp> wts;        // W_lambda^T s (r p)
+  Vec<kL> ytx;        // Y^T xb2 (l)
+  Vec<kL> theta_dot;  // theta_hat_dot (l, eq. 31)
+  Vec<Rp> psi_dot;    // psi_hat_dot (r p, eq. 33)
 };
 
 PaperController::PaperController(const RobotModel& model, const HolonomicConstraint& constraint,
@@ -249,7 +269,8 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   Status st = pending_;
   pending_ = Status::Ok;
   if (st == Status::Ok)
-    st = fixed_ ? evaluateFixed(t, q, qd, ref, z, tau, zdot)
+    st = fixed_ ? fixed_->evaluate(law_, t, q, qd, ref, z, adapt_blk_, source_blk_, eps_blk_, tau,
+                                   zdot)
                 : evaluateParts(t, q, qd, ref, z, tau, zdot);
   // the parts' outputs checked here (the fixed path checks its own)
   if (st == Status::Ok && !fixed_ && !allEntriesFinite(tau, zdot)) st = Status::NonFinite;
@@ -297,19 +318,11 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
   return st;
 }
 
-Status PaperController::evaluateFixed(double t, const VectorCRef& q, const VectorCRef& qd,
-                                      const Reference& ref, const VectorCRef& z, VectorRef& tau,
-                                      VectorRef& zdot) noexcept {
-  last_q_ = q;
-  last_theta_ = z.head(numParameters());
-  last_eps_ = z[eps_blk_.offset];
-  return fixed_->evaluate(law_, t, q, qd, ref, z, adapt_blk_, source_blk_, eps_blk_, tau, zdot);
-}
-
 Status PaperController::explainFailure(double Ts, std::string& why) const {
-  const FailureCause c = explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_,
-                                             last_eps_, fixed_ ? fixed_->rho() : data_.rho,
-                                             fixed_ ? fixed_->xb2Norm() : data_.xb2_norm, Ts);
+  const FailureCause c =
+      fixed_ ? fixed_->explain(law_, Ts)
+             : explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_, last_eps_,
+                                   data_.rho, data_.xb2_norm, Ts);
   why = c.what;
   return c.status;
 }

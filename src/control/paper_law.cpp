@@ -11,6 +11,13 @@ namespace {
 // diagonal: Eigen's rcond() allocates for r > 1)
 constexpr double kMinLoopRcond = 1e-12;
 
+// a Vector sized once (the workspace's outputs read through const Vector&) written at the
+// workspace's compile-time size V: no resize check, the entries stored as the source's packets
+template <class V, class Src>
+void storeSized(Vector& dst, const Src& src) noexcept {
+  Eigen::Map<V>(dst.data(), src.size()) = src;
+}
+
 }  // namespace
 
 PaperLaw::PaperLaw(const RobotModel& model, const HolonomicConstraint& constraint,
@@ -91,7 +98,8 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
                         VectorRef tau) const noexcept {
   // real-time safe: preallocated workspace, no exceptions, no I/O
   d.eps = eps;
-  tau.setZero();
+  // tau is written once, at the end; each failure below zeroes it (a setZero() of the Ref here
+  // would call memset every sample)
 
   // tracking errors (eq. 24) and the reference velocity/acceleration of eq. 26
   d.xb1 = q - ref.q;
@@ -117,26 +125,11 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   } else {
     d.terms->evaluate(q, qd, d);
   }
-  // -Y1 theta_hat = Y theta_hat (eq. 26)
-  d.tmp_n.noalias() = d.Y * theta_hat;
-
-  // Y2 = K_f J^T (eq. 27); -Y2 lambda_hat at the torque-free part a of the estimate (eq. 30)
+  // Y2 = K_f J^T (eq. 27)
   if (diagonal_gains_)
     d.Y2 = Kf_d_.asDiagonal() * d.J.transpose();
   else
     d.Y2.noalias() = prm_.K_f * d.J.transpose();
-  d.tmp_n.noalias() -= d.Y2 * d.a;
-
-  // desired force f_d (eq. 37): + (I + K_f) f_d; - K_v xb2 (eq. 30)
-  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, d.J, ref); s != Status::Ok)
-    return s;
-  if (diagonal_gains_) {
-    d.tmp_n.array() += IpKf_d_.array() * d.desired.fD().array();
-    d.tmp_n.array() -= Kv_d_.array() * d.xb2.array();
-  } else {
-    d.tmp_n.noalias() += IpKf_ * d.desired.fD();
-    d.tmp_n.noalias() -= prm_.K_v * d.xb2;
-  }
 
   // robust term (eq. 32, 34): rho = rho_lambda |Y2| + rho_f + eta
   double y2norm;
@@ -153,6 +146,27 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
     d.du = (-d.rho * d.rho / denom) * d.xb2;
   else
     d.du.setZero();
+
+  // -Y1 theta_hat = Y theta_hat (eq. 26); -Y2 lambda_hat at the torque-free part a of the
+  // estimate (eq. 30)
+  d.tmp_n.noalias() = d.Y * theta_hat;
+  d.tmp_n.noalias() -= d.Y2 * d.a;
+
+  // desired force f_d (eq. 37): + (I + K_f) f_d; - K_v xb2 (eq. 30)
+  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, d.J, ref); s != Status::Ok) {
+    tau.setZero();
+    return s;
+  }
+  if (diagonal_gains_) {
+    d.tmp_n.array() += IpKf_d_.array() * d.desired.fD().array();
+    d.tmp_n.array() -= Kv_d_.array() * d.xb2.array();
+  } else {
+    d.tmp_n.noalias() += IpKf_ * d.desired.fD();
+    d.tmp_n.noalias() -= prm_.K_v * d.xb2;
+  }
+
+  // + du (eq. 30): computed above, from J on (the update's longest chain, two roots and a
+  // division, starts before the terms it does not depend on)
   d.tmp_n += d.du;
 
   // the algebraic loop of a torque-dependent estimate: with u the torque at lambda_hat = a,
@@ -162,19 +176,22 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
     d.loop.noalias() += d.B_tau * d.Y2;
     d.loop_lu.compute(d.loop);
     const auto piv = d.loop_lu.matrixLU().diagonal().cwiseAbs();
-    if (!(piv.minCoeff() > kMinLoopRcond * piv.maxCoeff())) return Status::SingularConstraint;
+    if (!(piv.minCoeff() > kMinLoopRcond * piv.maxCoeff())) {
+      tau.setZero();
+      return Status::SingularConstraint;
+    }
     d.dlambda.noalias() = d.B_tau * d.tmp_n;
     d.lambda_hat = d.loop_lu.solve(d.dlambda);  // lambda_hat - a
     d.tmp_n.noalias() -= d.Y2 * d.lambda_hat;
     d.lambda_hat += d.a;
   } else {
-    d.lambda_hat = d.a;
+    storeSized<typename Work::VecR>(d.lambda_hat, d.a);
   }
   d.Jxb2.noalias() = d.J * d.xb2;
 
   // actuator torques Gamma = B^-1 tau (eq. 15)
   if (B_identity_)
-    d.Gamma = d.tmp_n;
+    storeSized<typename Work::VecN>(d.Gamma, d.tmp_n);
   else
     d.Gamma = B_lu_.solve(d.tmp_n);
   tau = d.tmp_n;

@@ -22,15 +22,28 @@ class DesiredForce {
 
   // At q with the constraint Jacobian J (r x n) already evaluated there. Fails with
   // SingularConstraint if J J^T is singular (Cartesian set-point only). Real-time safe.
-  // Instantiated for a Matrix J and the paper law's fixed-size one (PaperLawFixedData::MatRN).
+  // The multipliers' set-point here (inlined into the law), the Cartesian one out of line,
+  // instantiated for a Matrix J and the paper law's fixed-size ones (PaperLawFixedData::MatRN,
+  // PaperLawTwoLinkData::MatRN).
   template <class MJ>
   Status evaluate(const HolonomicConstraint& constraint, ConstraintData& data, const VectorCRef& q,
-                  const MJ& J, const Reference& ref) noexcept;
+                  const MJ& J, const Reference& ref) noexcept {
+    if (ref.cartesian_force) return evaluateCartesian(constraint, data, q, J, ref);
+    // f_d = J^T lambda_d (eq. 37)
+    lambda_d_ = ref.lambda_d;
+    f_d_.noalias() = J.transpose() * lambda_d_;
+    return Status::Ok;
+  }
 
   const Vector& lambdaD() const { return lambda_d_; }  // (r)
   const Vector& fD() const { return f_d_; }            // (n)
 
  private:
+  // f_d = J_s^T F_sd and lambda_d = (J J^T)^-1 J f_d (Remark 1)
+  template <class MJ>
+  Status evaluateCartesian(const HolonomicConstraint& constraint, ConstraintData& data,
+                           const VectorCRef& q, const MJ& J, const Reference& ref) noexcept;
+
   Matrix Js_, JJt_;
   Eigen::LLT<Matrix> JJt_llt_;
   Vector f_d_, lambda_d_;

@@ -100,9 +100,6 @@ class PaperController final : public Controller {
 
   Status evaluateParts(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                        const VectorCRef& z, VectorRef tau, VectorRef zdot) noexcept;
-  // (tau and zdot by reference: see FixedPath::evaluate)
-  Status evaluateFixed(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
-                       const VectorCRef& z, VectorRef& tau, VectorRef& zdot) noexcept;
   struct FixedPath;
   template <class Work, int Rp>
   struct FixedPathOf;
@@ -124,7 +121,7 @@ class PaperController final : public Controller {
   Status pending_ = Status::Ok;
   const RobotModel& model_;
   const HolonomicConstraint& constraint_;
-  Vector last_q_, last_theta_;  // the last evaluated state, for explainFailure()
+  Vector last_q_, last_theta_;  // the last evaluated state, for explainFailure() (dynamic parts)
   double last_eps_ = 0.0;       // trouble to report on the next evaluate (a bad force reading)
 };
 

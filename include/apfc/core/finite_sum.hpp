@@ -12,8 +12,10 @@ namespace apfc {
 
 namespace detail {
 inline double finiteZero(double x) noexcept { return x - x; }
+// (always inlined: the per-sample callers check a few entries, less than the call's cost)
 template <class Derived>
-double finiteZero(const Eigen::DenseBase<Derived>& v) noexcept {
+inline __attribute__((always_inline)) double finiteZero(
+    const Eigen::DenseBase<Derived>& v) noexcept {
   if (v.size() == 0) return 0.0;
   const auto a = v.derived().array();
   return (a - a).sum();
@@ -21,7 +23,7 @@ double finiteZero(const Eigen::DenseBase<Derived>& v) noexcept {
 }  // namespace detail
 
 template <class... V>
-bool allEntriesFinite(const V&... v) noexcept {
+inline __attribute__((always_inline)) bool allEntriesFinite(const V&... v) noexcept {
   return (0.0 + ... + detail::finiteZero(v)) == 0.0;
 }
 
