@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "apfc/control/paper_controller.hpp"
 #include "apfc/scenario/scenario.hpp"
@@ -74,6 +75,12 @@ void expectTheSameBits(const std::vector<std::string>& sets) {
     pf.signals(sigf);
     pd.signals(sigd);
     ASSERT_EQ(sigf, sigd) << "signals at sample " << k;
+    if (k % 250 == 0) {
+      // the failure report from the fixed path's own copy of the last state, as the parts'
+      std::string wf, wd;
+      ASSERT_EQ(pf.explainFailure(h, wf), pd.explainFailure(h, wd)) << k;
+      ASSERT_EQ(wf, wd) << k;
+    }
     ++compared;
   }
   EXPECT_EQ(compared, 2500);
