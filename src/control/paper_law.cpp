@@ -125,11 +125,28 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   } else {
     d.terms->evaluate(q, qd, d);
   }
-  // Y2 = K_f J^T (eq. 27)
+  // -Y1 theta_hat = Y theta_hat (eq. 26)
+  d.tmp_n.noalias() = d.Y * theta_hat;
+
+  // Y2 = K_f J^T (eq. 27); -Y2 lambda_hat at the torque-free part a of the estimate (eq. 30)
   if (diagonal_gains_)
     d.Y2 = Kf_d_.asDiagonal() * d.J.transpose();
   else
     d.Y2.noalias() = prm_.K_f * d.J.transpose();
+  d.tmp_n.noalias() -= d.Y2 * d.a;
+
+  // desired force f_d (eq. 37): + (I + K_f) f_d; - K_v xb2 (eq. 30)
+  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, d.J, ref); s != Status::Ok) {
+    tau.setZero();
+    return s;
+  }
+  if (diagonal_gains_) {
+    d.tmp_n.array() += IpKf_d_.array() * d.desired.fD().array();
+    d.tmp_n.array() -= Kv_d_.array() * d.xb2.array();
+  } else {
+    d.tmp_n.noalias() += IpKf_ * d.desired.fD();
+    d.tmp_n.noalias() -= prm_.K_v * d.xb2;
+  }
 
   // robust term (eq. 32, 34): rho = rho_lambda |Y2| + rho_f + eta
   double y2norm;
@@ -146,27 +163,6 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
     d.du = (-d.rho * d.rho / denom) * d.xb2;
   else
     d.du.setZero();
-
-  // -Y1 theta_hat = Y theta_hat (eq. 26); -Y2 lambda_hat at the torque-free part a of the
-  // estimate (eq. 30)
-  d.tmp_n.noalias() = d.Y * theta_hat;
-  d.tmp_n.noalias() -= d.Y2 * d.a;
-
-  // desired force f_d (eq. 37): + (I + K_f) f_d; - K_v xb2 (eq. 30)
-  if (const Status s = d.desired.evaluate(constraint_, *d.cdata, q, d.J, ref); s != Status::Ok) {
-    tau.setZero();
-    return s;
-  }
-  if (diagonal_gains_) {
-    d.tmp_n.array() += IpKf_d_.array() * d.desired.fD().array();
-    d.tmp_n.array() -= Kv_d_.array() * d.xb2.array();
-  } else {
-    d.tmp_n.noalias() += IpKf_ * d.desired.fD();
-    d.tmp_n.noalias() -= prm_.K_v * d.xb2;
-  }
-
-  // + du (eq. 30): computed above, from J on (the update's longest chain, two roots and a
-  // division, starts before the terms it does not depend on)
   d.tmp_n += d.du;
 
   // the algebraic loop of a torque-dependent estimate: with u the torque at lambda_hat = a,
