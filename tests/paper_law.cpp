@@ -185,3 +185,31 @@ TEST(PaperLaw, SampledFixedPathReportsTheFault) {
     EXPECT_EQ(s.state(), z) << "the law's state must not move on a failed sample";
   }
 }
+
+// The law itself leaves tau zero on a failure, on both workspaces (it writes tau once, at the
+// end): a torque-dependent estimate whose loop matrix I + B_tau Y2 has no usable pivot (NaN; for
+// r = 1 the pivot test fails only at zero or NaN).
+template <class Work>
+void expectTheLawZeroesTauOnAFailure() {
+  auto sc = paperScenario();
+  const PaperLaw law(*sc->model, *sc->constraint, sc->paper);
+  Work d(law);
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  ASSERT_EQ(refgen->evaluate(0.5, ref), Status::Ok);
+  const Eigen::VectorXd q = ref.q + Eigen::Vector2d(0.01, -0.02), qd = ref.qd;
+  const Eigen::VectorXd theta = sc->paper.theta_hat0;
+  Eigen::VectorXd tau(2);
+  ASSERT_EQ(law.update(q, qd, ref, theta, 0.1, false, d, tau), Status::Ok);
+  ASSERT_GT(tau.norm(), 0.0);
+  d.B_tau.setZero();
+  d.B_tau(0, 1) = kNaN;
+  tau.setConstant(7.0);
+  EXPECT_EQ(law.update(q, qd, ref, theta, 0.1, true, d, tau), Status::SingularConstraint);
+  EXPECT_EQ(tau.norm(), 0.0);
+}
+
+TEST(PaperLaw, TheLawZeroesTauOnAFailure) {
+  expectTheLawZeroesTauOnAFailure<PaperLawData>();
+  expectTheLawZeroesTauOnAFailure<PaperLawTwoLinkData>();
+}
