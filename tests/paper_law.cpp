@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "apfc/control/paper_controller.hpp"
 #include "apfc/scenario/scenario.hpp"
@@ -74,6 +75,12 @@ void expectTheSameBits(const std::vector<std::string>& sets) {
     pf.signals(sigf);
     pd.signals(sigd);
     ASSERT_EQ(sigf, sigd) << "signals at sample " << k;
+    if (k % 250 == 0) {
+      // the failure report from the fixed path's own copy of the last state, as the parts'
+      std::string wf, wd;
+      ASSERT_EQ(pf.explainFailure(h, wf), pd.explainFailure(h, wd)) << k;
+      ASSERT_EQ(wf, wd) << k;
+    }
     ++compared;
   }
   EXPECT_EQ(compared, 2500);
@@ -177,4 +184,32 @@ TEST(PaperLaw, SampledFixedPathReportsTheFault) {
     EXPECT_TRUE(tau.allFinite());
     EXPECT_EQ(s.state(), z) << "the law's state must not move on a failed sample";
   }
+}
+
+// The law itself leaves tau zero on a failure, on both workspaces (it writes tau once, at the
+// end): a torque-dependent estimate whose loop matrix I + B_tau Y2 has no usable pivot (NaN; for
+// r = 1 the pivot test fails only at zero or NaN).
+template <class Work>
+void expectTheLawZeroesTauOnAFailure() {
+  auto sc = paperScenario();
+  const PaperLaw law(*sc->model, *sc->constraint, sc->paper);
+  Work d(law);
+  auto refgen = sc->makeReference();
+  Reference ref = sc->ref_template;
+  ASSERT_EQ(refgen->evaluate(0.5, ref), Status::Ok);
+  const Eigen::VectorXd q = ref.q + Eigen::Vector2d(0.01, -0.02), qd = ref.qd;
+  const Eigen::VectorXd theta = sc->paper.theta_hat0;
+  Eigen::VectorXd tau(2);
+  ASSERT_EQ(law.update(q, qd, ref, theta, 0.1, false, d, tau), Status::Ok);
+  ASSERT_GT(tau.norm(), 0.0);
+  d.B_tau.setZero();
+  d.B_tau(0, 1) = kNaN;
+  tau.setConstant(7.0);
+  EXPECT_EQ(law.update(q, qd, ref, theta, 0.1, true, d, tau), Status::SingularConstraint);
+  EXPECT_EQ(tau.norm(), 0.0);
+}
+
+TEST(PaperLaw, TheLawZeroesTauOnAFailure) {
+  expectTheLawZeroesTauOnAFailure<PaperLawData>();
+  expectTheLawZeroesTauOnAFailure<PaperLawTwoLinkData>();
 }
