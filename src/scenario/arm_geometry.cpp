@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
+#include "apfc/constraint/worktable.hpp"
 #include "apfc/model/two_link.hpp"
 #include "apfc/scenario/run.hpp"
 #ifdef APFC_HAVE_URDF
@@ -14,8 +16,27 @@
 
 namespace apfc {
 
+namespace {
+
+// A sine and cosine kept for the last angle (NaN: none).
+struct AngleTrig {
+  double th = std::numeric_limits<double>::quiet_NaN(), c = 0.0, s = 0.0;
+  void at(double x) {
+    if (x == th) return;  // the angles below are never -0 (0 + x, a sum), so equal means same bits
+    c = std::cos(x), s = std::sin(x);
+    th = x;
+  }
+};
+
+}  // namespace
+
 struct ArmGeometry::Impl {
   std::unique_ptr<ConstraintData> cd;
+  // the two-link on its worktable, whose tool point is the table's tip (read_constraint.cpp): the
+  // tip and the map from one sine and cosine per angle, PlanarWorktable::tip's and ::jacobian's
+  // operations in their order (the same bits), the last q's angles kept
+  const PlanarWorktable* table = nullptr;
+  AngleTrig th1, th2;
   Vector p;  // tool point scratch (2 or 3)
   // force(): the map lambda -> F of the last q, kept while q does not change (a log row asks for
   // the force of several multipliers at one state): F = pinv(J_p^T) J^T lambda, eq. 19
@@ -35,6 +56,9 @@ ArmGeometry::ArmGeometry(const Scenario& scenario)
   two_link_ = dynamic_cast<const TwoLinkModel*>(sc_.model.get()) != nullptr;
   impl_->cd = sc_.constraint->createData();
   impl_->p = Vector::Zero(two_link_ ? 2 : 3);
+  const auto* table = dynamic_cast<const PlanarWorktable*>(sc_.constraint.get());
+  if (two_link_ && table != nullptr && table->nq() == 2 && sc_.model->nq() == 2)
+    impl_->table = table;
 #ifdef APFC_HAVE_URDF
   impl_->chain = dynamic_cast<const rbd::ChainRobotModel*>(sc_.model.get());
   if (impl_->chain) impl_->chain_data = std::make_unique<rbd::ChainData>(impl_->chain->chain());
@@ -43,8 +67,35 @@ ArmGeometry::ArmGeometry(const Scenario& scenario)
 
 ArmGeometry::~ArmGeometry() = default;
 
+namespace {
+
+// PlanarWorktable::tip from the sines and cosines of theta_1, theta_2
+Eigen::Vector3d tableTip(const std::vector<double>& l, const AngleTrig& a, const AngleTrig& b) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  p[0] += l[0] * a.c;
+  p[1] += l[0] * a.s;
+  p[0] += l[1] * b.c;
+  p[1] += l[1] * b.s;
+  return p;
+}
+
+// the angles theta_1 = 0 + q1, theta_2 = theta_1 + q2 of PlanarWorktable
+void tableAngles(double q0, double q1, AngleTrig& a, AngleTrig& b) {
+  double th = 0.0;
+  th += q0;
+  a.at(th);
+  th += q1;
+  b.at(th);
+}
+
+}  // namespace
+
 Eigen::Vector3d ArmGeometry::tool(const VectorCRef& q) {
   Eigen::Vector3d out = Eigen::Vector3d::Zero();
+  if (impl_->table != nullptr) {
+    tableAngles(q[0], q[1], impl_->th1, impl_->th2);
+    return tableTip(impl_->table->lengths(), impl_->th1, impl_->th2);
+  }
   if (sc_.tool_point) {
     sc_.tool_point(q, *impl_->cd, impl_->p);
     out.head(impl_->p.size()) = impl_->p;
@@ -119,10 +170,13 @@ Eigen::Vector3d ArmGeometry::force(const VectorCRef& q, const VectorCRef& lambda
   Impl& m = *impl_;
   if (!m.have_map || m.map_q.size() != n || m.map_q != q) {
     m.J.resize(r, n);
-    sc_.constraint->jacobian(q, *m.cd, m.J);
     m.Jp.resize(3, n);
+    if (m.table != nullptr)
+      tableJacobians(q);
+    else
+      sc_.constraint->jacobian(q, *m.cd, m.J);
     m.qq = q;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; m.table == nullptr && i < n; ++i) {
       const double h = 1e-6;
       m.qq[i] = q[i] + h;
       const Eigen::Vector3d a = tool(m.qq);
@@ -141,6 +195,37 @@ Eigen::Vector3d ArmGeometry::force(const VectorCRef& q, const VectorCRef& lambda
   }
   // eq. 19: the joint-space constraint force f = J^T lambda, mapped to the tool point
   return m.JpTJt * lambda;
+}
+
+void ArmGeometry::tableJacobians(const VectorCRef& q) {
+  Impl& m = *impl_;
+  const std::vector<double>& l = m.table->lengths();
+  // J (PlanarWorktable::jacobian) at q's angles, kept for tool(q)
+  tableAngles(q[0], q[1], m.th1, m.th2);
+  m.J(0, 1) = l[1] * m.th2.c;
+  m.J(0, 0) = l[0] * m.th1.c;
+  m.J(0, 0) += m.J(0, 1);
+  // J_p by the central differences of force() (q1 +- h moves both angles, q2 +- h theta_2
+  // alone: theta_1 is q's)
+  const double h = 1e-6;
+  AngleTrig a, b;
+  for (int i = 0; i < 2; ++i) {
+    Eigen::Vector3d plus, minus;
+    for (int k = 0; k < 2; ++k) {
+      const double qi = k == 0 ? q[i] + h : q[i] - h;
+      if (i == 0) {
+        tableAngles(qi, q[1], a, b);
+        (k == 0 ? plus : minus) = tableTip(l, a, b);
+      } else {
+        double th = 0.0;
+        th += q[0];
+        th += qi;
+        b.at(th);
+        (k == 0 ? plus : minus) = tableTip(l, m.th1, b);
+      }
+    }
+    m.Jp.col(i) = (plus - minus) / (2 * h);
+  }
 }
 
 struct CartesianSink::State {
@@ -208,8 +293,9 @@ void CartesianSink::row(const double* v) {
   if (s.file == nullptr && v[0] < s.t_from) return;
   for (int i = 0; i < s.n; ++i) s.q[i] = v[s.cq[i]], s.qd[i] = v[s.cqd[i]];
   for (int j = 0; j < s.r; ++j) s.lam[j] = v[s.cl[j]], s.lamd[j] = v[s.cld[j]];
-  const Eigen::Vector3d p = s.geo.tool(s.q), pd = s.geo.tool(s.qd), e = p - pd;
+  // the force first: its map at q leaves q's angles for the tool point (two-link on its table)
   const Eigen::Vector3d F = s.geo.force(s.q, s.lam);
+  const Eigen::Vector3d p = s.geo.tool(s.q), pd = s.geo.tool(s.qd), e = p - pd;
   // the normal: the direction of the force of lambda = 1 (the desired force's, when it is set)
   const Eigen::Vector3d Fd = s.geo.force(s.q, s.lamd);
   const Eigen::Vector3d nrm =

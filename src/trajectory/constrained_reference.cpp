@@ -45,15 +45,20 @@ ConstrainedReference::ConstrainedReference(const HolonomicConstraint& constraint
 }
 
 void ConstrainedReference::anglesAt(const VectorCRef& q) noexcept {
-  if (have_trig_ && q[0] == trig_q_[0] && q[1] == trig_q_[1]) return;
-  // PlanarWorktable's angles theta_1 = 0 + q1, theta_2 = theta_1 + q2
+  // PlanarWorktable's angles theta_1 = 0 + q1, theta_2 = theta_1 + q2 (never -0: 0 + x is +0 for
+  // x = -0, so equal angles are the same bits); each sine and cosine recomputed only when its
+  // angle moved (the Newton of q2 holds theta_1)
   double th = 0.0;
   th += q[0];
-  c1_ = std::cos(th), s1_ = std::sin(th);
+  if (!(th == th1_)) {
+    c1_ = std::cos(th), s1_ = std::sin(th);
+    th1_ = th;
+  }
   th += q[1];
-  c12_ = std::cos(th), s12_ = std::sin(th);
-  trig_q_[0] = q[0], trig_q_[1] = q[1];
-  have_trig_ = true;
+  if (!(th == th2_)) {
+    c12_ = std::cos(th), s12_ = std::sin(th);
+    th2_ = th;
+  }
 }
 
 void ConstrainedReference::phiAt(const VectorCRef& q) noexcept {

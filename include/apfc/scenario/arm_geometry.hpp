@@ -34,6 +34,8 @@ class ArmGeometry {
 
  private:
   struct Impl;
+  // the two-link on its worktable: J and J_p at q into the map's workspace
+  void tableJacobians(const VectorCRef& q);
   const Scenario& sc_;
   bool two_link_ = false;
   std::unique_ptr<Impl> impl_;

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/LU>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -62,8 +63,10 @@ class ConstrainedReference final : public ReferenceGenerator {
   bool have_last_ = false;
   bool generic_ = false;
   const PlanarWorktable* table_ = nullptr;  // a two-link worktable (else null)
-  double trig_q_[2] = {0.0, 0.0}, c1_ = 0, s1_ = 0, c12_ = 0, s12_ = 0;
-  bool have_trig_ = false;
+  // the sines and cosines of the last angles theta_1, theta_2 (each kept while its angle holds:
+  // Newton moves theta_2 alone; NaN: none yet)
+  double th1_ = std::numeric_limits<double>::quiet_NaN(), th2_ = th1_;
+  double c1_ = 0, s1_ = 0, c12_ = 0, s12_ = 0;
   Matrix J_, J2_;
   Eigen::PartialPivLU<Matrix> lu_;
 };
