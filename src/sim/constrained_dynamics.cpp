@@ -50,24 +50,14 @@ struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
         two_link(dynamic_cast<const TwoLinkModel*>(&dyn.model_)),
         rdata(dyn.model_.createData()),
         cdata(dyn.constraint_.createData()),
-        M(dyn.n_, dyn.n_),
-        J(dyn.r_, dyn.n_),
-        MinvJt(dyn.n_, dyn.r_),
-        S(dyn.r_, dyn.r_),
-        h(dyn.n_),
         Td(VecN::Zero(dyn.n_)),
-        rhs(dyn.n_),
-        a_free(dyn.n_),
-        b(dyn.r_),
-        phi(dyn.r_),
-        jdqd(dyn.r_),
         Mllt(dyn.n_),
-        Sllt(dyn.r_),
-        memo_q(dyn.n_),
-        memo_qd(dyn.n_),
-        memo_tau(dyn.n_),
-        memo_qdd(dyn.n_),
-        memo_lambda(dyn.r_) {}
+        Sllt(dyn.r_) {
+    const int n = dyn.n_, r = dyn.r_;
+    M.resize(n, n), J.resize(r, n), MinvJt.resize(n, r), S.resize(r, r);
+    for (VecN* v : {&h, &rhs, &a_free, &memo_q, &memo_qd, &memo_tau, &memo_qdd}) v->resize(n);
+    for (VecR* v : {&b, &phi, &jdqd, &memo_lambda}) v->resize(r);
+  }
 
   Status solve(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
                VectorRef qdd, VectorRef lambda) noexcept override {
@@ -77,17 +67,12 @@ struct ConstrainedDynamics::SizedKernel final : ConstrainedDynamics::Kernel {
       lambda = memo_lambda;
       return memo_status;
     }
-    const Status s =
+    memo_status =
         d.r_ == 1 ? solveOne(t, q, qd, tau, qdd, lambda) : solveGeneral(t, q, qd, tau, qdd, lambda);
-    memo = true;
-    memo_t = t;
-    memo_q = q;
-    memo_qd = qd;
-    memo_tau = tau;
-    memo_qdd = qdd;
-    memo_lambda = lambda;
-    memo_status = s;
-    return s;
+    memo = true, memo_t = t;
+    memo_q = q, memo_qd = qd, memo_tau = tau;
+    memo_qdd = qdd, memo_lambda = lambda;
+    return memo_status;
   }
 
   Status solveOne(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
@@ -254,33 +239,39 @@ struct ConstrainedDynamics::TwoLinkTableKernel final : ConstrainedDynamics::Kern
 
   Status solve(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
                VectorRef qdd, VectorRef lambda) noexcept override {
+    return solveAt(t, q, qd, tau, qdd, lambda, nullptr);
+  }
+
+  // trig: cos, sin of theta_1 and theta_2 at q (null: computed here)
+  Status solveAt(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                 VectorRef qdd, VectorRef lambda, const double* trig) noexcept {
     // the same inputs as the last call: its outputs
     if (memo && t == memo_t && q[0] == mq0 && q[1] == mq1 && qd[0] == mqd0 && qd[1] == mqd1 &&
         tau[0] == mtau0 && tau[1] == mtau1) {
-      qdd[0] = mqdd0;
-      qdd[1] = mqdd1;
-      lambda[0] = mlambda;
+      qdd[0] = mqdd0, qdd[1] = mqdd1, lambda[0] = mlambda;
       return memo_status;
     }
-    const Status s = solveOne(t, q, qd, tau, qdd, lambda);
-    memo = true;
-    memo_t = t;
+    memo_status = solveOne(t, q, qd, tau, qdd, lambda, trig);
+    memo = true, memo_t = t;
     mq0 = q[0], mq1 = q[1], mqd0 = qd[0], mqd1 = qd[1], mtau0 = tau[0], mtau1 = tau[1];
     mqdd0 = qdd[0], mqdd1 = qdd[1], mlambda = lambda[0];
-    memo_status = s;
-    return s;
+    return memo_status;
   }
 
   Status solveOne(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
-                  VectorRef qdd, VectorRef lambda) noexcept {
+                  VectorRef qdd, VectorRef lambda, const double* trig) noexcept {
     // the angles of the constraint's loops: theta_1 = 0 + q1, theta_2 = theta_1 + q2
-    double th = 0.0;
-    th += q[0];
-    const double th1 = th;
-    th += q[1];
-    const double th2 = th;
     const double c2 = std::cos(q[1]), s2 = std::sin(q[1]);
-    const double c1 = std::cos(th1), s1 = std::sin(th1), c12 = std::cos(th2), s12 = std::sin(th2);
+    double tr[4];
+    if (trig == nullptr) {
+      double th = 0.0;
+      th += q[0];
+      tr[0] = std::cos(th), tr[1] = std::sin(th);
+      th += q[1];
+      tr[2] = std::cos(th), tr[3] = std::sin(th);
+      trig = tr;
+    }
+    const double c1 = trig[0], s1 = trig[1], c12 = trig[2], s12 = trig[3];
     // M and C qd + G (eq. 60), TwoLinkModel::massAndBias
     const double M00 = pi[0] + pi[2] + 2.0 * pi[1] * c2, M01 = pi[2] + pi[1] * c2, M11 = pi[2];
     const double hh = pi[1] * s2;
@@ -388,6 +379,13 @@ ConstrainedDynamics::~ConstrainedDynamics() = default;
 Status ConstrainedDynamics::solve(double t, const VectorCRef& q, const VectorCRef& qd,
                                   const VectorCRef& tau, VectorRef qdd, VectorRef lambda) noexcept {
   return kernel_->solve(t, q, qd, tau, qdd, lambda);
+}
+
+Status ConstrainedDynamics::solveAtAngles(double t, const VectorCRef& q, const VectorCRef& qd,
+                                          const VectorCRef& tau, VectorRef qdd, VectorRef lambda,
+                                          const double* trig) noexcept {
+  if (!two_link_table_) return kernel_->solve(t, q, qd, tau, qdd, lambda);
+  return static_cast<TwoLinkTableKernel&>(*kernel_).solveAt(t, q, qd, tau, qdd, lambda, trig);
 }
 
 Status ConstrainedDynamics::solveGeneral(double t, const VectorCRef& q, const VectorCRef& qd,

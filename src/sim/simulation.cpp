@@ -8,11 +8,17 @@
 #include <string>
 
 #include "apfc/constraint/projection.hpp"
+#include "apfc/constraint/worktable.hpp"
+#include "rk4_step.hpp"
+#include "row_writer.hpp"
+#include "two_link_table_projection.hpp"
 
 namespace apfc {
 
 namespace {
 
+using sim_detail::logColumns;
+using sim_detail::RowWriter;
 using Clock = std::chrono::steady_clock;
 
 // Accumulates the time of the controller's calls: one call in kEvery timed, a cheap clock read
@@ -40,67 +46,6 @@ class CallTimer {
   SimulationResult& res_;
   double mean_ = 0.0;
   long timed_ = 0;
-};
-
-std::vector<std::string> logColumns(int n, int r, int l, const Controller& c) {
-  std::vector<std::string> cols{"t"};
-  auto add = [&](const std::string& base, int k) {
-    for (auto& s : indexedNames(base, k)) cols.push_back(s);
-  };
-  add("q", n);
-  add("dq", n);
-  add("qd", n);
-  add("dqd", n);
-  add("lambda", r);
-  add("lambda_hat", r);
-  add("lambda_d", r);
-  add("theta_hat", l);
-  add("tau", n);
-  add("Gamma", n);
-  cols.push_back("phi");
-  for (auto& s : c.signalNames()) cols.push_back(s);
-  return cols;
-}
-
-// Builds and appends log rows; owns the row buffer.
-class RowWriter {
- public:
-  RowWriter(TrajectoryLog& log, const Controller& c)
-      : log_(log),
-        c_(c),
-        row_(static_cast<size_t>(log.numColumns())),
-        theta_(Vector::Zero(c.numParameters())),
-        sig_(Vector::Zero(static_cast<int>(c.signalNames().size()))) {}
-
-  void write(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
-             const VectorCRef& lambda, const VectorCRef& z, const VectorCRef& tau, double phi) {
-    size_t k = 0;
-    auto put = [&](const auto& v) {
-      for (int i = 0; i < v.size(); ++i) row_[k++] = v[i];
-    };
-    row_[k++] = t;
-    put(q);
-    put(qd);
-    put(ref.q);
-    put(ref.qd);
-    put(lambda);
-    put(c_.lambdaHat());
-    put(c_.lambdaDesired());
-    c_.thetaHat(z, theta_);
-    put(theta_);
-    put(tau);
-    put(c_.actuatorTorque());
-    row_[k++] = phi;
-    c_.signals(sig_);
-    put(sig_);
-    log_.append(row_.data());
-  }
-
- private:
-  TrajectoryLog& log_;
-  const Controller& c_;
-  std::vector<double> row_;
-  Vector theta_, sig_;
 };
 
 bool bounded(const VectorCRef& v, double bound) {
@@ -202,35 +147,89 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
     return Status::Ok;
   };
 
-  auto rhs = [&](const OdeIntegrator::State& s, OdeIntegrator::State& ds, double t) {
-    Eigen::Map<const Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
-    Eigen::Map<Vector> dq(ds.data(), n), dqd(ds.data() + n, n), dz(ds.data() + 2 * n, nz);
+  // RK4: OdeIntegrator's steps written out on x (rk4_step.hpp), and the two-link on its table
+  // projected in scalars (two_link_table_projection.hpp), whose angles at x serve the solve at x
+  // (a step's first stage, the row): the same bits, without std::function or vector algebra
+  const bool rk4 = opt.integrator.kind == IntegratorOptions::Kind::Rk4;
+  const auto* table = dynamic_cast<const PlanarWorktable*>(&dyn.constraint());
+  const bool scalar_table = dyn.twoLinkTable() && table != nullptr && table->nq() == 2;
+  sim_detail::TwoLinkTableProjection table_proj{scalar_table ? table->lengths()[0] : 0.0,
+                                                scalar_table ? table->lengths()[1] : 0.0,
+                                                scalar_table ? table->height() : 0.0};
+  double trig[4] = {0, 0, 0, 0}, phi_x = 0.0;  // of x's q when at_angles
+  bool at_angles = false;
+  auto solveAt = [&](double t, const VectorCRef& q, const VectorCRef& qd, VectorRef qdd) {
+    if (at_angles && q.data() == x.data())
+      return dyn.solveAtAngles(t, q, qd, tau, qdd, lambda, trig);
+    return dyn.solve(t, q, qd, tau, qdd, lambda);
+  };
+  auto rhsAt = [&](const double* s, double* ds, double t) {
+    Eigen::Map<const Vector> q(s, n), qd(s + n, n), z(s + 2 * n, nz);
+    Eigen::Map<Vector> dq(ds, n), dqd(ds + n, n), dz(ds + 2 * n, nz);
     Status st = referenceAt(t);
     if (st != Status::Ok) return st;
     st = timed([&] { return ctrl.evaluate(t, q, qd, ref, z, tau, dz); });
     if (st != Status::Ok) return st;
     dq = qd;
-    return dyn.solve(t, q, qd, tau, dqd, lambda);
+    return solveAt(t, q, qd, dqd);
+  };
+  auto rhs = [&](const OdeIntegrator::State& s, OdeIntegrator::State& ds, double t) {
+    return rhsAt(s.data(), ds.data(), t);
   };
   auto post = [&](OdeIntegrator::State& s, double t) {
     Eigen::Map<Vector> q(s.data(), n), qd(s.data() + n, n), z(s.data() + 2 * n, nz);
     ctrl.normalize(z);
+    at_angles = false;
     if (!bounded(q, opt.divergence_bound) || !bounded(qd, opt.divergence_bound))
       return Status::Diverged;
-    if (opt.project) {
+    if (opt.project && rk4 && scalar_table) {
+      const Status st = table_proj.project(s.data(), s.data() + n);
+      if (st != Status::Ok) return st;
+      const auto& p = table_proj;
+      trig[0] = p.c1, trig[1] = p.s1, trig[2] = p.c12, trig[3] = p.s12, phi_x = p.phi();
+      at_angles = true;
+    } else if (opt.project) {
       Status st = projector.projectConfiguration(q);
       if (st == Status::Ok) st = projector.projectVelocity(q, qd);
       if (st != Status::Ok) return st;
     }
     return sensing ? readForce(q, qd, z, t) : Status::Ok;
   };
+  std::vector<double> stages(rk4 ? 5 * x.size() : 0);
+  long rk4_steps = 0;
+  double rk4_min = std::numeric_limits<double>::infinity();
+  auto integrate = [&](double t0, double t1) {
+    if (!rk4) return integ.integrate(x, t0, t1, rhs, post);
+    // OdeIntegrator::integrate's RK4: fixed steps, the last one landing on t1
+    Status status = Status::Ok;
+    auto f = [&](const double* s, double* ds, double tt) {
+      const Status st = rhsAt(s, ds, tt);
+      if (st != Status::Ok && status == Status::Ok) status = st;
+    };
+    const int N = static_cast<int>(x.size());
+    double *k0 = stages.data(), *k1 = k0 + N, *k2 = k1 + N, *k3 = k2 + N, *xt = k3 + N;
+    const double span = t1 - t0;
+    const long nsteps = std::max(1L, static_cast<long>(std::ceil(span / opt.integrator.dt - 1e-9)));
+    const double h = span / static_cast<double>(nsteps);
+    double tk = t0;
+    for (long k = 0; k < nsteps; ++k) {
+      sim_detail::rk4Step(x.data(), N, tk, h, f, k0, k1, k2, k3, xt);
+      tk = (k + 1 == nsteps) ? t1 : t0 + static_cast<double>(k + 1) * h;
+      ++rk4_steps;
+      if (status != Status::Ok || (status = post(x, tk)) != Status::Ok) return status;
+    }
+    rk4_min = std::min(rk4_min, h);
+    return Status::Ok;
+  };
+  auto steps = [&] { return integ.steps() + rk4_steps; };
   // the row at time t: the law re-evaluated at the state (it is a function of the state)
   auto record = [&](double t) {
     Status st = referenceAt(t);
     if (st == Status::Ok) st = timed([&] { return ctrl.evaluate(t, xq, xqd, ref, xz, tau, zdot); });
-    if (st == Status::Ok) st = dyn.solve(t, xq, xqd, tau, qdd, lambda);
+    if (st == Status::Ok) st = solveAt(t, xq, xqd, qdd);
     if (st == Status::Ok && !bounded(tau, opt.divergence_bound)) st = Status::Diverged;
-    if (st == Status::Ok) writer.write(t, xq, xqd, ref, lambda, xz, tau, projector.residual(xq));
+    const double phi = at_angles ? std::abs(phi_x) : projector.residual(xq);
+    if (st == Status::Ok) writer.write(t, xq, xqd, ref, lambda, xz, tau, phi);
     return st;
   };
 
@@ -252,10 +251,10 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
         continue;
       }
       if (te < t_out - tol) t_stop = te;
-      st = integ.integrate(x, t, t_stop, rhs, post);
+      st = integrate(t, t_stop);
       if (st != Status::Ok) {
         fail(res, st, t, "integration", &ctrl);
-        res.steps = integ.steps();
+        res.steps = steps();
         return res;
       }
       t = (t_stop == t_out) ? t_out : t_stop;
@@ -264,15 +263,15 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
     st = record(t);
     if (st != Status::Ok) {
       fail(res, st, t, "output", &ctrl);
-      res.steps = integ.steps();
+      res.steps = steps();
       return res;
     }
     if (opt.progress) opt.progress(static_cast<double>(k) / nout);
   }
   res.t_end = t;
-  res.steps = integ.steps();
+  res.steps = steps();
   res.rejected = integ.rejected();
-  res.min_step = integ.minStepTaken();
+  res.min_step = std::min(integ.minStepTaken(), rk4_min);
   res.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return res;
 }

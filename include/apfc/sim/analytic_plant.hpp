@@ -22,7 +22,7 @@ class AnalyticPlant final : public Plant {
   const Vector& q() const override { return q_; }
   const Vector& qd() const override { return qd_; }
   Status multipliers(const VectorCRef& tau, VectorRef lambda) override;
-  double constraintResidual() override { return projector_.residual(q_); }
+  double constraintResidual() override;
   long steps() const override { return integ_.steps() + scalar_steps_; }
   std::string name() const override { return "analytic"; }
 
@@ -42,6 +42,10 @@ class AnalyticPlant final : public Plant {
   OdeIntegrator::PostStep post_;
   bool scalar_rk4_ = false;
   long scalar_steps_ = 0;
+  // the two-link on its table: l_1, l_2, the height; after a projected advanceScalar, the
+  // projection's cos, sin of theta_1, theta_2 and Phi at q_ (for multipliers() and the residual)
+  double table_[3] = {0, 0, 0}, trig_[4] = {0, 0, 0, 0}, phi_ = 0.0;
+  bool at_angles_ = false;
 };
 
 }  // namespace apfc

@@ -63,6 +63,13 @@ class ConstrainedDynamics {
   Status solveGeneral(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
                       VectorRef qdd, VectorRef lambda) noexcept;
 
+  // solve() for the two-link on its table (twoLinkTable()) given the sines and cosines at q of
+  // theta_1 = 0 + q1 and theta_2 = theta_1 + q2 (PlanarWorktable's angles), trig = {cos theta_1,
+  // sin theta_1, cos theta_2, sin theta_2}, as a projection onto the table leaves them: the same
+  // bits as solve(), two sincos fewer. Other kernels: solve(). Real-time safe.
+  Status solveAtAngles(double t, const VectorCRef& q, const VectorCRef& qd, const VectorCRef& tau,
+                       VectorRef qdd, VectorRef lambda, const double* trig) noexcept;
+
   const RobotModel& model() const { return model_; }
   const HolonomicConstraint& constraint() const { return constraint_; }
   const Vector& theta() const { return theta_; }
