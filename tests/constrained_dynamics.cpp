@@ -209,6 +209,7 @@ TEST(ConstrainedDynamics, TwoLinkTableKernelGivesTheSizedKernelBits) {
     sized.closed_form_two_link = false;
     ConstrainedDynamics a(model, model.parameters(), table, &dist, closed);
     ConstrainedDynamics b(model, model.parameters(), table, &dist, sized);
+    ConstrainedDynamics c(model, model.parameters(), table, &dist, closed);  // given the angles
     ASSERT_TRUE(a.twoLinkTable());
     ASSERT_FALSE(b.twoLinkTable());
     test::Rng rng(7 + stab);
@@ -221,6 +222,16 @@ TEST(ConstrainedDynamics, TwoLinkTableKernelGivesTheSizedKernelBits) {
       if (s != Status::Ok) continue;
       EXPECT_EQ(qdd_a, qdd_b) << "stab " << stab << " k " << k;
       EXPECT_EQ(lambda_a, lambda_b) << "stab " << stab << " k " << k;
+      // solveAtAngles with PlanarWorktable's angles' sines and cosines: the same bits
+      double th = 0.0;
+      th += q[0];
+      const double th1 = th;
+      th += q[1];
+      const double trig[4] = {std::cos(th1), std::sin(th1), std::cos(th), std::sin(th)};
+      Eigen::VectorXd qdd_c(2), lambda_c(1);
+      ASSERT_EQ(c.solveAtAngles(t, q, qd, tau, qdd_c, lambda_c, trig), s);
+      EXPECT_EQ(qdd_c, qdd_b) << "stab " << stab << " k " << k;
+      EXPECT_EQ(lambda_c, lambda_b) << "stab " << stab << " k " << k;
     }
   }
 }
@@ -275,6 +286,8 @@ TEST(AnalyticPlant, TwoLinkTableProjectionGivesTheProjectorBits) {
     ASSERT_EQ(a.qd(), b.qd()) << "step " << k;
     ASSERT_EQ(a.multipliers(tau, lambda_a), b.multipliers(tau, lambda_b));
     ASSERT_EQ(lambda_a, lambda_b) << "step " << k;
+    // a's residual is its projection's Phi, b's the constraint's
+    ASSERT_EQ(a.constraintResidual(), b.constraintResidual()) << "step " << k;
   }
   EXPECT_LE(a.constraintResidual(), 1e-12);
   EXPECT_GT(std::abs(a.q()[0] - q[0]), 0.01);  // the arm moved
