@@ -143,7 +143,36 @@ Status ConstrainedReference::solveOneDependent(VectorRef q) noexcept {
   return Status::ProjectionFailed;
 }
 
+Status ConstrainedReference::evaluateTable(double t, Reference& ref) noexcept {
+  // evaluate() and complete() with one independent coordinate i and one dependent d: the same
+  // operations (the 1 x 1 products and sums of their Eigen expressions) in scalars
+  law_.evaluate(t, x_, xd_, xdd_);
+  const int i = indep_[0], d = dep_[0];
+  ref.q[i] = x_[0], ref.qd[i] = xd_[0], ref.qdd[i] = xdd_[0];
+  if (have_last_) q_last_[d] += qd_last_[d] * (t - t_last_);
+  ref.q[d] = q_last_[d];
+  const Status s = solveOneDependent(ref.q);
+  if (s != Status::Ok) return s;
+  q_last_[0] = ref.q[0], q_last_[1] = ref.q[1];
+  jacobianAt(ref.q);
+  const double Jd = J_(0, d);
+  J2_(0, 0) = Jd;
+  if (!(std::abs(Jd) > 1e-12)) return Status::SingularConstraint;
+  double rhs = 0.0;
+  rhs -= J_(0, i) * ref.qd[i];
+  ref.qd[d] = rhs / Jd;
+  t_last_ = t;
+  qd_last_[0] = ref.qd[0], qd_last_[1] = ref.qd[1];
+  have_last_ = true;
+  jdotQdAt(ref.q, ref.qd);
+  rhs = -jdqd_[0];
+  rhs -= J_(0, i) * ref.qdd[i];
+  ref.qdd[d] = rhs / Jd;
+  return Status::Ok;
+}
+
 Status ConstrainedReference::evaluate(double t, Reference& ref) noexcept {
+  if (table_ != nullptr && !generic_ && indep_.size() == 1) return evaluateTable(t, ref);
   law_.evaluate(t, x_, xd_, xdd_);
   for (int k = 0; k < static_cast<int>(indep_.size()); ++k) {
     ref.q[indep_[k]] = x_[k];

@@ -45,6 +45,8 @@ class ConstrainedReference final : public ReferenceGenerator {
 
  private:
   Status solveOneDependent(VectorRef q) noexcept;
+  // evaluate() for a two-link worktable (one independent, one dependent coordinate) in scalars
+  Status evaluateTable(double t, Reference& ref) noexcept;
   // Phi, J and Jdot qd (into phi_, J_, jdqd_): the constraint's, or for a two-link worktable its
   // functions' operations on one sine and cosine of q1 and q1 + q2 kept for the last q
   void phiAt(const VectorCRef& q) noexcept;
