@@ -57,30 +57,20 @@ Status AnalyticPlant::reset(double t0, const Vector& q0, const Vector& qd0) {
 }
 
 Status AnalyticPlant::advanceScalar(double dt) {
-  // OdeIntegrator::integrate's RK4 steps from t0 to t1, each projected
-  const double t0 = t_, t1 = t_ + dt, span = t1 - t0;
-  const long nsteps = std::max(1L, static_cast<long>(std::ceil(span / integ_.options().dt - 1e-9)));
-  const double h = span / static_cast<double>(nsteps);
-  double x[4] = {q_[0], q_[1], qd_[0], qd_[1]}, xt[4], k0[4], k1[4], k2[4], k3[4];
-  Status status = Status::Ok;
+  // OdeIntegrator::integrate's RK4 steps over [t, t + dt], each projected
+  double x[4] = {q_[0], q_[1], qd_[0], qd_[1]}, stages[20], h = 0.0;
   auto f = [&](const double* s, double* ds, double t) {
     ds[0] = s[2];
     ds[1] = s[3];
     const Eigen::Map<const Eigen::Vector2d> q(s), qd(s + 2);
     Eigen::Map<Eigen::Vector2d> qdd(ds + 2);
-    const Status st = dyn_.solve(t, q, qd, tau_, qdd, lambda_);
-    if (st != Status::Ok && status == Status::Ok) status = st;
+    return dyn_.solve(t, q, qd, tau_, qdd, lambda_);
   };
   sim_detail::TwoLinkTableProjection proj{table_[0], table_[1], table_[2]};
+  auto project = [&](double* s, double) { return project_ ? proj.project(s, s + 2) : Status::Ok; };
   at_angles_ = false;
-  double t = t0;
-  for (long k = 0; k < nsteps; ++k) {
-    sim_detail::rk4Step(x, 4, t, h, f, k0, k1, k2, k3, xt);
-    t = (k + 1 == nsteps) ? t1 : t0 + static_cast<double>(k + 1) * h;
-    ++scalar_steps_;
-    if (status != Status::Ok) break;
-    if (project_ && (status = proj.project(x, x + 2)) != Status::Ok) break;
-  }
+  const Status status = sim_detail::rk4Integrate(x, 4, t_, t_ + dt, integ_.options().dt, f, project,
+                                                 stages, scalar_steps_, h);
   // the projection's last angles are those of the new q (its Phi, with |Phi| <= tol, and J there)
   if (project_ && status == Status::Ok) {
     trig_[0] = proj.c1, trig_[1] = proj.s1, trig_[2] = proj.c12, trig_[3] = proj.s12;

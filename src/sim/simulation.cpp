@@ -201,23 +201,12 @@ SimulationResult simulateContinuous(ConstrainedDynamics& dyn, Controller& ctrl,
   auto integrate = [&](double t0, double t1) {
     if (!rk4) return integ.integrate(x, t0, t1, rhs, post);
     // OdeIntegrator::integrate's RK4: fixed steps, the last one landing on t1
-    Status status = Status::Ok;
-    auto f = [&](const double* s, double* ds, double tt) {
-      const Status st = rhsAt(s, ds, tt);
-      if (st != Status::Ok && status == Status::Ok) status = st;
-    };
-    const int N = static_cast<int>(x.size());
-    double *k0 = stages.data(), *k1 = k0 + N, *k2 = k1 + N, *k3 = k2 + N, *xt = k3 + N;
-    const double span = t1 - t0;
-    const long nsteps = std::max(1L, static_cast<long>(std::ceil(span / opt.integrator.dt - 1e-9)));
-    const double h = span / static_cast<double>(nsteps);
-    double tk = t0;
-    for (long k = 0; k < nsteps; ++k) {
-      sim_detail::rk4Step(x.data(), N, tk, h, f, k0, k1, k2, k3, xt);
-      tk = (k + 1 == nsteps) ? t1 : t0 + static_cast<double>(k + 1) * h;
-      ++rk4_steps;
-      if (status != Status::Ok || (status = post(x, tk)) != Status::Ok) return status;
-    }
+    double h = 0.0;
+    auto post_raw = [&](double*, double t) { return post(x, t); };  // the state stepped is x
+    const Status st =
+        sim_detail::rk4Integrate(x.data(), static_cast<int>(x.size()), t0, t1, opt.integrator.dt,
+                                 rhsAt, post_raw, stages.data(), rk4_steps, h);
+    if (st != Status::Ok) return st;
     rk4_min = std::min(rk4_min, h);
     return Status::Ok;
   };
