@@ -8,6 +8,19 @@
 
 namespace apfc {
 
+namespace {
+
+// allEntriesFinite(q, qd) (finite_sum.hpp: x - x is +0 for a finite x, NaN otherwise) for the few
+// entries of a joint state: one scalar pass, without a vectorised reduction's peel and tail
+bool jointStateFinite(const VectorCRef& q, const VectorCRef& qd) noexcept {
+  double z = 0.0;
+  for (Eigen::Index i = 0; i < q.size(); ++i) z += q[i] - q[i];
+  for (Eigen::Index i = 0; i < qd.size(); ++i) z += qd[i] - qd[i];
+  return z == 0.0;
+}
+
+}  // namespace
+
 SampledController::SampledController(Controller& controller, double period)
     : c_(controller),
       h_(period),
@@ -90,14 +103,19 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
   t_prev_ = t;
   have_prev_ = true;
 
-  if (!allEntriesFinite(q, qd)) {
+  if (!jointStateFinite(q, qd)) {
     faults_.nonfinite_measurement = true;
     ++counters_.nonfinite_measurements;
     safeTorque(tau);
     return Status::NonFinite;
   }
-  // (sized once at nq(): written in place, without the resizing assignment's checks)
-  Eigen::Map<Vector>(qd_last_.data(), qd_last_.size()) = qd;
+  // (sized once at nq(): written in place, entry by entry, without the resizing assignment's
+  // checks and alignment peel)
+  {
+    double* __restrict dst = qd_last_.data();
+    const double* __restrict src = qd.data();
+    for (Eigen::Index i = 0; i < qd_last_.size(); ++i) dst[i] = src[i];
+  }
   // events due at or before t (tolerance: a millionth of a sample)
   while (c_.nextEventTime() <= t + 1e-6 * h_) c_.applyEvent(z_);
   const Status s = c_.evaluate(t, q, qd, ref, z_, tau, zdot_);
@@ -108,7 +126,8 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
     return s != Status::Ok ? s : Status::NonFinite;
   }
   t_fault_ = 0.0;
-  faults_.saturated_joints = saturate(tau);
+  // (the clamp called only with limits: a call and a copy of tau's Ref less a sample without)
+  faults_.saturated_joints = opt_.torque_limit.size() == 0 ? 0 : saturate(tau);
   const bool freeze = faults_.saturated_joints > 0 && opt_.freeze_adaptation_on_saturation;
   if (faults_.saturated_joints > 0) ++counters_.saturated_samples;
   const int l = static_cast<int>(theta_keep_.size());

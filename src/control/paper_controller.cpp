@@ -6,6 +6,7 @@
 #include "apfc/control/paper_controller_failure.hpp"
 #include "apfc/core/finite_sum.hpp"
 #include "apfc/estimation/taylor_source.hpp"
+#include "paper_law_update.hpp"
 
 namespace apfc {
 
@@ -14,22 +15,20 @@ namespace apfc {
 // kernels as the dynamic parts (paper_law.hpp, taylorRate, gradientRate).
 struct PaperController::FixedPath {
   virtual ~FixedPath() = default;
-  // evaluateParts() on the fixed-size workspaces, the parts' kernels called directly (tau and
-  // zdot by reference: a copy of a Ref just built by the caller, read as one packet, stalls on
-  // its two stores)
-  virtual Status evaluate(const PaperLaw& law, double t, const VectorCRef& q, const VectorCRef& qd,
-                          const Reference& ref, const VectorCRef& z, const Block& adapt,
-                          const Block& src, const Block& eps, VectorRef& tau,
-                          VectorRef& zdot) noexcept = 0;
-  // advance() of the two parts, called on their final types (no virtual call), on z's and zdot's
-  // storage (no copy of their Refs)
-  virtual void advanceParts(double h, const double* zdot, double* z, const Block& adapt,
-                            const Block& src) const noexcept = 0;
+  // evaluate() on the fixed-size workspaces (the law inlined, the parts' kernels called
+  // directly), its failure output included: tau, zdot and the actuator torques zero. tau and zdot
+  // by reference: a copy of a Ref just built by the caller, read as one packet, stalls on its two
+  // stores.
+  virtual Status evaluate(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
+                          const VectorCRef& z, VectorRef& tau, VectorRef& zdot) noexcept = 0;
+  // advance() of the two parts, called on their final types (no virtual call), and of eps
+  // (eq. 35), on z's and zdot's storage (no copy of their Refs)
+  virtual void advance(double h, const double* zdot, double* z) const noexcept = 0;
   virtual const Vector& lambdaHat() const = 0;
   virtual const Vector& lambdaDesired() const = 0;
   virtual Vector& actuatorTorque() = 0;
   // explainPaperFailure() at the last evaluated state, kept here at the fixed sizes
-  virtual FailureCause explain(const PaperLaw& law, double Ts) const = 0;
+  virtual FailureCause explain(double Ts) const = 0;
   virtual void lawSignals(int r, VectorRef out) const noexcept = 0;
 };
 
@@ -63,8 +62,16 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
   static constexpr int kLx = Vec<kL>::SizeAtCompileTime;
   static constexpr int kPx = kRx > 0 && kRpx > 0 ? kRpx / kRx : Eigen::Dynamic;
 
-  FixedPathOf(const PaperLaw& law, TaylorSource& source, const GradientAdaptation& adaptation)
-      : work(law),
+  // the law and the blocks of z are the controller's (fixed after its construction); other_gamma
+  // the dynamic parts' actuator torque, zeroed with this path's on a failure
+  FixedPathOf(const PaperLaw& law, const Block& adapt, const Block& src, const Block& eps,
+              TaylorSource& source, const GradientAdaptation& adaptation, Vector& other_gamma)
+      : law(law),
+        adapt(adapt),
+        src(src),
+        eps_blk(eps),
+        other_gamma(other_gamma),
+        work(law),
         taylor(source),
         gradient(adaptation),
         K_f(source.gainKf()),
@@ -79,10 +86,22 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
         theta_dot(Vec<kL>::Zero(law.numParameters())),
         psi_dot(Vec<Rp>::Zero(source.stateSize())) {}
 
-  [[gnu::flatten]] Status evaluate(const PaperLaw& law, double t, const VectorCRef& q,
-                                   const VectorCRef& qd, const Reference& ref, const VectorCRef& z,
-                                   const Block& adapt, const Block& src, const Block& eps_blk,
-                                   VectorRef& tau, VectorRef& zdot) noexcept override {
+  // (flatten: the parts, the law and its terms' fixed-size code inlined into one function)
+  [[gnu::flatten]] Status evaluate(double t, const VectorCRef& q, const VectorCRef& qd,
+                                   const Reference& ref, const VectorCRef& z, VectorRef& tau,
+                                   VectorRef& zdot) noexcept override {
+    const Status st = evaluateParts(t, q, qd, ref, z, tau, zdot);
+    if (st != Status::Ok) {
+      // a defined output on failure (PaperController::evaluate's): no torque, no change of state
+      tau.setZero();
+      zdot.setZero();
+      other_gamma.setZero();
+      work.Gamma.setZero();
+    }
+    return st;
+  }
+  Status evaluateParts(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
+                       const VectorCRef& z, VectorRef& tau, VectorRef& zdot) noexcept {
     const int l = adapt.size;
     const double eps = z[eps_blk.offset];
     // the state explain() reads, at the fixed sizes (no resizable copy)
@@ -112,8 +131,9 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
     zdot[eps_blk.offset] = eps_dot;
     return Status::Ok;
   }
-  void advanceParts(double h, const double* zdot, double* z, const Block& a,
-                    const Block& s) const noexcept override {
+  void advance(double h, const double* zdot, double* z) const noexcept override {
+    const Block& a = adapt;
+    const Block& s = src;
     if constexpr (kLx > 0 && kRpx > 0) {
       // on the exact sizes both parts' advance is the interfaces' default, explicit Euler
       // x += h xdot (neither overrides it), written here at compile-time l and r p
@@ -125,16 +145,20 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
       gradient.advance(h, ConstSeg(zdot + a.offset, a.size), Seg(z + a.offset, a.size));
       taylor.advance(h, ConstSeg(zdot + s.offset, s.size), Seg(z + s.offset, s.size));
     }
+    z[eps_blk.offset] = law.advanceEps(h, z[eps_blk.offset]);
   }
   const Vector& lambdaHat() const override { return work.lambda_hat; }
   const Vector& lambdaDesired() const override { return work.desired.lambdaD(); }
   Vector& actuatorTorque() override { return work.Gamma; }
-  FailureCause explain(const PaperLaw& law, double Ts) const override {
+  FailureCause explain(double Ts) const override {
     return explainPaperFailure(law.model(), law.constraint(), law.params(), last_q, last_theta,
                                last_eps, work.rho, work.xb2_norm, Ts);
   }
   void lawSignals(int r, VectorRef out) const noexcept override { lawSignalsOf(work, r, out); }
 
+  const PaperLaw& law;
+  const Block adapt, src, eps_blk;  // z = [theta_hat; psi_hat; eps]
+  Vector& other_gamma;
   Work work;
   TaylorSource& taylor;
   const GradientAdaptation& gradient;
@@ -197,9 +221,11 @@ void PaperController::setFixedSize(bool on) {
   if (!on || !taylor || !gradient || !projectors_.empty() || !law_.fitsFixedSize()) return;
   // the paper's own sizes exactly (p = 2), else bounded
   if (law_.fitsTwoLinkSize() && taylor->stateSize() == 2)
-    fixed_ = std::make_unique<FixedPathOf<PaperLawTwoLinkData, 2>>(law_, *taylor, *gradient);
+    fixed_ = std::make_unique<FixedPathOf<PaperLawTwoLinkData, 2>>(
+        law_, adapt_blk_, source_blk_, eps_blk_, *taylor, *gradient, data_.Gamma);
   else if (taylor->stateSize() <= kMaxRp)
-    fixed_ = std::make_unique<FixedPathOf<PaperLawFixedData, kMaxRp>>(law_, *taylor, *gradient);
+    fixed_ = std::make_unique<FixedPathOf<PaperLawFixedData, kMaxRp>>(
+        law_, adapt_blk_, source_blk_, eps_blk_, *taylor, *gradient, data_.Gamma);
   fixed_on_ = fixed_ != nullptr;
 }
 
@@ -247,33 +273,41 @@ void PaperController::applyEvent(VectorRef z) noexcept {
 
 void PaperController::advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept {
   // each part over the sample: its own exact step (eps by its exponential, eq. 35)
+  if (fixed_) return fixed_->advance(h, zdot.data(), z.data());
   const Block a = adapt_blk_, s = source_blk_;
-  if (fixed_) {
-    fixed_->advanceParts(h, zdot.data(), z.data(), a, s);
-  } else {
-    adaptation_->advance(h, zdot.segment(a.offset, a.size), z.segment(a.offset, a.size));
-    source_->advance(h, zdot.segment(s.offset, s.size), z.segment(s.offset, s.size));
-  }
+  adaptation_->advance(h, zdot.segment(a.offset, a.size), z.segment(a.offset, a.size));
+  source_->advance(h, zdot.segment(s.offset, s.size), z.segment(s.offset, s.size));
   z[eps_blk_.offset] = law_.advanceEps(h, z[eps_blk_.offset]);
 }
 
+namespace {
+
+// each projection's clamp of theta_hat, in turn (out of line: normalize() without projections
+// stays a leaf)
+[[gnu::noinline]] void clampParameters(const std::vector<std::unique_ptr<ParameterProjector>>& ps,
+                                       VectorRef theta_hat) noexcept {
+  for (const auto& p : ps) p->clamp(theta_hat);
+}
+
+}  // namespace
+
 void PaperController::normalize(VectorRef z) const noexcept {
   z[eps_blk_.offset] = law_.clampEps(z[eps_blk_.offset]);
-  for (const auto& p : projectors_) p->clamp(z.head(numParameters()));
+  if (!projectors_.empty()) clampParameters(projectors_, z.head(numParameters()));
 }
 
 Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef& qd,
                                  const Reference& ref, const VectorCRef& z, VectorRef tau,
                                  VectorRef zdot) noexcept {
   // real-time safe: preallocated workspace, no exceptions, no I/O
+  // the fixed-size path with its own failure output (one call)
+  if (fixed_ && pending_ == Status::Ok) return fixed_->evaluate(t, q, qd, ref, z, tau, zdot);
   Status st = pending_;
   pending_ = Status::Ok;
-  if (st == Status::Ok)
-    st = fixed_ ? fixed_->evaluate(law_, t, q, qd, ref, z, adapt_blk_, source_blk_, eps_blk_, tau,
-                                   zdot)
-                : evaluateParts(t, q, qd, ref, z, tau, zdot);
+  // (with the fixed path here st is the pending trouble: no evaluation)
+  if (st == Status::Ok) st = evaluateParts(t, q, qd, ref, z, tau, zdot);
   // the parts' outputs checked here (the fixed path checks its own)
-  if (st == Status::Ok && !fixed_ && !allEntriesFinite(tau, zdot)) st = Status::NonFinite;
+  if (st == Status::Ok && !allEntriesFinite(tau, zdot)) st = Status::NonFinite;
   if (st != Status::Ok) {
     // a defined output on failure: no torque, no change of state
     tau.setZero();
@@ -320,7 +354,7 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
 
 Status PaperController::explainFailure(double Ts, std::string& why) const {
   const FailureCause c =
-      fixed_ ? fixed_->explain(law_, Ts)
+      fixed_ ? fixed_->explain(Ts)
              : explainPaperFailure(model_, constraint_, params(), last_q_, last_theta_, last_eps_,
                                    data_.rho, data_.xb2_norm, Ts);
   why = c.what;

@@ -29,9 +29,18 @@ class DesiredForce {
   Status evaluate(const HolonomicConstraint& constraint, ConstraintData& data, const VectorCRef& q,
                   const MJ& J, const Reference& ref) noexcept {
     if (ref.cartesian_force) return evaluateCartesian(constraint, data, q, J, ref);
-    // f_d = J^T lambda_d (eq. 37)
-    lambda_d_ = ref.lambda_d;
-    f_d_.noalias() = J.transpose() * lambda_d_;
+    // f_d = J^T lambda_d (eq. 37); on a J of compile-time size r x n the two stores at those
+    // sizes (no resize check; the product's operations are the same)
+    constexpr int R = MJ::RowsAtCompileTime, N = MJ::ColsAtCompileTime;
+    if constexpr (R > 0 && N > 0) {
+      using VecR = Eigen::Matrix<double, R, 1>;
+      Eigen::Map<VecR>(lambda_d_.data()) = Eigen::Map<const VecR>(ref.lambda_d.data());
+      Eigen::Map<Eigen::Matrix<double, N, 1>>(f_d_.data()).noalias() =
+          J.transpose() * Eigen::Map<const VecR>(lambda_d_.data());
+    } else {
+      lambda_d_ = ref.lambda_d;
+      f_d_.noalias() = J.transpose() * lambda_d_;
+    }
     return Status::Ok;
   }
 
