@@ -38,7 +38,7 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   // tracking errors (eq. 24) and the reference velocity/acceleration of eq. 26
   d.xb1 = q - ref.q;
   d.xb2 = qd - ref.qd;
-  d.tmp_n = d.xb2;  // qd - qd_d, kept for qr_dd
+  d.tmp_n = qd - ref.qd;
   d.qr_d = ref.qd;
   d.qr_dd = ref.qdd;
   if (diagonal_gains_) {
