@@ -10,6 +10,13 @@
 
 namespace apfc {
 
+// The dynamic-size parts' law (the baseline) is paper_law.cpp's instance, compiled there, not
+// instantiated here again from paper_law_update.hpp (whose inlining here would differ); the
+// fixed-size path's are instantiated here, inlined into its evaluate.
+extern template Status PaperLaw::update(const VectorCRef&, const VectorCRef&, const Reference&,
+                                        const VectorCRef&, double, bool, PaperLawData&,
+                                        VectorRef) const noexcept;
+
 // The fixed-size path: the law's fixed-size workspace and the parts' gains and scratch at fixed
 // maximum sizes (all below 8: products written out inline) or at exact ones, run by the same
 // kernels as the dynamic parts (paper_law.hpp, taylorRate, gradientRate).
