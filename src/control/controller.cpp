@@ -11,7 +11,7 @@ namespace apfc {
 namespace {
 
 // allEntriesFinite(q, qd) (finite_sum.hpp: x - x is +0 for a finite x, NaN otherwise) for the few
-// entries of a joint state: one scalar pass, without a vectorised reduction's peel and tail
+// entries of a joint state: plain loops in order, without Eigen's reduction's alignment peel
 bool jointStateFinite(const VectorCRef& q, const VectorCRef& qd) noexcept {
   double z = 0.0;
   for (Eigen::Index i = 0; i < q.size(); ++i) z += q[i] - q[i];
@@ -109,8 +109,8 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
     safeTorque(tau);
     return Status::NonFinite;
   }
-  // (sized once at nq(): written in place, entry by entry, without the resizing assignment's
-  // checks and alignment peel)
+  // (sized once at nq(): written in place by a plain loop, without the resizing assignment's
+  // checks and Eigen's alignment peel)
   {
     double* __restrict dst = qd_last_.data();
     const double* __restrict src = qd.data();
