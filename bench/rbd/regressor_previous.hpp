@@ -265,6 +265,8 @@ inline void jointTorqueRegressorPrevious(const Chain& model, ChainData& data, co
   assert(Y.rows() == n && Y.cols() == 10 * n);
   updateJointPlacements(model, data, q);
   previous::twoVelocityPass(model, data, qd, qr_d, qr_dd, gravity);
+  // this route keeps its carried axes in data.Sx: the cache's Sx (chain_kinematics.hpp) is stale
+  data.kin->Sx_valid = false;
 
   // body by body outward: A_i's blocks formed once, the axes of the joints before i carried into
   // body i and contracted with them in one sweep over the rows, then joint i's own row; the rows

@@ -1,7 +1,6 @@
 #include "apfc/constraint/task_point.hpp"
 
 #include <cassert>
-#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -10,11 +9,7 @@
 namespace apfc {
 
 TaskPointData::TaskPointData(const rbd::Chain& model)
-    : chain(model),
-      J6(Matrix::Zero(6, model.nq())),
-      jdqd6(Vector::Zero(6)),
-      Jd3(Matrix::Zero(3, model.nq())),
-      q_poses(Vector::Zero(model.nq())) {}
+    : chain(model), jdqd6(Vector::Zero(6)), Jd3(Matrix::Zero(3, model.nq())) {}
 
 TaskPointConstraint::TaskPointConstraint(std::shared_ptr<const rbd::Chain> chain)
     : chain_(std::move(chain)) {
@@ -31,12 +26,7 @@ TaskPointData& TaskPointConstraint::pointData(ConstraintData& data) {
 }
 
 void TaskPointConstraint::updatePoses(const VectorCRef& q, TaskPointData& d) const {
-  const std::size_t bytes = static_cast<std::size_t>(nq()) * sizeof(double);
-  if (d.poses_valid && std::memcmp(q.data(), d.q_poses.data(), bytes) == 0) return;
   rbd::forwardKinematics(*chain_, d.chain, q);
-  d.q_poses = q;
-  d.poses_valid = true;
-  d.jacobian_valid = false;
 }
 
 Eigen::Vector3d TaskPointConstraint::point(const VectorCRef& q, ConstraintData& data) const {
@@ -45,12 +35,9 @@ Eigen::Vector3d TaskPointConstraint::point(const VectorCRef& q, ConstraintData& 
   return d.chain.oXtip.p;
 }
 
-Eigen::Block<Matrix, 3, Eigen::Dynamic> TaskPointConstraint::pointJacobian(const VectorCRef& q,
-                                                                           TaskPointData& d) const {
-  updatePoses(q, d);
-  if (!d.jacobian_valid) rbd::tipJacobianAtPoses(*chain_, d.chain, d.J6);
-  d.jacobian_valid = true;
-  return d.J6.topRows<3>();
+Eigen::Block<const Matrix, 3, Eigen::Dynamic> TaskPointConstraint::pointJacobian(
+    const VectorCRef& q, TaskPointData& d) const {
+  return rbd::cachedTipJacobian(*chain_, d.chain, q).topRows<3>();
 }
 
 Eigen::Vector3d TaskPointConstraint::pointJdotQd(const VectorCRef& q, const VectorCRef& qd,

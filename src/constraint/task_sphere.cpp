@@ -48,7 +48,7 @@ bool TaskSphereConstraint::directJacobianRate(const VectorCRef& q, const VectorC
   TaskPointData& d = pointData(data);
   // J = u^T J_e, u = e / |e|: Jdot = u_dot^T J_e + u^T Jdot_e, u_dot = (e_d - u (u . e_d)) / |e|
   const Matrix& Jde = pointJacobianRate(q, qd, d);
-  const auto Je = d.J6.topRows<3>();
+  const auto Je = d.chain.kin->J6.topRows<3>();
   const Eigen::Vector3d pdot = Je * qd;
   const Eigen::Vector3d e = d.chain.oXtip.p - centre_;
   const double dist = e.norm();

@@ -39,8 +39,9 @@ void CompositeMetric::reset(double t0) noexcept {
 
 void CompositeMetric::record(double t, const MatrixCRef& Yf) noexcept {
   // the step's forgetting, then the rectangle rule over one grid step
+  // (R's lower triangle only: the rank update and the refresh read no other entry)
   const double decay = std::exp(-beta_ * kGrid);
-  R_ *= decay;
+  for (int j = 0; j < l_; ++j) R_.col(j).tail(l_ - j) *= decay;
   R_.selfadjointView<Eigen::Lower>().rankUpdate(Yf.transpose(), kGrid);
   w_ = decay * w_ + kGrid;
   w0_ *= std::exp(-rate_ * kGrid);

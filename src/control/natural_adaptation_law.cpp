@@ -10,6 +10,7 @@
 #include "apfc/control/pseudo_inertia_step.hpp"
 #include "apfc/core/finite_sum.hpp"
 #include "apfc/model/rbd/pseudo_inertia.hpp"
+#include "gemv_order.hpp"
 
 namespace apfc {
 
@@ -19,40 +20,6 @@ namespace {
 constexpr double kMaxLog = 10.0;
 // smallest ratio of a pseudo-inertia's eigenvalues kept
 constexpr double kMinRatio = 1e-10;
-
-// out = Y^T v for Y (N x l, column-major, N fixed at compile time): one N-long dot product a
-// column, unrolled (Eigen's dynamic-size gemv spends more on its dispatch and blocking than on the
-// iiwa's seven products a column). The sums in the order of Eigen's row-major gemv kernel with
-// two-double packets (Eigen 3.4, SSE2, no FMA): even and odd terms in two lanes from 0, the lanes
-// added, then the odd last term, then 0 + the sum (the product's assignment): the same bits.
-template <int N>
-void productTransposed(int l, const double* Y, const double* v, double* out) noexcept {
-  for (int k = 0; k < l; ++k) {
-    const double* y = Y + static_cast<Eigen::Index>(k) * N;
-    double s0 = 0.0, s1 = 0.0;
-    int i = 0;
-    for (; i + 2 <= N; i += 2) {
-      s0 += y[i] * v[i];
-      s1 += y[i + 1] * v[i + 1];
-    }
-    double s = s0 + s1;
-    for (; i < N; ++i) s += y[i] * v[i];
-    out[k] = 0.0 + s;
-  }
-}
-
-// out = Y x - t for Y (N x l, column-major), each row's sum over the columns in order from 0, as
-// Eigen's column-major gemv kernel (the same bits)
-template <int N>
-void productMinus(int l, const double* Y, const double* x, const double* t, double* out) noexcept {
-  double acc[N] = {};
-  for (int k = 0; k < l; ++k) {
-    const double* y = Y + static_cast<Eigen::Index>(k) * N;
-    const double xk = x[k];
-    for (int i = 0; i < N; ++i) acc[i] += y[i] * xk;
-  }
-  for (int i = 0; i < N; ++i) out[i] = (0.0 + acc[i]) - t[i];
-}
 
 }  // namespace
 
@@ -171,10 +138,10 @@ void NaturalAdaptationLaw::plainMetric(const VectorCRef& x) noexcept {
 Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
                                   VectorRef xdot) noexcept {
   // the Euclidean gradient: tracking term Y^T xb2 (eq. 31), + k_e Y_f^T e (composite)
-  // (the iiwa's n = 7 by the fixed-size products above, the same sums in their own order)
+  // (the iiwa's n = 7 by the fixed-size products of gemv_order.hpp: the same sums in their order)
   const bool seven = n_ == 7;
   if (seven) {
-    productTransposed<7>(l_, p.Y.data(), p.xb2.data(), g_.data());
+    detail::productTransposed<7>(l_, p.Y.data(), p.xb2.data(), g_.data());
   } else {
     g_.noalias() = p.Y.transpose() * p.xb2;
   }
@@ -183,7 +150,7 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
     const Status st = tpf_->evaluate(p.q, p.qd, p.tau, x.tail(nx), Yf_, tf_, xdot.tail(nx));
     if (st != Status::Ok) return st;
     if (seven) {
-      productMinus<7>(l_, Yf_.data(), x.data(), tf_.data(), pe_.data());
+      detail::productMinus<7>(l_, Yf_.data(), x.data(), tf_.data(), pe_.data());
     } else {
       pe_.noalias() = Yf_ * x.head(l_);
       pe_ -= tf_;
@@ -191,7 +158,7 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
     if (metric_) {
       // normalised per direction: its rate lambda_f P Y_f^T e, added after the tracking term's
       if (seven) {
-        productTransposed<7>(l_, Yf_.data(), pe_.data(), gc_.data());
+        detail::productTransposed<7>(l_, Yf_.data(), pe_.data(), gc_.data());
       } else {
         gc_.noalias() = Yf_.transpose() * pe_;
       }
@@ -204,7 +171,7 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
       if (!allEntriesFinite(gc_)) return Status::NonFinite;
     } else {
       if (seven) {
-        productTransposed<7>(l_, Yf_.data(), pe_.data(), gc_.data());
+        detail::productTransposed<7>(l_, Yf_.data(), pe_.data(), gc_.data());
         g_ += k_e_ * gc_;
       } else {
         g_.noalias() += k_e_ * (Yf_.transpose() * pe_);

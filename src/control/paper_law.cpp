@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "gemv_order.hpp"
+
 namespace apfc {
 
 namespace {
@@ -125,8 +127,12 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   } else {
     d.terms->evaluate(q, qd, d);
   }
-  // -Y1 theta_hat = Y theta_hat (eq. 26)
-  d.tmp_n.noalias() = d.Y * theta_hat;
+  // -Y1 theta_hat = Y theta_hat (eq. 26); the dynamic sizes at the iiwa's n = 7 by the product of
+  // gemv_order.hpp (the gemv kernel's sums in its order: the same bits, no dispatch)
+  if (Work::kDynamic && n_ == 7)
+    detail::productPlain<7>(l_, d.Y.data(), theta_hat.data(), d.tmp_n.data());
+  else
+    d.tmp_n.noalias() = d.Y * theta_hat;
 
   // Y2 = K_f J^T (eq. 27); -Y2 lambda_hat at the torque-free part a of the estimate (eq. 30)
   if (diagonal_gains_)

@@ -14,6 +14,8 @@ namespace {
 constexpr double kMaxLog = 10.0;
 // smallest ratio of a pseudo-inertia's eigenvalues kept
 constexpr double kMinRatio = 1e-10;
+// an upper bound of exp(kMaxLog) = 22026.4657948...
+constexpr double kExpMaxLog = 22026.5;
 // highest Taylor degree and power of B the exponential uses
 constexpr int kMaxDegree = 20;
 constexpr int kMaxPower = 5;
@@ -173,9 +175,13 @@ bool pseudoInertiaStep(const Eigen::Matrix4d& J, const Eigen::Matrix4d& Jd, doub
   // J+^-1 = L^-T exp(-A) L^-1, so kappa_2(J+) <= |J+|_1 |L^-1|_F^2 exp(|A|_1); when that bound
   // does not settle it, kappa_1 = |J+|_1 |J+^-1|_1 (>= kappa_2): at most 1 / kMinRatio, the floor
   // is not active
+  // (here a <= kMaxLog, so exp(a) < kExpMaxLog: a bound that holds with kExpMaxLog holds with
+  // exp(a), rounding being monotone, and settles it without the exponential)
   const double n1 = norm1(out);
-  if (!(n1 * Li.squaredNorm() * std::exp(a) <= 1.0 / kMinRatio) &&
-      !(n1 * norm1(out.inverse()) <= 1.0 / kMinRatio)) {
+  const double bound = n1 * Li.squaredNorm();
+  const bool settled =
+      bound * kExpMaxLog <= 1.0 / kMinRatio || bound * std::exp(a) <= 1.0 / kMinRatio;
+  if (!settled && !(n1 * norm1(out.inverse()) <= 1.0 / kMinRatio)) {
     return pseudoInertiaStepByEigen(J, Jd, h, Jp);
   }
   Jp = out;

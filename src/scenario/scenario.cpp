@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <system_error>
 
+#include "apfc/model/rbd/chain_kinematics.hpp"
 #include "apfc/scenario/phase_task.hpp"
 #include "component_readers.hpp"
 
@@ -25,6 +26,9 @@ std::unique_ptr<ReferenceGenerator> Scenario::makeMotionReference() const {
 }
 
 std::unique_ptr<Controller> Scenario::makeController() const {
+  // the controller's parts evaluate the chain at the sample's q: their chain workspaces share one
+  // kinematics cache (model/rbd/chain_kinematics.hpp), filled once per q
+  const rbd::ChainKinematicsSharing share;
   if (controller_type == "reduced_state")
     return std::make_unique<ReducedStateController>(*model, *constraint, reduced_state);
   if (controller_type == "impedance")

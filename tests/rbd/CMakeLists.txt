@@ -19,6 +19,7 @@ endfunction()
 apfc_rbd_test(test_rbd
   chain.cpp
   kinematics.cpp
+  kinematics_cache.cpp
   rnea.cpp
   crba.cpp
   coriolis.cpp

@@ -15,18 +15,16 @@
 
 namespace apfc {
 
-// Workspace of a tool-point constraint. It keeps the poses (and the Jacobian) of the last q, so that
-// phi, J and Jdot qd at one q (a KKT solve, the polarization of Jdot) share one evaluation of the
-// joints' sines and cosines; the same operations either way, so the same bits.
+// Workspace of a tool-point constraint. The poses and the tip Jacobian of a q live in the chain
+// workspace's kinematics cache (rbd/chain_kinematics.hpp), keyed on q and shared with the other
+// ChainData of its sharing scope, so that phi, J and Jdot qd at one q (a KKT solve, the
+// polarization of Jdot, the parts of one controller sample) share one evaluation of the joints'
+// sines and cosines; the same operations either way, so the same bits.
 struct TaskPointData : ConstraintData {
   explicit TaskPointData(const rbd::Chain& chain);
-  rbd::ChainData chain;  // kinematics workspace
-  Matrix J6;             // tip Jacobian [linear; angular] (6 x n)
+  rbd::ChainData chain;  // kinematics workspace (its cache holds the poses and J6 at q)
   Vector jdqd6;          // tip velocity product Jdot qd (6)
   Matrix Jd3;            // rate of the tip's linear Jacobian, Jdot_e (3 x n)
-  Vector q_poses;        // the q of chain.X, chain.oX, chain.oXtip (n)
-  bool poses_valid = false;
-  bool jacobian_valid = false;  // J6 is the Jacobian at q_poses
 };
 
 class TaskPointConstraint : public HolonomicConstraint, public JacobianRate {
@@ -44,16 +42,16 @@ class TaskPointConstraint : public HolonomicConstraint, public JacobianRate {
 
  protected:
   explicit TaskPointConstraint(std::shared_ptr<const rbd::Chain> chain);
-  // Fills d.J6 at q; returns its linear rows J_e (3 x n).
-  Eigen::Block<Matrix, 3, Eigen::Dynamic> pointJacobian(const VectorCRef& q,
-                                                        TaskPointData& d) const;
+  // The tip Jacobian at q in the cache (d.chain.kin->J6); returns its linear rows J_e (3 x n).
+  Eigen::Block<const Matrix, 3, Eigen::Dynamic> pointJacobian(const VectorCRef& q,
+                                                              TaskPointData& d) const;
   // Classical acceleration Jdot_e qd (3) of the tool point at qdd = 0, base frame.
   Eigen::Vector3d pointJdotQd(const VectorCRef& q, const VectorCRef& qd, TaskPointData& d) const;
   // Fills d.Jd3 with Jdot_e(q, qd) (3 x n) from the poses and Jacobian at q; returns it.
   const Matrix& pointJacobianRate(const VectorCRef& q, const VectorCRef& qd,
                                   TaskPointData& d) const;
   static TaskPointData& pointData(ConstraintData& data);
-  // The poses at q in d.chain: forwardKinematics() unless they are those of the same q (bitwise).
+  // The poses at q in d.chain's cache: forwardKinematics(), a no-op when they are those of q.
   void updatePoses(const VectorCRef& q, TaskPointData& d) const;
 
  private:

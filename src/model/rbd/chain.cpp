@@ -107,19 +107,20 @@ Chain::Chain(std::vector<Joint> joints, std::vector<Body> bodies, Pose tip, std:
   }
 }
 
-ChainData::ChainData(const Chain& model) {
+ChainData::ChainData(const Chain& model)
+    : kin(ChainKinematicsSharing::acquire(model)),
+      X(kin->X),
+      oX(kin->oX),
+      oXtip(kin->oXtip),
+      Sx(kin->Sx) {
   const auto n = static_cast<std::size_t>(model.nq());
-  X.resize(n);
-  oX.resize(n);
   v.resize(n);
   w.resize(n);
   a.resize(n);
   f.resize(n);
   h.resize(n);
   inertia.resize(n);
-  Sx.resize(n * n);
   zero = Vector::Zero(model.nq());
-  q_X = Vector::Zero(model.nq());
 }
 
 }  // namespace apfc::rbd

@@ -9,13 +9,15 @@ namespace apfc::rbd {
 void updateJointPlacements(const Chain& model, ChainData& data, const VectorCRef& q) {
   assert(q.size() == model.nq());
   const int n = model.nq();
-  // the placements of the same q (bitwise) are kept: the kernels called at one q (the mass
-  // matrix and the bias of one estimate) share one evaluation of the sines and cosines
+  // the placements of the same q (bitwise) are kept in the shared cache: the kernels called at one
+  // q (the mass matrix, the bias, the regressors and the constraints' poses of one sample) share
+  // one evaluation of the sines and cosines (chain_kinematics.hpp)
+  ChainKinematics& kin = *data.kin;
   const std::size_t bytes = static_cast<std::size_t>(n) * sizeof(double);
-  if (data.X_valid && std::memcmp(q.data(), data.q_X.data(), bytes) == 0) return;
+  if (kin.X_valid && std::memcmp(q.data(), kin.q.data(), bytes) == 0) return;
   for (int i = 0; i < n; ++i) {
     const JointKinematics& k = model.kinematics(i);
-    Pose& X = data.X[static_cast<std::size_t>(i)];
+    Pose& X = kin.X[static_cast<std::size_t>(i)];
     if (k.type == JointType::Revolute) {
       // R_PJ Rot(a, q) = R_PJ + sin q R_PJ [a]x + (1 - cos q) R_PJ [a]x^2
       const double s = std::sin(q(i));
@@ -27,46 +29,64 @@ void updateJointPlacements(const Chain& model, ChainData& data, const VectorCRef
       X.p = k.p0 + q(i) * k.Ra;
     }
   }
-  data.q_X = q;
-  data.X_valid = true;
+  kin.q = q;
+  kin.X_valid = true;
+  // what was derived from the previous placements is stale
+  kin.poses_valid = false;
+  kin.Sx_valid = false;
+  kin.J_valid = false;
 }
 
 void updateSubspacesInBodies(const Chain& model, ChainData& data) {
+  ChainKinematics& kin = *data.kin;
+  if (kin.Sx_valid) return;
   const int n = model.nq();
   for (int i = 0; i < n; ++i) {
     const std::size_t row = static_cast<std::size_t>(i * n);
-    const Pose& X = data.X[static_cast<std::size_t>(i)];
+    const Pose& X = kin.X[static_cast<std::size_t>(i)];
     // axes of the earlier joints carried one body further, then joint i's own axis
     for (int j = 0; j < i; ++j) {
-      data.Sx[row + static_cast<std::size_t>(j)] =
-          toChild(X, data.Sx[row - static_cast<std::size_t>(n) + static_cast<std::size_t>(j)]);
+      kin.Sx[row + static_cast<std::size_t>(j)] =
+          toChild(X, kin.Sx[row - static_cast<std::size_t>(n) + static_cast<std::size_t>(j)]);
     }
-    data.Sx[row + static_cast<std::size_t>(i)] = model.kinematics(i).S;
+    kin.Sx[row + static_cast<std::size_t>(i)] = model.kinematics(i).S;
   }
+  kin.Sx_valid = true;
 }
 
 const Pose& forwardKinematics(const Chain& model, ChainData& data, const VectorCRef& q) {
   updateJointPlacements(model, data, q);
+  ChainKinematics& kin = *data.kin;
+  if (kin.poses_valid) return kin.oXtip;
   const int n = model.nq();
   // compose the placements outward from the base
   for (int i = 0; i < n; ++i) {
     const auto ui = static_cast<std::size_t>(i);
-    const Pose& X = data.X[ui];
-    Pose& oX = data.oX[ui];
+    const Pose& X = kin.X[ui];
+    Pose& oX = kin.oX[ui];
     if (i == 0) {
       oX = X;
     } else {
-      const Pose& parent = data.oX[ui - 1];
+      const Pose& parent = kin.oX[ui - 1];
       oX.R.noalias() = parent.R * X.R;
       oX.p.noalias() = parent.R * X.p;
       oX.p += parent.p;
     }
   }
-  const Pose& last = data.oX[static_cast<std::size_t>(n - 1)];
-  data.oXtip.R.noalias() = last.R * model.tipOffset().R;
-  data.oXtip.p.noalias() = last.R * model.tipOffset().p;
-  data.oXtip.p += last.p;
-  return data.oXtip;
+  const Pose& last = kin.oX[static_cast<std::size_t>(n - 1)];
+  kin.oXtip.R.noalias() = last.R * model.tipOffset().R;
+  kin.oXtip.p.noalias() = last.R * model.tipOffset().p;
+  kin.oXtip.p += last.p;
+  kin.poses_valid = true;
+  return kin.oXtip;
+}
+
+const Matrix& cachedTipJacobian(const Chain& model, ChainData& data, const VectorCRef& q) {
+  forwardKinematics(model, data, q);
+  ChainKinematics& kin = *data.kin;
+  if (!kin.J_valid) tipJacobianAtPoses(model, data, kin.J6);
+  kin.J_valid = true;
+  return kin.J6;
 }
 
 void tipJacobian(const Chain& model, ChainData& data, const VectorCRef& q, MatrixRef J) {

@@ -22,10 +22,12 @@
 #pragma once
 
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "apfc/core/types.hpp"
+#include "apfc/model/rbd/chain_kinematics.hpp"
 #include "apfc/model/rbd/spatial.hpp"
 
 namespace apfc::rbd {
@@ -109,23 +111,25 @@ class Chain {
 };
 
 // Workspace of the chain algorithms, sized once for a Chain. Every algorithm fills what it needs;
-// the fields below hold the last call's intermediate results (shapes in the comments).
+// the fields below hold the last call's intermediate results (shapes in the comments). What
+// depends on q alone (X, oX, oXtip, Sx and the tip Jacobian) lives in kin, the per-sample
+// kinematics cache (chain_kinematics.hpp), keyed on its q and shared by the ChainData built in one
+// ChainKinematicsSharing scope; X, oX, oXtip and Sx name its entries.
 struct ChainData {
   explicit ChainData(const Chain& model);
 
-  std::vector<Pose> X;           // pose of body i in body i-1 (base for i = 0) at q (n)
-  std::vector<Pose> oX;          // pose of body i in the base frame (n)
-  Pose oXtip;                    // pose of the tip frame in the base frame
-  std::vector<Motion> v;         // body velocities J_i qd, body coordinates (n)
-  std::vector<Motion> w;         // reference velocities J_i qr_d, body coordinates (n)
-  std::vector<Motion> a;         // body accelerations, body coordinates (n)
-  std::vector<Force> f;          // body forces (n)
-  std::vector<Force> h;          // body momenta I_i v_i (n)
-  std::vector<Inertia> inertia;  // body spatial inertias for the current parameters (n)
-  std::vector<Motion> Sx;        // axis of joint j seen in body i at entry i n + j, j <= i (n^2)
-  Vector zero;                   // zeros (n), stands in for a vanishing velocity or acceleration
-  Vector q_X;                    // the q of X when X_valid (n): kernels at one q share X
-  bool X_valid = false;
+  std::shared_ptr<ChainKinematics> kin;  // the q-only kinematics (shared within a scope)
+  std::vector<Pose>& X;                  // kin->X: pose of body i in body i-1 at q (n)
+  std::vector<Pose>& oX;                 // kin->oX: pose of body i in the base frame (n)
+  Pose& oXtip;                           // kin->oXtip: pose of the tip frame in the base frame
+  std::vector<Motion>& Sx;               // kin->Sx: axis of joint j in body i at i n + j (n^2)
+  std::vector<Motion> v;                 // body velocities J_i qd, body coordinates (n)
+  std::vector<Motion> w;                 // reference velocities J_i qr_d, body coordinates (n)
+  std::vector<Motion> a;                 // body accelerations, body coordinates (n)
+  std::vector<Force> f;                  // body forces (n)
+  std::vector<Force> h;                  // body momenta I_i v_i (n)
+  std::vector<Inertia> inertia;          // body spatial inertias for the current parameters (n)
+  Vector zero;  // zeros (n), stands in for a vanishing velocity or acceleration
 };
 
 }  // namespace apfc::rbd

@@ -13,16 +13,17 @@
 namespace apfc::rbd {
 
 // Joint transforms at q: data.X[i] = pose of body i in body i-1 (base for i = 0), see chain.hpp.
-// q (n). O(n): one sin/cos pair per revolute joint, none when data.X is already that of q
-// (bitwise; data.q_X, data.X_valid).
+// q (n). O(n): one sin/cos pair per revolute joint, none when the cache's X is already that of q
+// (bitwise; data.kin, chain_kinematics.hpp); a new q marks the cache's poses, Sx and J stale.
 void updateJointPlacements(const Chain& model, ChainData& data, const VectorCRef& q);
 
 // Motion subspaces in later bodies: data.Sx[i n + j] = X_{i<-j} S_j (j <= i), the axis of joint j
-// expressed in body i. Uses data.X from updateJointPlacements(). O(n^2) motion transforms.
+// expressed in body i. Uses data.X from updateJointPlacements(). O(n^2) motion transforms, none
+// when the cache's Sx is already that of X.
 void updateSubspacesInBodies(const Chain& model, ChainData& data);
 
-// Poses of every body (data.oX) and of the tip (data.oXtip) in the base frame at q (n).
-// Returns data.oXtip.
+// Poses of every body (data.oX) and of the tip (data.oXtip) in the base frame at q (n), kept in
+// the cache for that q. Returns data.oXtip.
 const Pose& forwardKinematics(const Chain& model, ChainData& data, const VectorCRef& q);
 
 // Tip Jacobian J (6 x n) in the base frame at q (n): rows 0-2 the linear velocity of the tip point,
@@ -37,6 +38,10 @@ void tipJacobian(const Chain& model, ChainData& data, const VectorCRef& q, Matri
 // one (Featherstone 2008, ch. 2). q, qd (n). Fills data.v, data.a and runs forwardKinematics().
 void tipJdotQd(const Chain& model, ChainData& data, const VectorCRef& q, const VectorCRef& qd,
                VectorRef out);
+
+// The tip Jacobian of tipJacobian() at q, computed once per q in the cache (data.kin->J6, 6 x n):
+// the reference stays that of q until the next call at another q on a ChainData of that cache.
+const Matrix& cachedTipJacobian(const Chain& model, ChainData& data, const VectorCRef& q);
 
 // tipJacobian() and tipJdotQd() at the poses forwardKinematics() left in data (data.X, data.oX,
 // data.oXtip): the same operations without recomputing the joints' sines and cosines, for callers

@@ -1,0 +1,61 @@
+// Small products Y^T v and Y x (Y: N x l, column-major, N fixed at compile time) written out in
+// the order of Eigen's gemv kernels (Eigen 3.4, SSE2 two-double packets, no FMA), private to
+// src/control: the same bits as the dynamic-size products they replace, without the dispatch and
+// blocking that cost more than the iiwa's seven products a column (the natural law's Y^T xb2,
+// Y_f theta_hat - tau_f and Y_f^T e; the paper law's Y theta_hat).
+#pragma once
+
+#include <Eigen/Core>
+
+namespace apfc::detail {
+
+// out = Y^T v for Y (N x l, column-major, N fixed at compile time): one N-long dot product a
+// column, unrolled (Eigen's dynamic-size gemv spends more on its dispatch and blocking than on the
+// iiwa's seven products a column). The sums in the order of Eigen's row-major gemv kernel with
+// two-double packets (Eigen 3.4, SSE2, no FMA): even and odd terms in two lanes from 0, the lanes
+// added, then the odd last term, then 0 + the sum (the product's assignment): the same bits.
+template <int N>
+inline void productTransposed(int l, const double* Y, const double* v, double* out) noexcept {
+  for (int k = 0; k < l; ++k) {
+    const double* y = Y + static_cast<Eigen::Index>(k) * N;
+    double s0 = 0.0, s1 = 0.0;
+    int i = 0;
+    for (; i + 2 <= N; i += 2) {
+      s0 += y[i] * v[i];
+      s1 += y[i + 1] * v[i + 1];
+    }
+    double s = s0 + s1;
+    for (; i < N; ++i) s += y[i] * v[i];
+    out[k] = 0.0 + s;
+  }
+}
+
+// out = Y x - t for Y (N x l, column-major), each row's sum over the columns in order from 0, as
+// Eigen's column-major gemv kernel (the same bits)
+template <int N>
+inline void productMinus(int l, const double* Y, const double* x, const double* t,
+                         double* out) noexcept {
+  double acc[N] = {};
+  for (int k = 0; k < l; ++k) {
+    const double* y = Y + static_cast<Eigen::Index>(k) * N;
+    const double xk = x[k];
+    for (int i = 0; i < N; ++i) acc[i] += y[i] * xk;
+  }
+  for (int i = 0; i < N; ++i) out[i] = (0.0 + acc[i]) - t[i];
+}
+
+// out = Y x for Y (N x l, column-major): productMinus without the subtraction, each row's sum over
+// the columns in order from 0, then 0 + the sum (the assignment of Eigen's gemv to a zeroed
+// destination)
+template <int N>
+inline void productPlain(int l, const double* Y, const double* x, double* out) noexcept {
+  double acc[N] = {};
+  for (int k = 0; k < l; ++k) {
+    const double* y = Y + static_cast<Eigen::Index>(k) * N;
+    const double xk = x[k];
+    for (int i = 0; i < N; ++i) acc[i] += y[i] * xk;
+  }
+  for (int i = 0; i < N; ++i) out[i] = 0.0 + acc[i];
+}
+
+}  // namespace apfc::detail
