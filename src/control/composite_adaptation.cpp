@@ -37,6 +37,9 @@ CompositeAdaptation::CompositeAdaptation(const RobotModel& model,
     metric_ = std::make_unique<CompositeMetric>(l_, prm_.filter_bandwidth, prm_.forgetting,
                                                 prm_.cutoff, prm_.cutoff_start, prm_.cutoff_time);
     De_ = (prm_.filter_bandwidth / prm_.gain) * Gamma1;
+    if (prm_.normalisation > 0.0)
+      norm_ = std::make_unique<PredictionNormalisation>(n_, l_, prm_.normalisation,
+                                                        prm_.normalise_record);
   }
 }
 
@@ -66,11 +69,19 @@ Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
   tmp_l_.noalias() = Yf_.transpose() * pe_;
   // the least-squares metric: - lambda_f P Y_f^T e beside the tracking term, else k_e in Gamma1's
   if (metric_) {
+    // normalised (prediction_normalisation.hpp): the rate, and with normalise_record the record,
+    // divided by m^2 = 1 + gamma_n tr(Y_f P Y_f^T) at the P before this sample's refresh
+    const double m2 = norm_ ? norm_->update(*metric_, Yf_) : 1.0;
     if (metric_->due(p.t)) {
-      metric_->record(p.t, Yf_);
+      if (norm_ && norm_->normalisesRecord()) {
+        metric_->record(p.t, Yf_, 1.0 / m2);
+      } else {
+        metric_->record(p.t, Yf_);
+      }
       metric_->refresh(De_);
     }
     metric_->apply(tmp_l_);
+    if (norm_) tmp_l_ *= 1.0 / m2;
   } else {
     ytx_ += prm_.gain * tmp_l_;
   }

@@ -37,11 +37,11 @@ void CompositeMetric::reset(double t0) noexcept {
   have_ = false;
 }
 
-void CompositeMetric::record(double t, const MatrixCRef& Yf) noexcept {
-  // the step's forgetting, then the rectangle rule over one grid step
+void CompositeMetric::record(double t, const MatrixCRef& Yf, double weight) noexcept {
+  // the step's forgetting, then the rectangle rule over one grid step (weight 1: kGrid's bits)
   const double decay = std::exp(-beta_ * kGrid);
   R_ *= decay;
-  R_.selfadjointView<Eigen::Lower>().rankUpdate(Yf.transpose(), kGrid);
+  R_.selfadjointView<Eigen::Lower>().rankUpdate(Yf.transpose(), kGrid * weight);
   w_ = decay * w_ + kGrid;
   w0_ *= std::exp(-rate_ * kGrid);
   t_next_ = t + kGrid;
@@ -75,6 +75,27 @@ bool CompositeMetric::apply(VectorRef v) noexcept {
   lowerCholeskySolve(L_[cur_].data(), Lt_[cur_].data(), pivot_inv_[cur_].data(), l_, pv_.data());
   v = rate_ * pv_;
   return true;
+}
+
+double CompositeMetric::weightedSquare(const MatrixCRef& Yf, MatrixRef work) const noexcept {
+  if (!have_) return 0.0;
+  // L z = y for each row y of Y_f, forward on L's columns (d_j = 1 / L_jj), then |z|^2 summed
+  const int n = static_cast<int>(Yf.rows());
+  const double* L = L_[cur_].data();
+  const double* d = pivot_inv_[cur_].data();
+  double sum = 0.0;
+  for (int r = 0; r < n; ++r) {
+    double* z = work.col(r).data();
+    for (int j = 0; j < l_; ++j) z[j] = Yf(r, j);
+    for (int j = 0; j < l_; ++j) {
+      const double zj = z[j] * d[j];
+      z[j] = zj;
+      const double* lj = L + static_cast<Eigen::Index>(j) * l_;
+      for (int i = j + 1; i < l_; ++i) z[i] -= lj[i] * zj;
+      sum += zj * zj;
+    }
+  }
+  return sum;
 }
 
 }  // namespace apfc

@@ -135,6 +135,9 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
       metric_ = std::make_unique<CompositeMetric>(l_, lf_, composite->forgetting, composite->cutoff,
                                                   composite->cutoff_start, composite->cutoff_time);
       De_ = Matrix::Zero(l_, l_);
+      if (composite->normalisation > 0.0)
+        norm_ = std::make_unique<PredictionNormalisation>(n_, l_, composite->normalisation,
+                                                          composite->normalise_record);
     }
   }
   gc_ = Vector::Zero(l_);
@@ -195,12 +198,20 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
       } else {
         gc_.noalias() = Yf_.transpose() * pe_;
       }
+      // normalised: m^2 = 1 + gamma_n tr(Y_f P Y_f^T) with the P in effect before this sample's
+      // refresh (prediction_normalisation.hpp), the rate and (normalise_record) the record / m^2
+      const double m2 = norm_ ? norm_->update(*metric_, Yf_) : 1.0;
       if (metric_->due(p.t)) {
-        metric_->record(p.t, Yf_);
+        if (norm_ && norm_->normalisesRecord()) {
+          metric_->record(p.t, Yf_, 1.0 / m2);
+        } else {
+          metric_->record(p.t, Yf_);
+        }
         plainMetric(x.head(l_));
         metric_->refresh(De_);
       }
       metric_->apply(gc_);
+      if (norm_) gc_ *= 1.0 / m2;
       if (!allEntriesFinite(gc_)) return Status::NonFinite;
     } else {
       if (seven) {
@@ -263,6 +274,7 @@ void NaturalAdaptationLaw::advance(double h, const VectorCRef& xdot, VectorRef x
 }
 
 std::vector<std::string> NaturalAdaptationLaw::signalNames() const {
+  if (norm_) return {"pi_lambda_min", "pe_norm", "pe_m2"};
   if (tpf_) return {"pi_lambda_min", "pe_norm"};
   return {"pi_lambda_min"};
 }
@@ -281,6 +293,7 @@ void NaturalAdaptationLaw::signals(VectorRef out) const noexcept {
   }
   out[0] = pi_min_;
   if (tpf_) out[1] = pe_.norm();
+  if (norm_) out[2] = norm_->squared();
 }
 
 }  // namespace apfc

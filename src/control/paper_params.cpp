@@ -80,6 +80,11 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
        "composite, least_squares: the cutoff at the start, decaying to composite.cutoff."},
       {"composite.cutoff_time", "number", defaultText(d.composite.cutoff_time), "s", "[0, 1e6]",
        "composite, least_squares: time constant of the cutoff's schedule (0: constant)."},
+      {"composite.normalisation", "number", defaultText(d.composite.normalisation), "", "[0, 1e6]",
+       "composite, least_squares: gain gamma_n of the normalised prediction error e / (1 + "
+       "gamma_n tr(Y_f P Y_f^T)) (0: off; docs/tuning.md)."},
+      {"composite.normalise_record", "bool", "false", "", "",
+       "composite, least_squares, normalisation > 0: the record takes Y_f^T Y_f / m^2 too."},
       {"natural.gamma", "vector", "(from Gamma1)", "", "> 0",
        "natural: weight of each link's divergence, then of each extra parameter (L + E; a "
        "scalar: all); default Gamma1_mm theta_hat0_m^2 per link (its mass entry)."},
@@ -173,6 +178,7 @@ std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) 
   noteRange(bad, "composite.cutoff", composite.cutoff);
   noteRange(bad, "composite.cutoff_start", composite.cutoff_start);
   noteRange(bad, "composite.cutoff_time", composite.cutoff_time);
+  noteRange(bad, "composite.normalisation", composite.normalisation);
   noteRange(bad, "inertia_floor", inertia_floor);
   if (theta_min.size() != 0 || theta_max.size() != 0) {
     if (theta_min.size() != l) note(bad, "theta_min", "expected " + std::to_string(l) + " entries");

@@ -321,7 +321,7 @@ TuningResult designGains(const TuningProblem& p, const TuningOptions& o) {
   for (const Matrix& M : d.M) m_max = std::max(m_max, largestEigenvalue(M));
   const double sigma_tau = t.filter_bandwidth * m_max * std::sqrt(2.0) * p.encoder_noise / p.Ts;
   const double T_run = static_cast<double>(d.M.size()) * p.path_dt;
-  // the cutoff's start-up schedule (docs/tuning.md, "The cutoff's schedule"): the start's
+  // the cutoff's start-up schedule (docs/tuning-history.md, "The cutoff's schedule"): the start's
   // tracking transient meets the cutoff rho_0, the slow weak directions the final rho_f once the
   // record has seen a quarter of the motion (the reference's tangent turned through 90 degrees);
   // constant (T = 0) when rho_0 = rho_f, the default

@@ -177,6 +177,11 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
     p.composite.cutoff = cutoff("cutoff", g.composite_cutoff);
     p.composite.cutoff_start = cutoff("cutoff_start", g.composite_cutoff_start);
     p.composite.cutoff_time = cutoff("cutoff_time", g.composite_cutoff_time);
+    // the normalised prediction error (off unless named: the resolved keys of other files stay)
+    if (rd.has("controller.composite.normalisation"))
+      p.composite.normalisation = rd.unchecked("controller.composite.normalisation");
+    if (rd.has("controller.composite.normalise_record"))
+      p.composite.normalise_record = rd.boolean("controller.composite.normalise_record");
   }
   if (!have_problem) return;
 

@@ -22,6 +22,7 @@ add_executable(test_arm
   observability_floor.cpp
   sampled_prediction.cpp
   composite_metric.cpp
+  prediction_normalisation.cpp
   lower_cholesky.cpp
   finite_sum.cpp
   ${PROJECT_SOURCE_DIR}/apps/apfc/tune_command.cpp)

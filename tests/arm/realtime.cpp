@@ -1,8 +1,9 @@
 // Real-time safety of the per-sample calls of the arm building blocks: the natural adaptation's
-// gradient, rate and step, the natural law of the controller (composite form, plain and normalised), the
-// normalised composite law, and the joint friction model's M, bias and regressor make no heap
-// allocation after construction (counting operator new, and Eigen's EIGEN_RUNTIME_NO_MALLOC guard
-// in a copy of the core built for it; tests/estimation/CMakeLists.txt).
+// gradient, rate and step, the natural law of the controller (composite form, plain and normalised,
+// with and without the normalised prediction error), the normalised composite law (with and
+// without it), and the joint friction model's M, bias and regressor make no heap allocation after
+// construction (counting operator new, and Eigen's EIGEN_RUNTIME_NO_MALLOC guard in a copy of the
+// core built for it; tests/estimation/CMakeLists.txt).
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -81,7 +82,9 @@ TEST(ArmRealtime, NaturalAdaptationAndFrictionModelDoNotAllocate) {
   EXPECT_GT(law.minEigenvalue(z), 0.0);
 }
 
-class ArmRealtimeLaw : public ::testing::TestWithParam<bool> {};
+// 0: the plain composite term; 1: normalised per direction; 2: and its prediction error
+// normalised (prediction_normalisation.hpp); 3: with the record normalised too
+class ArmRealtimeLaw : public ::testing::TestWithParam<int> {};
 
 // the natural law (composite form) with the plain and with the normalised composite term, whose
 // record and factorisation run every 10 samples
@@ -95,7 +98,9 @@ TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   const int n = model.nq(), l = model.numParameters();
   CompositeAdaptationParams cp;
   cp.gain = 1.0;
-  cp.least_squares = GetParam();
+  cp.least_squares = GetParam() >= 1;
+  cp.normalisation = GetParam() >= 2 ? 0.1 : 0.0;
+  cp.normalise_record = GetParam() == 3;
   const Vector theta0 = 0.8 * model.parameters();
   NaturalAdaptationLaw law(model, plane, theta0, Vector::Ones(n), &cp);
   Vector x(law.stateSize()), xdot(law.stateSize()), q = arm.q0, qd = Vector::Constant(n, 0.3);
@@ -122,9 +127,13 @@ TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   EXPECT_TRUE(x.allFinite());
 }
 
-INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Bool());
+INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Values(0, 1, 2, 3));
 
-TEST(ArmRealtime, NormalisedCompositeLawDoesNotAllocate) {
+// the gradient composite law normalised per direction, its prediction error unnormalised (0) and
+// normalised (0.1)
+class ArmRealtimeComposite : public ::testing::TestWithParam<double> {};
+
+TEST_P(ArmRealtimeComposite, NormalisedCompositeLawDoesNotAllocate) {
   const rbd::RandomArm arm = rbd::randomArm(2);
   auto chain = std::make_shared<const rbd::Chain>(arm.chain);
   const rbd::ChainRobotModel model(chain, Eigen::Vector3d(0, 0, -9.81));
@@ -133,6 +142,7 @@ TEST(ArmRealtime, NormalisedCompositeLawDoesNotAllocate) {
   CompositeAdaptationParams cp;
   cp.gain = 1.0;
   cp.least_squares = true;
+  cp.normalisation = GetParam();
   const Vector theta0 = 0.8 * model.parameters();
   CompositeAdaptation law(model, plane, theta0, Matrix::Identity(l, l), cp);
   Vector x(law.stateSize()), xdot(law.stateSize()), q = arm.q0, qd = Vector::Constant(n, 0.3);
@@ -157,5 +167,7 @@ TEST(ArmRealtime, NormalisedCompositeLawDoesNotAllocate) {
   }
   EXPECT_TRUE(x.allFinite());
 }
+
+INSTANTIATE_TEST_SUITE_P(Normalisation, ArmRealtimeComposite, ::testing::Values(0.0, 0.1));
 
 }  // namespace

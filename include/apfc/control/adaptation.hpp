@@ -70,6 +70,13 @@ struct CompositeAdaptationParams {
   double cutoff = 1e-3;
   double cutoff_start = 1e-3;
   double cutoff_time = 0.0;
+  // The least-squares term's prediction error normalised (prediction_normalisation.hpp):
+  // e_n = e / m^2, m^2 = 1 + gamma_n tr(Y_f P Y_f^T), so that the term's rate is below
+  // lambda_f / gamma_n along every direction whatever Y_f's size. gamma_n (dimensionless) finite,
+  // >= 0 (0: off, the unnormalised term); with normalise_record the record takes Y_f^T Y_f / m^2
+  // too. Scenario keys composite.normalisation, composite.normalise_record.
+  double normalisation = 0.0;
+  bool normalise_record = false;
 };
 
 // The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);

@@ -4,7 +4,8 @@
 // with Y_f, tau_f from the TangentPredictionFilter. Block x = [theta_hat (l); Psi (n l); tau_f (n)];
 // the filters advance exactly for a held input. With params.least_squares the prediction-error
 // term is normalised per direction (composite_metric.hpp): theta_hat_dot = -Gamma1^-1 Y^T xb2 -
-// lambda_f P Y_f^T e, P^-1 = G_bar + rho D_e, D_e = lambda_f Gamma1 / k_e.
+// lambda_f P Y_f^T e, P^-1 = G_bar + rho D_e, D_e = lambda_f Gamma1 / k_e; with
+// params.normalisation > 0 its prediction error is e / m^2 (prediction_normalisation.hpp).
 //
 // Identifiability record (diagnostic, not state): Gram = integral Y_f^T Y_f dt (l x l),
 // accumulated by the rectangle rule on a 10 ms grid of the evaluations (O(n l^2) once per grid
@@ -16,6 +17,7 @@
 
 #include "apfc/control/composite_metric.hpp"
 #include "apfc/control/parameter_adaptation.hpp"
+#include "apfc/control/prediction_normalisation.hpp"
 
 namespace apfc {
 
@@ -49,14 +51,15 @@ class CompositeAdaptation final : public ParameterAdaptation {
   bool diagonal_ = false;
   CompositeAdaptationParams prm_;
   TangentPredictionFilter tpf_;
-  Matrix Yf_;                                // filtered regressor (n x l)
-  Vector tf_, pe_;                           // tau_f, prediction error (n)
-  Vector ytx_, tmp_l_;                       // (l)
-  Matrix gram_;                              // identifiability record (l x l)
-  std::unique_ptr<CompositeMetric> metric_;  // the least-squares metric (least_squares)
-  Matrix De_;                                // its plain-law metric lambda_f Gamma1 / k_e
-  double t_rec_ = 0.0;                       // time of the last record
-  mutable double t_id_ = 0.0;                // record time of the last summary
+  Matrix Yf_;                                      // filtered regressor (n x l)
+  Vector tf_, pe_;                                 // tau_f, prediction error (n)
+  Vector ytx_, tmp_l_;                             // (l)
+  Matrix gram_;                                    // identifiability record (l x l)
+  std::unique_ptr<CompositeMetric> metric_;        // the least-squares metric (least_squares)
+  Matrix De_;                                      // its plain-law metric lambda_f Gamma1 / k_e
+  std::unique_ptr<PredictionNormalisation> norm_;  // e / m^2 (normalisation > 0)
+  double t_rec_ = 0.0;                             // time of the last record
+  mutable double t_id_ = 0.0;                      // record time of the last summary
   mutable double id_sigma_min_ = 0.0, id_rank_ = 0.0;
   mutable Eigen::SelfAdjointEigenSolver<Matrix> gram_eig_;
 };

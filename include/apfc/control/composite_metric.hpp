@@ -18,7 +18,8 @@
 // time constant of the plain law's metric, forgotten with the data) makes the first samples the
 // plain law. P is bounded: rho D_e <= P^-1 <= (lambda_max(G_bar) + rho) D_e.
 //
-// The cutoff's start-up schedule (docs/tuning.md, "The cutoff's schedule"): with a time T > 0,
+// The cutoff's start-up schedule (docs/tuning-history.md, "The cutoff's schedule"): with a
+// time T > 0,
 //   rho(t) = rho_f + (rho_0 - rho_f) e^(-(t - t0) / T),
 // so that the start's tracking transient, which excites directions the record has not seen yet,
 // meets P <= D_e^-1 / rho_0 along them, and the slow weak directions the small final cutoff rho_f
@@ -52,14 +53,18 @@ class CompositeMetric {
   void reset(double t0) noexcept;
   // Whether the record grid has a step due at t (then call record()).
   bool due(double t) const noexcept { return t >= t_next_; }
-  // R and w advanced to t with Y_f (n x l) over one grid step.
-  void record(double t, const MatrixCRef& Yf) noexcept;
+  // R and w advanced to t with Y_f (n x l) over one grid step; weight scales Y_f^T Y_f's share
+  // (1 / m^2 of a normalised record, prediction_normalisation.hpp; 1: the unweighted record).
+  void record(double t, const MatrixCRef& Yf, double weight = 1.0) noexcept;
   // P^-1 = G_bar + rho D_e from the plain law's metric D_e (l x l, symmetric positive definite)
   // and factorised; false (P kept) when that is not positive definite.
   bool refresh(const MatrixCRef& De) noexcept;
   // v <- omega_a P v (v: l). Before the first refresh, v <- omega_a D_e^-1 v is not known: v is
   // left unchanged and false returned.
   bool apply(VectorRef v) noexcept;
+  // tr(Y_f P Y_f^T) = |L^-1 Y_f^T|_F^2 with the current factor (0 before the first refresh);
+  // work: l x n scratch.
+  double weightedSquare(const MatrixCRef& Yf, MatrixRef work) const noexcept;
 
   // The current P^-1 (l x l) and its factor's state, for tests.
   const Matrix& inverseGain() const { return A_; }

@@ -25,7 +25,9 @@
 // gamma_j / x_j^2), the same law's metric at theta_hat (refreshed with P on the 10 ms grid): in
 // the directions the data do not resolve the natural law's composite term, in the others the
 // least-squares rate lambda_f. Its rate is added to the tracking term's before the step, so the
-// exponential map keeps every pseudo-inertia positive definite as before.
+// exponential map keeps every pseudo-inertia positive definite as before. With
+// composite->normalisation > 0 its prediction error is normalised, e / m^2
+// (prediction_normalisation.hpp), m^2 computed before the sample's record and refresh.
 //
 // Block x = [theta_hat (l)] (tracking) or [theta_hat (l); Psi (n l); tau_f (n)] (composite).
 // Real-time safe after construction.
@@ -38,6 +40,7 @@
 
 #include "apfc/control/composite_metric.hpp"
 #include "apfc/control/parameter_adaptation.hpp"
+#include "apfc/control/prediction_normalisation.hpp"
 
 namespace apfc {
 
@@ -70,8 +73,8 @@ class NaturalAdaptationLaw final : public ParameterAdaptation {
   void initialState(double t0, const JointStart& start, VectorRef x) override;
   Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
   void advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept override;
-  // pi_lambda_min (smallest eigenvalue of the links' pseudo-inertias after the last step), and
-  // pe_norm for the composite form.
+  // pi_lambda_min (smallest eigenvalue of the links' pseudo-inertias after the last step),
+  // pe_norm for the composite form, and pe_m2 (m^2 of the last sample) when it is normalised.
   std::vector<std::string> signalNames() const override;
   void signals(VectorRef out) const noexcept override;
 
@@ -80,12 +83,13 @@ class NaturalAdaptationLaw final : public ParameterAdaptation {
   Vector theta_hat0_, gamma_;
   double k_e_ = 0.0, lf_ = 0.0;
   std::unique_ptr<TangentPredictionFilter> tpf_;
-  Matrix Yf_;                                // filtered regressor (n x l)
-  Vector tf_, pe_;                           // tau_f, prediction error (n)
-  Vector g_;                                 // Euclidean gradient (l)
-  std::unique_ptr<CompositeMetric> metric_;  // the least-squares metric (least_squares)
-  Matrix De_;                                // its plain-law metric at theta_hat (l x l)
-  Vector gc_;                                // composite gradient, then its rate (l)
+  Matrix Yf_;                                      // filtered regressor (n x l)
+  Vector tf_, pe_;                                 // tau_f, prediction error (n)
+  Vector g_;                                       // Euclidean gradient (l)
+  std::unique_ptr<CompositeMetric> metric_;        // the least-squares metric (least_squares)
+  Matrix De_;                                      // its plain-law metric at theta_hat (l x l)
+  std::unique_ptr<PredictionNormalisation> norm_;  // e / m^2 (normalisation > 0)
+  Vector gc_;                                      // composite gradient, then its rate (l)
   // D_e at the parameters x (l)
   void plainMetric(const VectorCRef& x) noexcept;
   // the pseudo-inertias of the last step and which links it stepped (the others by Euler), for
