@@ -78,11 +78,14 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // least-squares gain on the start's transient, worse with a smaller cutoff (44 off, 10, 15 on);
 // slower than the run (2 on: 0.098 N over the second half of 24 s); 37 off, whose floor takes
 // 0.107 of its 0.25 N. No single cutoff removes a miss without adding one (1e-4: arm 15 off), nor
-// does a start-up schedule of it (docs/tuning.md, "The cutoff's schedule"; the best, 1e-3 -> 1e-4
-// over a quarter lap, passes 28 off, 16, 37, 47 on and fails 42 and 48 on), nor a cutoff per
-// direction from its recorded excitation (docs/tuning.md, "The cutoff per direction"; the best,
-// 1 -> 1e-4 at 1e-5, adds 9, 12, 24, 30, 36 on), so the design keeps the constant cutoff and this
-// list.
+// does a start-up schedule of it (docs/tuning-history.md, "The cutoff's schedule"; the best,
+// 1e-3 -> 1e-4 over a quarter lap, passes 28 off, 16, 37, 47 on and fails 42 and 48 on), nor a
+// cutoff per direction from its recorded excitation (docs/tuning-history.md, "The cutoff per
+// direction"; the best, 1 -> 1e-4 at 1e-5, adds 9, 12, 24, 30, 36 on), nor a normalised
+// prediction error (docs/tuning.md, "The normalised prediction error"; the best on the fourteen
+// critical runs, gamma_n 0.1 with a cutoff of 1e-4, fails 15 off, 32, 42, 48 on and diverges
+// 10 on), so the design keeps the
+// constant cutoff and this list.
 const std::set<std::pair<int, bool>> kKnownMisses = {
     {28, false}, {37, false}, {44, false}, {2, true},  {10, true},
     {15, true},  {16, true},  {28, true},  {37, true}, {47, true}};
