@@ -84,8 +84,7 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // direction"; the best, 1 -> 1e-4 at 1e-5, adds 9, 12, 24, 30, 36 on), nor a normalised
 // prediction error (docs/tuning.md, "The normalised prediction error"; the best on the fourteen
 // critical runs, gamma_n 0.1 with a cutoff of 1e-4, fails 15 off, 32, 42, 48 on and diverges
-// 10 on), so the design keeps the
-// constant cutoff and this list.
+// 10 on), so the design keeps the constant cutoff and this list.
 const std::set<std::pair<int, bool>> kKnownMisses = {
     {28, false}, {37, false}, {44, false}, {2, true},  {10, true},
     {15, true},  {16, true},  {28, true},  {37, true}, {47, true}};
