@@ -18,6 +18,7 @@
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/model/rbd/pseudo_inertia.hpp"
 #include "apfc/model/rbd/random_chain.hpp"
+#include "arm_on_plane.hpp"
 
 namespace apfc {
 namespace {
@@ -157,13 +158,11 @@ TEST(CompositeMetric, CutoffFollowsItsStartUpSchedule) {
 TEST(CompositeMetric, NaturalLawKeepsThePseudoInertiasPositiveDefinite) {
   // random arm 2 with the normalised composite term and a far-off start (half the parameters):
   // every step's pseudo-inertias stay positive definite (the exponential map of the combined rate)
-  const rbd::RandomArm arm = rbd::randomArm(2);
-  auto chain = std::make_shared<const rbd::Chain>(arm.chain);
-  rbd::ChainRobotModelOptions opt;
-  opt.parameterisation = rbd::Parameterisation::Full;
-  const rbd::ChainRobotModel model(chain, Eigen::Vector3d(0, 0, -9.81), opt);
-  const TaskPlaneConstraint plane(chain, Eigen::Vector3d(0, 0, -1), arm.plane_offset);
-  const int n = model.nq(), l = model.numParameters();
+  const test::ArmOnPlane a2(2);
+  const rbd::RandomArm& arm = a2.arm;
+  const rbd::ChainRobotModel& model = a2.model;
+  const TaskPlaneConstraint& plane = a2.plane;
+  const int n = a2.n, l = a2.l;
   CompositeAdaptationParams cp;
   cp.gain = 1.0;
   cp.filter_bandwidth = 30.0;
@@ -176,13 +175,10 @@ TEST(CompositeMetric, NaturalLawKeepsThePseudoInertiasPositiveDefinite) {
   Matrix Y(n, l);
   const JointStart start{theta0, q, Vector::Zero(n), true};
   law.initialState(0.0, start, x);
-  const Vector xb2 = Vector::Constant(n, 0.01), q0 = arm.q0;
+  const Vector xb2 = Vector::Constant(n, 0.01);
   for (int k = 0; k < 2000; ++k) {
     const double t = 1e-3 * k;
-    for (int j = 0; j < n; ++j) {
-      q(j) = q0(j) + 0.3 * std::sin((1.0 + 0.3 * j) * t);
-      qd(j) = 0.3 * (1.0 + 0.3 * j) * std::cos((1.0 + 0.3 * j) * t);
-    }
+    a2.motion(t, q, qd);
     model.regressor(q, qd, qd, qd, *data, Y);
     const Vector tau = Y * model.parameters();  // the torque of the true parameters
     const VectorCRef qr(q), qdr(qd), taur(tau);

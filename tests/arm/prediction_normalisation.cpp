@@ -18,6 +18,7 @@
 #include "apfc/control/natural_adaptation_law.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/model/rbd/random_chain.hpp"
+#include "arm_on_plane.hpp"
 
 namespace apfc {
 namespace {
@@ -106,13 +107,11 @@ TEST(PredictionNormalisation, UnseenDirectionGetsTheSmallerStep) {
 TEST(PredictionNormalisation, NaturalLawsCompositeRateIsDividedByM2) {
   // random arm 2, full parameters, xb2 = 0 (no tracking term): the parameter rate is the composite
   // term's alone, and with normalisation it is the unnormalised rate / m^2 (pe_m2) at every sample
-  const rbd::RandomArm arm = rbd::randomArm(2);
-  auto chain = std::make_shared<const rbd::Chain>(arm.chain);
-  rbd::ChainRobotModelOptions opt;
-  opt.parameterisation = rbd::Parameterisation::Full;
-  const rbd::ChainRobotModel model(chain, Eigen::Vector3d(0, 0, -9.81), opt);
-  const TaskPlaneConstraint plane(chain, Eigen::Vector3d(0, 0, -1), arm.plane_offset);
-  const int n = model.nq(), l = model.numParameters();
+  const test::ArmOnPlane a2(2);
+  const rbd::RandomArm& arm = a2.arm;
+  const rbd::ChainRobotModel& model = a2.model;
+  const TaskPlaneConstraint& plane = a2.plane;
+  const int n = a2.n, l = a2.l;
   CompositeAdaptationParams off;
   off.gain = 1.0;
   off.filter_bandwidth = 20.0;
@@ -130,14 +129,11 @@ TEST(PredictionNormalisation, NaturalLawsCompositeRateIsDividedByM2) {
   const JointStart start{theta0, q, Vector::Zero(n), true};
   a.initialState(0.0, start, xa);
   b.initialState(0.0, start, xb);
-  const Vector xb2 = Vector::Zero(n), q0 = arm.q0;
+  const Vector xb2 = Vector::Zero(n);
   double m2_max = 1.0;
   for (int k = 0; k < 300; ++k) {
     const double t = 1e-3 * k;
-    for (int j = 0; j < n; ++j) {
-      q(j) = q0(j) + 0.3 * std::sin((1.0 + 0.3 * j) * t);
-      qd(j) = 0.3 * (1.0 + 0.3 * j) * std::cos((1.0 + 0.3 * j) * t);
-    }
+    a2.motion(t, q, qd);
     model.regressor(q, qd, qd, qd, *data, Y);
     const Vector tau = Y * model.parameters();
     const VectorCRef qr(q), qdr(qd), taur(tau);

@@ -15,6 +15,7 @@
 #include "apfc/model/joint_friction_model.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/model/rbd/random_chain.hpp"
+#include "arm_on_plane.hpp"
 #include "counting_new.hpp"
 
 namespace {
@@ -89,13 +90,11 @@ class ArmRealtimeLaw : public ::testing::TestWithParam<int> {};
 // the natural law (composite form) with the plain and with the normalised composite term, whose
 // record and factorisation run every 10 samples
 TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
-  const rbd::RandomArm arm = rbd::randomArm(2);
-  auto chain = std::make_shared<const rbd::Chain>(arm.chain);
-  rbd::ChainRobotModelOptions opt;
-  opt.parameterisation = rbd::Parameterisation::Full;
-  const rbd::ChainRobotModel model(chain, Eigen::Vector3d(0, 0, -9.81), opt);
-  const TaskPlaneConstraint plane(chain, Eigen::Vector3d(0, 0, -1), arm.plane_offset);
-  const int n = model.nq(), l = model.numParameters();
+  const test::ArmOnPlane a2(2);
+  const rbd::RandomArm& arm = a2.arm;
+  const rbd::ChainRobotModel& model = a2.model;
+  const TaskPlaneConstraint& plane = a2.plane;
+  const int n = a2.n, l = a2.l;
   CompositeAdaptationParams cp;
   cp.gain = 1.0;
   cp.least_squares = GetParam() >= 1;
@@ -134,11 +133,11 @@ INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Values(0, 1, 2, 3));
 class ArmRealtimeComposite : public ::testing::TestWithParam<double> {};
 
 TEST_P(ArmRealtimeComposite, NormalisedCompositeLawDoesNotAllocate) {
-  const rbd::RandomArm arm = rbd::randomArm(2);
-  auto chain = std::make_shared<const rbd::Chain>(arm.chain);
-  const rbd::ChainRobotModel model(chain, Eigen::Vector3d(0, 0, -9.81));
-  const TaskPlaneConstraint plane(chain, Eigen::Vector3d(0, 0, -1), arm.plane_offset);
-  const int n = model.nq(), l = model.numParameters();
+  const test::ArmOnPlane a2(2);
+  const rbd::RandomArm& arm = a2.arm;
+  const rbd::ChainRobotModel& model = a2.model;
+  const TaskPlaneConstraint& plane = a2.plane;
+  const int n = a2.n, l = a2.l;
   CompositeAdaptationParams cp;
   cp.gain = 1.0;
   cp.least_squares = true;
