@@ -106,6 +106,42 @@ TEST(PaperLaw, FixedSizePathGivesTheDynamicSizeBits) {
   }
 }
 
+// SampledController's update in one call (Controller::evaluateAndAdvance: no torque limits, the
+// fixed path's evaluate, advance and normalize in one function) against its three calls with the
+// guard between them (torque limits far above any torque: the same law, never clamped), on both
+// paths: tau and z equal bit for bit at every sample.
+TEST(PaperLaw, SampledUpdateInOneCallGivesTheGuardedBits) {
+  auto sc = paperScenario({"robot.gravity=9.81"});
+  for (const bool fixed : {true, false}) {
+    SCOPED_TRACE(fixed ? "fixed-size path" : "dynamic-size parts");
+    auto c1 = sc->makeController(), c3 = sc->makeController();
+    auto& p1 = dynamic_cast<PaperController&>(*c1);
+    auto& p3 = dynamic_cast<PaperController&>(*c3);
+    p1.setFixedSize(fixed);
+    p3.setFixedSize(fixed);
+    const double h = 1e-3;
+    SampledController s1(p1, h), s3(p3, h);
+    SampleGuardOptions guard;
+    guard.torque_limit = Eigen::Vector2d::Constant(1e12);
+    s3.setGuard(guard);
+    auto refgen = sc->makeReference();
+    Reference ref = sc->ref_template;
+    Eigen::VectorXd q(2), qd(2), t1(2), t3(2);
+    for (int k = 0; k < 1500; ++k) {
+      const double t = k * h;
+      refgen->evaluate(t, ref);
+      q = ref.q + 0.01 * Eigen::Vector2d(std::sin(3.0 * t), std::cos(2.0 * t));
+      qd = ref.qd + 0.05 * Eigen::Vector2d(std::cos(5.0 * t), -std::sin(4.0 * t));
+      ASSERT_EQ(s1.update(t, q, qd, ref, t1), Status::Ok) << k;
+      ASSERT_EQ(s3.update(t, q, qd, ref, t3), Status::Ok) << k;
+      ASSERT_EQ(s3.faults().saturated_joints, 0) << k;
+      ASSERT_EQ(t1, t3) << "tau at sample " << k;
+      ASSERT_EQ(s1.state(), s3.state()) << "z at sample " << k;
+    }
+    EXPECT_GT((s1.state().head(p1.numParameters()) - sc->paper.theta_hat0).norm(), 1e-6);
+  }
+}
+
 namespace {
 
 // one evaluate() of each path at a state off the reference, after `bad` spoils an input

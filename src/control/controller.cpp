@@ -109,15 +109,28 @@ Status SampledController::update(double t, const VectorCRef& q, const VectorCRef
     safeTorque(tau);
     return Status::NonFinite;
   }
-  // (sized once at nq(): written in place by a plain loop, without the resizing assignment's
-  // checks and Eigen's alignment peel)
-  {
+  // qd for the safe torque's damping (only read with one): sized once at nq(), written in place
+  // by a plain loop, without the resizing assignment's checks and Eigen's alignment peel
+  if (opt_.fault_damping.size() != 0) {
     double* __restrict dst = qd_last_.data();
     const double* __restrict src = qd.data();
     for (Eigen::Index i = 0; i < qd_last_.size(); ++i) dst[i] = src[i];
   }
   // events due at or before t (tolerance: a millionth of a sample)
   while (c_.nextEventTime() <= t + 1e-6 * h_) c_.applyEvent(z_);
+  if (outputs_checked_ && opt_.torque_limit.size() == 0) {
+    // nothing to check or clamp between the law's evaluation and its step: one call for both
+    // (the controller's own, the paper's fixed-size path in one function)
+    const Status s = c_.evaluateAndAdvance(t, q, qd, ref, h_, z_, tau, zdot_);
+    if (s != Status::Ok) {
+      faults_.law_failed = true;
+      ++counters_.law_failures;
+      safeTorque(tau);
+      return s;
+    }
+    t_fault_ = 0.0;
+    return Status::Ok;
+  }
   const Status s = c_.evaluate(t, q, qd, ref, z_, tau, zdot_);
   if (s != Status::Ok || (!outputs_checked_ && !allEntriesFinite(tau, zdot_))) {
     faults_.law_failed = true;

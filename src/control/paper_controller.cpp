@@ -139,6 +139,15 @@ Status PaperController::evaluate(double t, const VectorCRef& q, const VectorCRef
   return evaluateParts(t, q, qd, ref, z, tau, zdot);
 }
 
+Status PaperController::evaluateAndAdvance(double t, const VectorCRef& q, const VectorCRef& qd,
+                                           const Reference& ref, double h, VectorRef z,
+                                           VectorRef tau, VectorRef zdot) noexcept {
+  // the fixed-size path (no projections: normalize() is eps's clamp) in one function
+  if (fixed_ && pending_ == Status::Ok && projectors_.empty())
+    return fixed_->evaluateAndAdvance(t, q, qd, ref, h, z, tau, zdot);
+  return Controller::evaluateAndAdvance(t, q, qd, ref, h, z, tau, zdot);
+}
+
 Status PaperController::evaluateParts(double t, const VectorCRef& q, const VectorCRef& qd,
                                       const Reference& ref, const VectorCRef& z, VectorRef tau,
                                       VectorRef zdot) noexcept {

@@ -30,6 +30,11 @@ struct PaperController::FixedPath {
   // stores.
   virtual Status evaluate(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
                           const VectorCRef& z, VectorRef& tau, VectorRef& zdot) noexcept = 0;
+  // evaluate(), then on Ok advance() and normalize() (eps's clamp, eq. 35; the fixed path has no
+  // projections), inlined into one function: PaperController::evaluateAndAdvance
+  virtual Status evaluateAndAdvance(double t, const VectorCRef& q, const VectorCRef& qd,
+                                    const Reference& ref, double h, VectorRef& z, VectorRef& tau,
+                                    VectorRef& zdot) noexcept = 0;
   // advance() of the two parts, called on their final types (no virtual call), and of eps
   // (eq. 35), on z's and zdot's storage (no copy of their Refs)
   virtual void advance(double h, const double* zdot, double* z) const noexcept = 0;
@@ -105,8 +110,25 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
     }
     return st;
   }
+  [[gnu::flatten]] Status evaluateAndAdvance(double t, const VectorCRef& q, const VectorCRef& qd,
+                                             const Reference& ref, double h, VectorRef& z,
+                                             VectorRef& tau, VectorRef& zdot) noexcept override {
+    const Status st = evaluateParts(t, q, qd, ref, z, tau, zdot);
+    if (st != Status::Ok) {
+      tau.setZero();
+      zdot.setZero();
+      other_gamma.setZero();
+      work.Gamma.setZero();
+      return st;
+    }
+    FixedPathOf::advance(h, zdot.data(), z.data());
+    z[eps_blk.offset] = law.clampEps(z[eps_blk.offset]);  // normalize()
+    return st;
+  }
+  // Z: z as the caller holds it (a const Ref, or the sampled update's Ref: no copy of it)
+  template <class Z>
   Status evaluateParts(double t, const VectorCRef& q, const VectorCRef& qd, const Reference& ref,
-                       const VectorCRef& z, VectorRef& tau, VectorRef& zdot) noexcept {
+                       const Z& z, VectorRef& tau, VectorRef& zdot) noexcept {
     const int l = adapt.size;
     const double eps = z[eps_blk.offset];
     // the state explain() reads, at the fixed sizes (no resizable copy)

@@ -42,6 +42,19 @@ class Controller {
   }
   // Keeps z in its domain after an integration step (e.g. eps >= eps_min).
   virtual void normalize(VectorRef /*z*/) const noexcept {}
+  // One sample without a guard between its steps: evaluate() at z, then, when it returns Ok,
+  // advance(h) and normalize() of z (SampledController's update when it neither checks the
+  // outputs nor clamps the torque). A controller may run the three as one (the paper
+  // controller's fixed-size path); the same operations in the same order. Real-time safe.
+  virtual Status evaluateAndAdvance(double t, const VectorCRef& q, const VectorCRef& qd,
+                                    const Reference& ref, double h, VectorRef z, VectorRef tau,
+                                    VectorRef zdot) noexcept {
+    const Status s = evaluate(t, q, qd, ref, z, tau, zdot);
+    if (s != Status::Ok) return s;
+    advance(h, zdot, z);
+    normalize(z);
+    return s;
+  }
   // True when an evaluate() that returns Ok has checked that tau and zdot are finite (and fails
   // with NonFinite otherwise): SampledController then does not check them again.
   virtual bool checksFiniteOutputs() const { return false; }

@@ -63,6 +63,10 @@ class PaperController final : public Controller {
   void applyEvent(VectorRef z) noexcept override;
   void advance(double h, const VectorCRef& zdot, VectorRef z) const noexcept override;
   void normalize(VectorRef z) const noexcept override;
+  // the fixed-size path's evaluate, advance and normalize as one function; else the three calls
+  Status evaluateAndAdvance(double t, const VectorCRef& q, const VectorCRef& qd,
+                            const Reference& ref, double h, VectorRef z, VectorRef tau,
+                            VectorRef zdot) noexcept override;
   // evaluate() fails with NonFinite on a non-finite tau or zdot.
   bool checksFiniteOutputs() const override { return true; }
   // The measured source: lambda_meas (r) for the next evaluate(); a reading of the wrong size is
