@@ -14,7 +14,13 @@ namespace {
 // entries of a joint state: plain loops in order, without Eigen's reduction's alignment peel
 bool jointStateFinite(const VectorCRef& q, const VectorCRef& qd) noexcept {
   double z = 0.0;
-  for (Eigen::Index i = 0; i < q.size(); ++i) z += q[i] - q[i];
+  const Eigen::Index n = q.size();
+  if (qd.size() == n) {
+    // one loop (each addend 0 or NaN: any order gives the same answer)
+    for (Eigen::Index i = 0; i < n; ++i) z += (q[i] - q[i]) + (qd[i] - qd[i]);
+    return z == 0.0;
+  }
+  for (Eigen::Index i = 0; i < n; ++i) z += q[i] - q[i];
   for (Eigen::Index i = 0; i < qd.size(); ++i) z += qd[i] - qd[i];
   return z == 0.0;
 }
