@@ -3,12 +3,15 @@
 #include <cmath>
 
 #include "apfc/control/lower_cholesky.hpp"
+#include "apfc/control/lower_rank_update.hpp"
 
 namespace apfc {
 
 namespace {
 
 constexpr double kGrid = 0.01;  // record grid [s] (the identifiability record's)
+// the largest n l whose Y_f^T copy the record keeps on the stack (the iiwa's 7 x 77: 539)
+constexpr int kStackCopy = 1024;
 
 }  // namespace
 
@@ -41,8 +44,15 @@ void CompositeMetric::record(double t, const MatrixCRef& Yf, double weight) noex
   // the step's forgetting, then the rectangle rule over one grid step (weight 1: kGrid's bits)
   // (R's lower triangle only: the rank update and the refresh read no other entry)
   const double decay = std::exp(-beta_ * kGrid);
-  for (int j = 0; j < l_; ++j) R_.col(j).tail(l_ - j) *= decay;
-  R_.selfadjointView<Eigen::Lower>().rankUpdate(Yf.transpose(), kGrid * weight);
+  const int n = static_cast<int>(Yf.rows());
+  if (n * l_ <= kStackCopy && Yf.outerStride() == n) {
+    // both in one pass over the triangle, the same bits (lower_rank_update.hpp)
+    double work[kStackCopy];
+    lowerRankUpdate(R_.data(), l_, Yf.data(), n, decay, kGrid * weight, work);
+  } else {
+    for (int j = 0; j < l_; ++j) R_.col(j).tail(l_ - j) *= decay;
+    R_.selfadjointView<Eigen::Lower>().rankUpdate(Yf.transpose(), kGrid * weight);
+  }
   w_ = decay * w_ + kGrid;
   w0_ *= std::exp(-rate_ * kGrid);
   t_next_ = t + kGrid;

@@ -24,6 +24,7 @@ add_executable(test_arm
   composite_metric.cpp
   prediction_normalisation.cpp
   lower_cholesky.cpp
+  lower_rank_update.cpp
   finite_sum.cpp
   ${PROJECT_SOURCE_DIR}/apps/apfc/tune_command.cpp)
 target_include_directories(test_arm PRIVATE ${PROJECT_SOURCE_DIR}/apps/apfc)
