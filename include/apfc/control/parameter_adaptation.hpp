@@ -63,6 +63,17 @@ void gradientRate(const MG& Gamma1_inv, const MY& Y, const VX& xb2, VL& ytx, Out
   xdot.noalias() = -Gamma1_inv * ytx;
 }
 
+// The product of gradientRate with a diagonal Gamma1^-1 (d, its diagonal), entry by entry:
+// xdot_i = 0 - d_i ytx_i. Eigen's column-major gemv for -Gamma1^-1 ytx sums each row from +0 in
+// column order (the off-diagonal products are signed zeros, which leave a nonzero d_i ytx_i as it
+// is and turn a zero one into +0), scales the sum by -1 and adds it to the zeroed destination:
+// -p + 0, which is 0 - p for every finite p, signed zeros included. So the same bits for finite
+// inputs (a NaN or infinite ytx_j reaches every row of the dense product, row j only here).
+template <class VD, class VL, class Out>
+void gradientRateDiagonal(const VD& d, const VL& ytx, Out&& xdot) noexcept {
+  xdot.array() = 0.0 - d.array() * ytx.array();
+}
+
 // The paper's gradient law: theta_hat_dot = Gamma1^-1 Y1^T xb2 = -Gamma1^-1 Y^T xb2 (eq. 31; the
 // paper prints theta_hat without the dot). Block x = theta_hat (l).
 class GradientAdaptation final : public ParameterAdaptation {
@@ -74,10 +85,15 @@ class GradientAdaptation final : public ParameterAdaptation {
   void initialState(double t0, const JointStart& start, VectorRef x) override;
   Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
   const Matrix& inverseGamma1() const { return Gamma1_inv_; }  // Gamma1^-1 (l x l)
+  // whether Gamma1^-1 is diagonal (every off-diagonal entry exactly zero, as the inverse of a
+  // scalar or diagonal Gamma1 is): rate() then multiplies entry by entry (gradientRateDiagonal)
+  bool diagonalGain() const { return diagonal_; }
 
  private:
   Vector theta_hat0_;
   Matrix Gamma1_inv_;
+  Vector Gamma1_inv_diag_;  // its diagonal (l), the one read when diagonal_
+  bool diagonal_;
   Vector ytx_;  // Y^T xb2 (l)
 };
 

@@ -141,8 +141,28 @@ void baseToFull(const BaseParameters& map, const VectorCRef& theta_base, VectorR
 void baseRegressor(const BaseParameters& map, const MatrixCRef& Y_full, MatrixRef Y_base) {
   assert(Y_full.cols() == map.num_full && Y_base.cols() == map.rank());
   assert(Y_base.rows() == Y_full.rows());
-  for (int a = 0; a < map.rank(); ++a) {
-    Y_base.col(a) = Y_full.col(map.independent[static_cast<std::size_t>(a)]);
+  // each run of consecutive independent columns (the list is ascending) copied in one loop over
+  // its entries when both matrices' columns are contiguous (a copy: the same bits); Eigen's
+  // column-by-column assignment spends more on its alignment dispatch than on the iiwa's seven
+  // rows a column
+  const Eigen::Index rows = Y_full.rows();
+  if (Y_full.outerStride() != rows || Y_base.outerStride() != rows) {
+    for (int a = 0; a < map.rank(); ++a) {
+      Y_base.col(a) = Y_full.col(map.independent[static_cast<std::size_t>(a)]);
+    }
+    return;
+  }
+  const int r = map.rank();
+  const int* b = map.independent.data();
+  double* dst = Y_base.data();
+  for (int a = 0; a < r;) {
+    int run = 1;
+    while (a + run < r && b[a + run] == b[a] + run) ++run;
+    const double* src = Y_full.data() + b[a] * rows;
+    const Eigen::Index count = run * rows;
+    for (Eigen::Index k = 0; k < count; ++k) dst[k] = src[k];
+    dst += count;
+    a += run;
   }
 }
 
