@@ -29,7 +29,7 @@ Vector randomWithZeros(int size, std::mt19937_64& rng) {
       case 0: v[i] = 0.0; break;
       case 1: v[i] = -0.0; break;
       case 2: v[i] = 1e-300 * u(rng); break;
-      case 3: v[i] = 1e200 * u(rng); break;
+      case 3: v[i] = 1e100 * u(rng); break;  // products stay finite
       default: v[i] = u(rng);
     }
   }

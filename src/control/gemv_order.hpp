@@ -14,18 +14,26 @@ namespace apfc::detail {
 // iiwa's seven products a column). The sums in the order of Eigen's row-major gemv kernel with
 // two-double packets (Eigen 3.4, SSE2, no FMA): even and odd terms in two lanes from 0, the lanes
 // added, then the odd last term, then 0 + the sum (the product's assignment): the same bits.
+// The two lanes are a two-double vector (GCC's vector extension: the same operations lane by lane)
+// and v is read once into locals (out may alias it as far as the compiler knows).
 template <int N>
 inline void productTransposed(int l, const double* Y, const double* v, double* out) noexcept {
+  using Pair = double __attribute__((vector_size(16)));
+  constexpr int kPairs = N / 2;
+  Pair vp[kPairs > 0 ? kPairs : 1];
+  for (int j = 0; j < kPairs; ++j) vp[j] = Pair{v[2 * j], v[2 * j + 1]};
+  double vt[N];
+  for (int i = 0; i < N; ++i) vt[i] = v[i];
   for (int k = 0; k < l; ++k) {
     const double* y = Y + static_cast<Eigen::Index>(k) * N;
-    double s0 = 0.0, s1 = 0.0;
-    int i = 0;
-    for (; i + 2 <= N; i += 2) {
-      s0 += y[i] * v[i];
-      s1 += y[i + 1] * v[i + 1];
+    Pair acc = {0.0, 0.0};
+    for (int j = 0; j < kPairs; ++j) {
+      Pair yp;
+      __builtin_memcpy(&yp, y + 2 * j, sizeof(yp));  // an unaligned load
+      acc += yp * vp[j];
     }
-    double s = s0 + s1;
-    for (; i < N; ++i) s += y[i] * v[i];
+    double s = acc[0] + acc[1];
+    for (int i = 2 * kPairs; i < N; ++i) s += y[i] * vt[i];
     out[k] = 0.0 + s;
   }
 }

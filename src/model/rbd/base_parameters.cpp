@@ -155,6 +155,13 @@ void baseRegressor(const BaseParameters& map, const MatrixCRef& Y_full, MatrixRe
   const int r = map.rank();
   const int* b = map.independent.data();
   double* dst = Y_base.data();
+  if (rows == 7) {
+    // the iiwa's seven rows: one fixed-size column copy each (packets, no loop)
+    using Column = Eigen::Matrix<double, 7, 1>;
+    for (int a = 0; a < r; ++a)
+      Eigen::Map<Column>(dst + 7 * a) = Eigen::Map<const Column>(Y_full.data() + 7 * b[a]);
+    return;
+  }
   for (int a = 0; a < r;) {
     int run = 1;
     while (a + run < r && b[a + run] == b[a] + run) ++run;
