@@ -26,11 +26,20 @@ Vector randomWithZeros(int size, std::mt19937_64& rng) {
   Vector v(size);
   for (int i = 0; i < size; ++i) {
     switch (kind(rng)) {
-      case 0: v[i] = 0.0; break;
-      case 1: v[i] = -0.0; break;
-      case 2: v[i] = 1e-300 * u(rng); break;
-      case 3: v[i] = 1e100 * u(rng); break;  // products stay finite
-      default: v[i] = u(rng);
+      case 0:
+        v[i] = 0.0;
+        break;
+      case 1:
+        v[i] = -0.0;
+        break;
+      case 2:
+        v[i] = 1e-300 * u(rng);
+        break;
+      case 3:
+        v[i] = 1e100 * u(rng);
+        break;  // products stay finite
+      default:
+        v[i] = u(rng);
     }
   }
   return v;
@@ -85,9 +94,9 @@ TEST(GradientLaw, DiagonalGamma1TakesTheDiagonalRouteWithTheDenseBits) {
     for (int c = 0; c < l; ++c) Y.col(c) = randomWithZeros(n, rng);
     for (int c = 0; c < l; c += 5) Y.col(c).setZero();  // Y^T xb2 exactly zero there
     const Vector xb2 = randomWithZeros(n, rng);
-    const Matrix Gamma1 = trial % 3 == 0 ? Matrix(10.0 * Matrix::Identity(l, l))
-                                         : Matrix(Vector::NullaryExpr(l, [&] { return g(rng); })
-                                                      .asDiagonal());
+    const Matrix Gamma1 = trial % 3 == 0
+                              ? Matrix(10.0 * Matrix::Identity(l, l))
+                              : Matrix(Vector::NullaryExpr(l, [&] { return g(rng); }).asDiagonal());
     GradientAdaptation law(Vector::Zero(l), Gamma1);
     ASSERT_TRUE(law.diagonalGain());
     const Vector rate = lawRate(law, Y, xb2);
