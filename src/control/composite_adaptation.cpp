@@ -34,12 +34,14 @@ CompositeAdaptation::CompositeAdaptation(const RobotModel& model,
   diagonal_ = Gamma1_inv_.isDiagonal(0.0);
   Gamma1_inv_diag_ = Gamma1_inv_.diagonal();
   if (prm_.least_squares && prm_.gain > 0.0) {
-    metric_ = std::make_unique<CompositeMetric>(l_, prm_.filter_bandwidth, prm_.forgetting,
-                                                prm_.cutoff, prm_.cutoff_start, prm_.cutoff_time);
+    metric_ =
+        std::make_unique<CompositeMetric>(l_, prm_.filter_bandwidth, prm_.forgetting, prm_.cutoff,
+                                          prm_.cutoff_start, prm_.cutoff_time, prm_.settle_time);
     De_ = (prm_.filter_bandwidth / prm_.gain) * Gamma1;
     if (prm_.normalisation > 0.0)
       norm_ = std::make_unique<PredictionNormalisation>(n_, l_, prm_.normalisation,
                                                         prm_.normalise_record);
+    if (prm_.gate > 0.0) gate_ = std::make_unique<CompositeGate>(prm_.gate);
   }
 }
 
@@ -72,9 +74,13 @@ Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
     // normalised (prediction_normalisation.hpp): the rate, and with normalise_record the record,
     // divided by m^2 = 1 + gamma_n tr(Y_f P Y_f^T) at the P before this sample's refresh
     const double m2 = norm_ ? norm_->update(*metric_, Yf_) : 1.0;
+    // gated by the tracking error (composite_gate.hpp, c1): the record's increment and the term
+    const double g = gate_ ? gate_->weight(p.xb2) : 1.0;
     if (metric_->due(p.t)) {
       if (norm_ && norm_->normalisesRecord()) {
-        metric_->record(p.t, Yf_, 1.0 / m2);
+        metric_->record(p.t, Yf_, g / m2);
+      } else if (gate_) {
+        metric_->record(p.t, Yf_, g);
       } else {
         metric_->record(p.t, Yf_);
       }
@@ -82,6 +88,7 @@ Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
     }
     metric_->apply(tmp_l_);
     if (norm_) tmp_l_ *= 1.0 / m2;
+    if (gate_) tmp_l_ *= g;
   } else {
     ytx_ += prm_.gain * tmp_l_;
   }

@@ -13,7 +13,7 @@ constexpr double kGrid = 0.01;  // record grid [s] (the identifiability record's
 }  // namespace
 
 CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double cutoff,
-                                 double cutoff_start, double cutoff_time)
+                                 double cutoff_start, double cutoff_time, double settle_time)
     : l_(l),
       rate_(rate),
       beta_(forgetting),
@@ -21,6 +21,7 @@ CompositeMetric::CompositeMetric(int l, double rate, double forgetting, double c
       rho0_(cutoff_time > 0.0 ? cutoff_start : cutoff),
       T_rho_(cutoff_time),
       rho_(rho0_),
+      settle_(settle_time),
       R_(Matrix::Zero(l, l)),
       A_(Matrix::Zero(l, l)),
       pv_(Vector::Zero(l)),
@@ -32,7 +33,8 @@ void CompositeMetric::reset(double t0) noexcept {
   t0_ = t_next_ = t0;
   R_.setZero();
   w_ = 0.0;
-  w0_ = 1.0 / rate_;
+  // the start term's weight (its settle time's when one is set: composite_gate.hpp, c2)
+  w0_ = settle_ > 0.0 ? 1.0 / rate_ + settle_ : 1.0 / rate_;
   rho_ = rho0_;
   have_ = false;
 }
@@ -44,7 +46,7 @@ void CompositeMetric::record(double t, const MatrixCRef& Yf, double weight) noex
   for (int j = 0; j < l_; ++j) R_.col(j).tail(l_ - j) *= decay;
   R_.selfadjointView<Eigen::Lower>().rankUpdate(Yf.transpose(), kGrid * weight);
   w_ = decay * w_ + kGrid;
-  w0_ *= std::exp(-rate_ * kGrid);
+  w0_ *= settle_ > 0.0 ? std::exp(-kGrid / settle_) : std::exp(-rate_ * kGrid);
   t_next_ = t + kGrid;
   // the cutoff's schedule at the record's time
   if (T_rho_ > 0.0) rho_ = rho_f_ + (rho0_ - rho_f_) * std::exp(-(t - t0_) / T_rho_);

@@ -100,11 +100,13 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
     tpf_ = std::make_unique<TangentPredictionFilter>(model, constraint, lf_);
     if (composite->least_squares && k_e_ > 0.0) {
       metric_ = std::make_unique<CompositeMetric>(l_, lf_, composite->forgetting, composite->cutoff,
-                                                  composite->cutoff_start, composite->cutoff_time);
+                                                  composite->cutoff_start, composite->cutoff_time,
+                                                  composite->settle_time);
       De_ = Matrix::Zero(l_, l_);
       if (composite->normalisation > 0.0)
         norm_ = std::make_unique<PredictionNormalisation>(n_, l_, composite->normalisation,
                                                           composite->normalise_record);
+      if (composite->gate > 0.0) gate_ = std::make_unique<CompositeGate>(composite->gate);
     }
   }
   gc_ = Vector::Zero(l_);
@@ -168,9 +170,13 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
       // normalised: m^2 = 1 + gamma_n tr(Y_f P Y_f^T) with the P in effect before this sample's
       // refresh (prediction_normalisation.hpp), the rate and (normalise_record) the record / m^2
       const double m2 = norm_ ? norm_->update(*metric_, Yf_) : 1.0;
+      // gated by the tracking error (composite_gate.hpp, c1): the record's increment and the term
+      const double g = gate_ ? gate_->weight(p.xb2) : 1.0;
       if (metric_->due(p.t)) {
         if (norm_ && norm_->normalisesRecord()) {
-          metric_->record(p.t, Yf_, 1.0 / m2);
+          metric_->record(p.t, Yf_, g / m2);
+        } else if (gate_) {
+          metric_->record(p.t, Yf_, g);
         } else {
           metric_->record(p.t, Yf_);
         }
@@ -179,6 +185,7 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
       }
       metric_->apply(gc_);
       if (norm_) gc_ *= 1.0 / m2;
+      if (gate_) gc_ *= g;
       if (!allEntriesFinite(gc_)) return Status::NonFinite;
     } else {
       if (seven) {
@@ -241,6 +248,8 @@ void NaturalAdaptationLaw::advance(double h, const VectorCRef& xdot, VectorRef x
 }
 
 std::vector<std::string> NaturalAdaptationLaw::signalNames() const {
+  if (norm_ && gate_) return {"pi_lambda_min", "pe_norm", "pe_m2", "pe_gate"};
+  if (gate_) return {"pi_lambda_min", "pe_norm", "pe_gate"};
   if (norm_) return {"pi_lambda_min", "pe_norm", "pe_m2"};
   if (tpf_) return {"pi_lambda_min", "pe_norm"};
   return {"pi_lambda_min"};
@@ -261,6 +270,7 @@ void NaturalAdaptationLaw::signals(VectorRef out) const noexcept {
   out[0] = pi_min_;
   if (tpf_) out[1] = pe_.norm();
   if (norm_) out[2] = norm_->squared();
+  if (gate_) out[norm_ ? 3 : 2] = gate_->last();
 }
 
 }  // namespace apfc

@@ -85,6 +85,12 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
        "gamma_n tr(Y_f P Y_f^T)) (0: off; docs/tuning.md)."},
       {"composite.normalise_record", "bool", "false", "", "",
        "composite, least_squares, normalisation > 0: the record takes Y_f^T Y_f / m^2 too."},
+      {"composite.gate", "number", defaultText(d.composite.gate), "rad/s", "[0, 1e6]",
+       "composite, least_squares: scale s_0 of the tracking-error gate 1 / (1 + (|x_b2| / "
+       "s_0)^2) on the record and the term (0: off; docs/tuning.md)."},
+      {"composite.settle_time", "number", defaultText(d.composite.settle_time), "s", "[0, 1e6]",
+       "composite, least_squares: the metric's start term forgotten over this time instead of "
+       "1 / filter_bandwidth (0: off; docs/tuning.md)."},
       {"natural.gamma", "vector", "(from Gamma1)", "", "> 0",
        "natural: weight of each link's divergence, then of each extra parameter (L + E; a "
        "scalar: all); default Gamma1_mm theta_hat0_m^2 per link (its mass entry)."},
@@ -179,6 +185,8 @@ std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) 
   noteRange(bad, "composite.cutoff_start", composite.cutoff_start);
   noteRange(bad, "composite.cutoff_time", composite.cutoff_time);
   noteRange(bad, "composite.normalisation", composite.normalisation);
+  noteRange(bad, "composite.gate", composite.gate);
+  noteRange(bad, "composite.settle_time", composite.settle_time);
   noteRange(bad, "inertia_floor", inertia_floor);
   if (theta_min.size() != 0 || theta_max.size() != 0) {
     if (theta_min.size() != l) note(bad, "theta_min", "expected " + std::to_string(l) + " entries");

@@ -182,6 +182,11 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
       p.composite.normalisation = rd.unchecked("controller.composite.normalisation");
     if (rd.has("controller.composite.normalise_record"))
       p.composite.normalise_record = rd.boolean("controller.composite.normalise_record");
+    // the term held off during the start's transient (off unless named)
+    if (rd.has("controller.composite.gate"))
+      p.composite.gate = rd.unchecked("controller.composite.gate");
+    if (rd.has("controller.composite.settle_time"))
+      p.composite.settle_time = rd.unchecked("controller.composite.settle_time");
   }
   if (!have_problem) return;
 

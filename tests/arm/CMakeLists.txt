@@ -23,6 +23,7 @@ add_executable(test_arm
   sampled_prediction.cpp
   composite_metric.cpp
   prediction_normalisation.cpp
+  composite_gate.cpp
   lower_cholesky.cpp
   finite_sum.cpp
   ${PROJECT_SOURCE_DIR}/apps/apfc/tune_command.cpp)

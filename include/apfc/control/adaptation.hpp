@@ -77,6 +77,13 @@ struct CompositeAdaptationParams {
   // too. Scenario keys composite.normalisation, composite.normalise_record.
   double normalisation = 0.0;
   bool normalise_record = false;
+  // The least-squares term held off during the start's transient (composite_gate.hpp): gate
+  // s_0 [rad/s] (finite, >= 0; 0: off) weights the record's increment and the term by
+  // 1 / (1 + (|x_b2| / s_0)^2); settle_time T_s [s] (finite, >= 0; 0: off) forgets the metric's
+  // start term over T_s instead of 1 / lambda_f. Scenario keys composite.gate,
+  // composite.settle_time.
+  double gate = 0.0;
+  double settle_time = 0.0;
 };
 
 // The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);

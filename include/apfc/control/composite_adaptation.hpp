@@ -15,6 +15,7 @@
 
 #include <memory>
 
+#include "apfc/control/composite_gate.hpp"
 #include "apfc/control/composite_metric.hpp"
 #include "apfc/control/parameter_adaptation.hpp"
 #include "apfc/control/prediction_normalisation.hpp"
@@ -58,6 +59,7 @@ class CompositeAdaptation final : public ParameterAdaptation {
   std::unique_ptr<CompositeMetric> metric_;        // the least-squares metric (least_squares)
   Matrix De_;                                      // its plain-law metric lambda_f Gamma1 / k_e
   std::unique_ptr<PredictionNormalisation> norm_;  // e / m^2 (normalisation > 0)
+  std::unique_ptr<CompositeGate> gate_;            // the tracking-error gate (gate > 0)
   double t_rec_ = 0.0;                             // time of the last record
   mutable double t_id_ = 0.0;                      // record time of the last summary
   mutable double id_sigma_min_ = 0.0, id_rank_ = 0.0;

@@ -25,6 +25,10 @@
 // meets P <= D_e^-1 / rho_0 along them, and the slow weak directions the small final cutoff rho_f
 // once the record has seen the motion. T = 0: the constant rho_f.
 //
+// The settle time T_s (composite_gate.hpp, form c2): with T_s > 0 the start term is
+//   w_0 = (1 / omega_a + T_s) e^(-(t - t0) / T_s),
+// so the metric stays near the plain law's over the start's transient. T_s = 0: main's w_0.
+//
 // Cost: R is updated on a 10 ms grid of the evaluations (a rank-n update, O(n l^2)) and P^-1
 // factorised there (O(l^3 / 3), one Cholesky of l x l), so the sample that records costs that once
 // in ten; every sample applies P by the factor's two triangular solves (O(l^2), on the columns of
@@ -42,9 +46,10 @@ namespace apfc {
 class CompositeMetric {
  public:
   // l parameters, rate omega_a [1/s] > 0, forgetting beta [1/s] >= 0, final cutoff rho_f > 0,
-  // start cutoff rho_0 > 0 and its time constant T [s] >= 0 (0: the constant rho_f).
+  // start cutoff rho_0 > 0 and its time constant T [s] >= 0 (0: the constant rho_f), settle
+  // time T_s [s] >= 0 of the start term (0: forgotten at omega_a).
   CompositeMetric(int l, double rate, double forgetting, double cutoff, double cutoff_start = 0.0,
-                  double cutoff_time = 0.0);
+                  double cutoff_time = 0.0, double settle_time = 0.0);
 
   double rate() const { return rate_; }
   // The cutoff the next refresh uses (rho(t) at the last record).
@@ -72,7 +77,7 @@ class CompositeMetric {
 
  private:
   int l_;
-  double rate_, beta_, rho_f_, rho0_, T_rho_, rho_;
+  double rate_, beta_, rho_f_, rho0_, T_rho_, rho_, settle_;
   double t0_ = 0.0, t_next_ = 0.0, w_ = 0.0, w0_ = 0.0;
   Matrix R_, A_;         // forgetting Gram record, P^-1 (lower triangle)
   Vector pv_;            // P v (l)

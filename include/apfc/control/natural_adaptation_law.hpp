@@ -38,6 +38,7 @@
 #include <memory>
 #include <vector>
 
+#include "apfc/control/composite_gate.hpp"
 #include "apfc/control/composite_metric.hpp"
 #include "apfc/control/parameter_adaptation.hpp"
 #include "apfc/control/prediction_normalisation.hpp"
@@ -74,7 +75,8 @@ class NaturalAdaptationLaw final : public ParameterAdaptation {
   Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
   void advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept override;
   // pi_lambda_min (smallest eigenvalue of the links' pseudo-inertias after the last step),
-  // pe_norm for the composite form, and pe_m2 (m^2 of the last sample) when it is normalised.
+  // pe_norm for the composite form, pe_m2 (m^2 of the last sample) when it is normalised, and
+  // pe_gate (the gate g of the last sample) when it is gated.
   std::vector<std::string> signalNames() const override;
   void signals(VectorRef out) const noexcept override;
 
@@ -89,6 +91,7 @@ class NaturalAdaptationLaw final : public ParameterAdaptation {
   std::unique_ptr<CompositeMetric> metric_;        // the least-squares metric (least_squares)
   Matrix De_;                                      // its plain-law metric at theta_hat (l x l)
   std::unique_ptr<PredictionNormalisation> norm_;  // e / m^2 (normalisation > 0)
+  std::unique_ptr<CompositeGate> gate_;            // the tracking-error gate (gate > 0)
   Vector gc_;                                      // composite gradient, then its rate (l)
   // D_e at the parameters x (l)
   void plainMetric(const VectorCRef& x) noexcept;
