@@ -146,7 +146,8 @@ TEST(CompositeGate, RecordWithWeightZeroLeavesThePlainMetric) {
 TEST(CompositeGate, SettleTimeStartsPlainAndEndsAsTheMetricWithout) {
   // one direction recorded (column 1), a second never: along the unseen one P^-1 is the start
   // term's share plus rho. With a settle time of 0.5 s the share at 0.3 s is still large (the
-  // plain law, P^-1 near D_e); after 10 settle times both metrics are the record's alone
+  // plain law, P^-1 near D_e); after 10 settle times both metrics are the record's alone, to a
+  // tenth of the cutoff
   const double rate = 25.0, rho = 1e-4, settle = 0.5;
   CompositeMetric main(2, rate, 0.05, rho), settled(2, rate, 0.05, rho, 0.0, 0.0, settle);
   main.reset(0.0);
@@ -168,8 +169,9 @@ TEST(CompositeGate, SettleTimeStartsPlainAndEndsAsTheMetricWithout) {
   }
   EXPECT_LT(at_03_main, 10.0 * rho);  // the start term forgotten at omega_a: P at D_e^-1 / rho
   EXPECT_GT(at_03_settled, 0.3);      // still near the plain law's D_e
-  EXPECT_NEAR(settled.inverseGain()(1, 1), main.inverseGain()(1, 1), 1e-6);
-  EXPECT_NEAR(settled.inverseGain()(0, 0), main.inverseGain()(0, 0), 1e-6);
+  // at 10 settle times the prior's share (1 / omega_a + T) e^-10 / w is 5e-6, a twentieth of rho
+  EXPECT_NEAR(settled.inverseGain()(1, 1), main.inverseGain()(1, 1), 0.1 * rho);
+  EXPECT_NEAR(settled.inverseGain()(0, 0), main.inverseGain()(0, 0), 0.1 * rho);
 }
 
 }  // namespace
