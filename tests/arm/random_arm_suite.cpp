@@ -82,7 +82,7 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // 1e-3 -> 1e-4 over a quarter lap, passes 28 off, 16, 37, 47 on and fails 42 and 48 on), nor a
 // cutoff per direction from its recorded excitation (docs/tuning-history.md, "The cutoff per
 // direction"; the best, 1 -> 1e-4 at 1e-5, adds 9, 12, 24, 30, 36 on), nor a normalised
-// prediction error (docs/tuning.md, "The normalised prediction error"; the best on the fourteen
+// prediction error (docs/tuning-history.md, "The normalised prediction error"; the best on the fourteen
 // critical runs, gamma_n 0.1 with a cutoff of 1e-4, fails 15 off, 32, 42, 48 on and diverges
 // 10 on), nor the term gated by the tracking error (docs/tuning.md, "Tenth round"; the best,
 // composite.gate 0.05 rad/s with a cutoff of 1e-4: off 49, on 46, but adds 12 and 48 on and

@@ -1,5 +1,5 @@
 // The least-squares composite term's prediction error normalised (composite_metric.hpp;
-// docs/tuning.md, "The normalised prediction error"): the normalised least-squares estimator
+// docs/tuning-history.md, "The normalised prediction error"): the normalised least-squares estimator
 // (Ioannou and Sun, "Robust Adaptive Control", 1996, ch. 4: theta_dot = P phi eps,
 // eps = (z - theta^T phi) / m^2, m^2 = 1 + n_s^2 with n_s^2 = alpha phi^T P phi; Slotine and Li,
 // "Applied Nonlinear Control", 1991, sec. 8.7 on the estimators' normalisation, used here in the
