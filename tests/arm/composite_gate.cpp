@@ -14,6 +14,7 @@
 #include "apfc/control/natural_adaptation_law.hpp"
 #include "apfc/model/rbd/chain_robot_model.hpp"
 #include "apfc/model/rbd/random_chain.hpp"
+#include "arm_on_plane.hpp"
 
 namespace apfc {
 namespace {
@@ -29,19 +30,6 @@ TEST(CompositeGate, WeightIsOneOverOnePlusTheSquaredRatio) {
   EXPECT_LT(gate.weight(Vector::Constant(3, 10.0)), 1e-5);
 }
 
-// random arm 2, full parameters; the tracking term's regressor Y = 0, so the parameter rate is
-// the composite term's alone whatever x_b2
-struct Arm2 {
-  rbd::RandomArm arm = rbd::randomArm(2);
-  std::shared_ptr<const rbd::Chain> chain = std::make_shared<const rbd::Chain>(arm.chain);
-  rbd::ChainRobotModel model{chain, Eigen::Vector3d(0, 0, -9.81), [] {
-                               rbd::ChainRobotModelOptions o;
-                               o.parameterisation = rbd::Parameterisation::Full;
-                               return o;
-                             }()};
-  TaskPlaneConstraint plane{chain, Eigen::Vector3d(0, 0, -1), arm.plane_offset};
-};
-
 CompositeAdaptationParams leastSquares() {
   CompositeAdaptationParams p;
   p.gain = 1.0;
@@ -55,7 +43,7 @@ CompositeAdaptationParams leastSquares() {
 template <class Check>
 void compareLaws(const CompositeAdaptationParams& pa, const CompositeAdaptationParams& pb,
                  double xb2_size, Check check) {
-  const Arm2 s;
+  const test::ArmOnPlane s(2);  // the tracking term's Y = 0: the composite term alone
   const int n = s.model.nq(), l = s.model.numParameters();
   const Vector theta0 = 0.8 * s.model.parameters();
   NaturalAdaptationLaw a(s.model, s.plane, theta0, Vector::Ones(n), &pa);
@@ -68,13 +56,10 @@ void compareLaws(const CompositeAdaptationParams& pa, const CompositeAdaptationP
   a.initialState(0.0, start, xa);
   b.initialState(0.0, start, xb);
   const Matrix Y0 = Matrix::Zero(n, l);
-  const Vector xb2 = Vector::Constant(n, xb2_size), q0 = s.arm.q0;
+  const Vector xb2 = Vector::Constant(n, xb2_size);
   for (int k = 0; k < 300; ++k) {
     const double t = 1e-3 * k;
-    for (int j = 0; j < n; ++j) {
-      q(j) = q0(j) + 0.3 * std::sin((1.0 + 0.3 * j) * t);
-      qd(j) = 0.3 * (1.0 + 0.3 * j) * std::cos((1.0 + 0.3 * j) * t);
-    }
+    s.motion(t, q, qd);
     s.model.regressor(q, qd, qd, qd, *data, Y);
     const Vector tau = Y * s.model.parameters();
     const VectorCRef qr(q), qdr(qd), taur(tau);
