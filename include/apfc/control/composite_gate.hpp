@@ -1,5 +1,6 @@
 // The least-squares composite term held off during the start's tracking transient (docs/tuning.md,
-// "Tenth round: the composite term gated"). Two forms, each off at 0:
+// "Tenth round: the composite term held off during the start's transient"). Two forms, each off
+// at 0:
 //
 // (c1) a smooth weight of the tracking error on the record's increment and on the term,
 //   g = 1 / (1 + (|x_b2| / s_0)^2),      x_b2 the velocity error (eq. 24) [rad/s],
