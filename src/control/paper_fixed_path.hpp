@@ -101,13 +101,7 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
                                    const Reference& ref, const VectorCRef& z, VectorRef& tau,
                                    VectorRef& zdot) noexcept override {
     const Status st = evaluateParts(t, q, qd, ref, z, tau, zdot);
-    if (st != Status::Ok) {
-      // a defined output on failure (PaperController::evaluate's): no torque, no change of state
-      tau.setZero();
-      zdot.setZero();
-      other_gamma.setZero();
-      work.Gamma.setZero();
-    }
+    if (st != Status::Ok) clearOutputs(tau, zdot);
     return st;
   }
   [[gnu::flatten]] Status evaluateAndAdvance(double t, const VectorCRef& q, const VectorCRef& qd,
@@ -115,15 +109,19 @@ struct PaperController::FixedPathOf final : PaperController::FixedPath {
                                              VectorRef& tau, VectorRef& zdot) noexcept override {
     const Status st = evaluateParts(t, q, qd, ref, z, tau, zdot);
     if (st != Status::Ok) {
-      tau.setZero();
-      zdot.setZero();
-      other_gamma.setZero();
-      work.Gamma.setZero();
+      clearOutputs(tau, zdot);
       return st;
     }
     FixedPathOf::advance(h, zdot.data(), z.data());
     z[eps_blk.offset] = law.clampEps(z[eps_blk.offset]);  // normalize()
     return st;
+  }
+  // a defined output on failure (PaperController::evaluate's): no torque, no change of state
+  void clearOutputs(VectorRef& tau, VectorRef& zdot) noexcept {
+    tau.setZero();
+    zdot.setZero();
+    other_gamma.setZero();
+    work.Gamma.setZero();
   }
   // Z: z as the caller holds it (a const Ref, or the sampled update's Ref: no copy of it)
   template <class Z>
