@@ -73,13 +73,15 @@ BENCHMARK(BM_SampledUpdate_TwoLink)
 // of scenarios/iiwa14_table_sensorless_hand.yaml (43 base parameters, hand gains, inertia floor;
 // Arg 2), at a state of the reference: the average over samples, the metric's refresh every tenth
 // included (BM_CompositeMetric below times it alone).
-void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
+// law: the Arg above; k > 1: the composite filter at k ms (controller.composite.filter_period)
+void iiwaUpdates(benchmark::State& st, int law, int k) {
   static const char* const kFile[4] = {
       "/scenarios/iiwa14_table.yaml", "/scenarios/iiwa14_table_sensorless.yaml",
       "/scenarios/iiwa14_table_sensorless_hand.yaml", "/scenarios/iiwa14_table_sensorless.yaml"};
   std::vector<std::string> sets;
-  if (st.range(0) == 3) sets.push_back("controller.composite.metric=plain");
-  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + kFile[st.range(0)], sets);
+  if (law == 3) sets.push_back("controller.composite.metric=plain");
+  if (k > 1) sets.push_back("controller.composite.filter_period=" + std::to_string(k * 1e-3));
+  auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + kFile[law], sets);
   auto c = sc->makeController();
   auto refgen = sc->makeReference();
   SampledController s(*c, 1e-3);
@@ -111,9 +113,20 @@ void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
   static const char* const kLabel[4] = {"paper law", "sensorless, natural composite, least squares",
                                         "sensorless, composite (hand file)",
                                         "sensorless, natural composite, plain"};
-  st.SetLabel(kLabel[st.range(0)]);
+  st.SetLabel(kLabel[law]);
 }
+
+void BM_SampledUpdate_Iiwa14(benchmark::State& st) { iiwaUpdates(st, int(st.range(0)), 1); }
 BENCHMARK(BM_SampledUpdate_Iiwa14)->DenseRange(0, 3)->ArgName("sensorless");
+
+// The composite laws (Args 1-3 above) with the tangent filter at k ms (docs/performance.md,
+// eleventh round): its kinematics and columns every k-th sample, its outputs held between.
+void BM_SampledUpdate_Iiwa14_Filter(benchmark::State& st) {
+  iiwaUpdates(st, int(st.range(0)), int(st.range(1)));
+}
+BENCHMARK(BM_SampledUpdate_Iiwa14_Filter)
+    ->ArgsProduct({{1, 2, 3}, {2, 5, 10}})
+    ->ArgNames({"sensorless", "k"});
 
 #endif
 

@@ -97,7 +97,8 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
   if (composite) {
     k_e_ = composite->gain;
     lf_ = composite->filter_bandwidth;
-    tpf_ = std::make_unique<TangentPredictionFilter>(model, constraint, lf_);
+    tpf_ =
+        std::make_unique<TangentPredictionFilter>(model, constraint, lf_, composite->filter_period);
     if (composite->least_squares && k_e_ > 0.0) {
       metric_ = std::make_unique<CompositeMetric>(l_, lf_, composite->forgetting, composite->cutoff,
                                                   composite->cutoff_start, composite->cutoff_time,

@@ -66,6 +66,10 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
        "composite: prediction-error weight k_e."},
       {"composite.filter_bandwidth", "number", defaultText(d.composite.filter_bandwidth), "1/s",
        "> 0", "composite: bandwidth of the torque/regressor filter."},
+      {"composite.filter_period", "number", defaultText(d.composite.filter_period), "s", "[0, 1e3]",
+       "composite, sampled mode: the filter's sample period, a multiple k of the control period "
+       "(0: the control period); its inputs taken every k-th sample, Y_f and tau_f held between "
+       "(docs/performance.md, eleventh round)."},
       {"composite.metric", "string", "(least_squares when composite.gain is designed, else plain)",
        "", "plain, least_squares",
        "composite: the prediction-error term's metric; least_squares normalises it per direction "
@@ -180,6 +184,7 @@ std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) 
   noteRange(bad, "momentum_observer.gain", momentum_observer.gain);
   noteRange(bad, "composite.gain", composite.gain);
   noteRange(bad, "composite.filter_bandwidth", composite.filter_bandwidth);
+  noteRange(bad, "composite.filter_period", composite.filter_period);
   noteRange(bad, "composite.forgetting", composite.forgetting);
   noteRange(bad, "composite.cutoff", composite.cutoff);
   noteRange(bad, "composite.cutoff_start", composite.cutoff_start);

@@ -3,6 +3,7 @@
 // gains win, and explicit gains that violate the sampled loop's margin are warned about with the
 // margin's number. The design and its margins are recorded as controller.tuning_design (the
 // `tuning` block of summary.json).
+#include <cmath>
 #include <stdexcept>
 
 #include "apfc/estimation/observability_floor.hpp"
@@ -187,6 +188,15 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
       p.composite.gate = rd.unchecked("controller.composite.gate");
     if (rd.has("controller.composite.settle_time"))
       p.composite.settle_time = rd.unchecked("controller.composite.settle_time");
+    // the filter's sample period: a multiple of the control period (off unless named)
+    if (rd.has("controller.composite.filter_period")) {
+      const double fp = rd.unchecked("controller.composite.filter_period");
+      const double k = sampled ? std::round(fp / s.sim.control_period) : 1.0;
+      if (fp > 0.0 && !(k >= 1.0 && std::abs(k * s.sim.control_period - fp) <= 1e-9 * fp))
+        rd.fail("controller.composite.filter_period",
+                "expected 0 or a multiple of the control period");
+      p.composite.filter_period = fp;
+    }
   }
   if (!have_problem) return;
 

@@ -21,6 +21,7 @@ add_executable(test_arm
   tuning.cpp
   observability_floor.cpp
   sampled_prediction.cpp
+  decimated_filter.cpp
   composite_metric.cpp
   prediction_normalisation.cpp
   composite_gate.cpp

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include "apfc/model/rbd/random_chain.hpp"
 #include "apfc/scenario/run.hpp"
@@ -23,8 +24,9 @@ namespace {
 
 // max pe_norm over t in [1, 2] s of random arm 6 (gravity on, full parameters, theta_hat0 =
 // theta, adaptation frozen by a huge natural.gamma) sampled at rate [Hz]; and the same run's
-// max |lambda - lambda_hat| over that window
-void frozenRun(double rate, double& pe_max, double& lambda_err) {
+// max |lambda - lambda_hat| over that window; filter_period [s] the composite filter's (0: the
+// loop's)
+void frozenRun(double rate, double& pe_max, double& lambda_err, double filter_period = 0.0) {
   const rbd::RandomArm arm = rbd::randomArm(6);
   const auto dir = std::filesystem::temp_directory_path() / "apfc_sampled_prediction";
   std::filesystem::create_directories(dir);
@@ -35,7 +37,10 @@ void frozenRun(double rate, double& pe_max, double& lambda_err) {
                          "  natural:\n    gamma: 1e12\ninitial:\n  from_reference: true\n"
                          "simulation:\n  mode: sampled\n  control_rate: "
                       << rate << "\n  duration: 2\n  output_dt: 0.002\n";
-  const auto sc = loadScenario(file, {"robot.parameterization=full"});
+  std::vector<std::string> sets = {"robot.parameterization=full"};
+  if (filter_period > 0.0)
+    sets.push_back("controller.composite.filter_period=" + std::to_string(filter_period));
+  const auto sc = loadScenario(file, sets);
   const RunOutput out = runScenario(*sc);
   ASSERT_TRUE(out.result.ok()) << out.result.message;
   const TrajectoryLog& log = out.result.log;
@@ -61,6 +66,20 @@ TEST(SampledPrediction, VanishesAtTheTrueParametersToSecondOrder) {
   EXPECT_LT(pe1, 1e-3);
   EXPECT_LT(pe2, 0.3 * pe1) << "not second order in h";
   EXPECT_LT(lam1, 1e-2) << "the model multiplier at the true parameters";
+}
+
+TEST(SampledPrediction, DecimatedFilterResidualIsSecondOrderInItsPeriod) {
+  // the filter at k h (tangent_prediction_filter.hpp): its consistent discretisation with h ->
+  // k h, so the residual at the true parameters grows as (k h)^2
+  double pe[4] = {0, 0, 0, 0}, lam = 0.0;
+  const int ks[4] = {1, 2, 5, 10};
+  for (int i = 0; i < 4; ++i) frozenRun(1000.0, pe[i], lam, ks[i] == 1 ? 0.0 : ks[i] * 1e-3);
+  std::printf("pe_norm at theta, 1 kHz, k = 1, 2, 5, 10: %.3g %.3g %.3g %.3g N m\n", pe[0], pe[1],
+              pe[2], pe[3]);
+  // (k h)^2: from k = 5 to 10 a factor 4 (first order: 2)
+  EXPECT_GT(pe[3], 3.0 * pe[2]) << "not second order in k h";
+  EXPECT_LT(pe[3], 5.0 * pe[2]) << "not second order in k h";
+  EXPECT_GT(pe[2], pe[1]);
 }
 
 TEST(SampledPrediction, TheDesignedIiwaFileHoldsTheFloorGoal) {
