@@ -73,14 +73,16 @@ BENCHMARK(BM_SampledUpdate_TwoLink)
 // of scenarios/iiwa14_table_sensorless_hand.yaml (43 base parameters, hand gains, inertia floor;
 // Arg 2), at a state of the reference: the average over samples, the metric's refresh every tenth
 // included (BM_CompositeMetric below times it alone).
-// law: the Arg above; k > 1: the composite filter at k ms (controller.composite.filter_period)
-void iiwaUpdates(benchmark::State& st, int law, int k) {
+// law: the Arg above; decimation > 1: the composite filter at that many ms
+// (controller.composite.filter_period)
+void iiwaUpdates(benchmark::State& st, int law, int decimation) {
   static const char* const kFile[4] = {
       "/scenarios/iiwa14_table.yaml", "/scenarios/iiwa14_table_sensorless.yaml",
       "/scenarios/iiwa14_table_sensorless_hand.yaml", "/scenarios/iiwa14_table_sensorless.yaml"};
   std::vector<std::string> sets;
   if (law == 3) sets.push_back("controller.composite.metric=plain");
-  if (k > 1) sets.push_back("controller.composite.filter_period=" + std::to_string(k * 1e-3));
+  if (decimation > 1)
+    sets.push_back("controller.composite.filter_period=" + std::to_string(decimation * 1e-3));
   auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + kFile[law], sets);
   auto c = sc->makeController();
   auto refgen = sc->makeReference();
@@ -124,9 +126,13 @@ BENCHMARK(BM_SampledUpdate_Iiwa14)->DenseRange(0, 3)->ArgName("sensorless");
 void BM_SampledUpdate_Iiwa14_Filter(benchmark::State& st) {
   iiwaUpdates(st, int(st.range(0)), int(st.range(1)));
 }
+// A fixed count of samples (2 s of the loop), so that callgrind's instructions per update (taken
+// under a load that stretches the wall time) average the same phases of the 10 ms record and the
+// filter's period in every case; k = 1 is the Arg above's update.
 BENCHMARK(BM_SampledUpdate_Iiwa14_Filter)
-    ->ArgsProduct({{1, 2, 3}, {2, 5, 10}})
-    ->ArgNames({"sensorless", "k"});
+    ->ArgsProduct({{1, 2, 3}, {1, 2, 5, 10}})
+    ->ArgNames({"sensorless", "k"})
+    ->Iterations(2000);
 
 #endif
 

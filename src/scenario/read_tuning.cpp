@@ -188,11 +188,13 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
       p.composite.gate = rd.unchecked("controller.composite.gate");
     if (rd.has("controller.composite.settle_time"))
       p.composite.settle_time = rd.unchecked("controller.composite.settle_time");
-    // the filter's sample period: a multiple of the control period (off unless named)
+    // the filter's sample period: a multiple of the control period in sampled mode (off unless
+    // named; continuous mode takes no sampled steps, so the filter runs undecimated)
     if (rd.has("controller.composite.filter_period")) {
       const double fp = rd.unchecked("controller.composite.filter_period");
-      const double k = sampled ? std::round(fp / s.sim.control_period) : 1.0;
-      if (fp > 0.0 && !(k >= 1.0 && std::abs(k * s.sim.control_period - fp) <= 1e-9 * fp))
+      const double k = sampled ? std::round(fp / sc.sim.control_period) : 1.0;
+      if (sampled && fp > 0.0 &&
+          !(k >= 1.0 && std::abs(k * sc.sim.control_period - fp) <= 1e-9 * fp))
         rd.fail("controller.composite.filter_period",
                 "expected 0 or a multiple of the control period");
       p.composite.filter_period = fp;
