@@ -183,10 +183,11 @@ Status TangentPredictionFilter::evaluate(const VectorCRef& q, const VectorCRef& 
   const bool sampled = x[2 * nl + 2 * n_] > 0.0;
   if (period_ > 0.0 && sampled && x[base + nl + n_] > 0.0) {
     // between filter samples: the outputs of the last one, the filter standing still; only the
-    // torque recorded (advance()), for the mean at the next filter sample
+    // torque recorded (advance()), for the mean at the next filter sample. xdot is left as the
+    // last filter sample wrote it: advance() does not read it here (zeroing its 3 n l + 3 n + 2
+    // entries was 11.6k of callgrind's instructions per held sample, docs/performance.md)
     Yf = Eigen::Map<const Matrix>(x.data() + base, n_, l_);
     tau_f = x.segment(base + nl, n_);
-    xdot.setZero();
     tau_k_ = tau;
     return Status::Ok;
   }
