@@ -7,7 +7,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "apfc/control/pseudo_inertia_step.hpp"
 #include "apfc/core/finite_sum.hpp"
 #include "apfc/model/rbd/pseudo_inertia.hpp"
 #include "gemv_order.hpp"
@@ -78,8 +77,15 @@ std::string naturalStartProblem(const Vector& theta_hat0, int links, int extra) 
 NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
                                            const HolonomicConstraint& constraint,
                                            const Vector& theta_hat0, const Vector& gamma,
-                                           const CompositeAdaptationParams* composite)
-    : n_(model.nq()), l_(model.numParameters()), theta_hat0_(theta_hat0), gamma_(gamma) {
+                                           const CompositeAdaptationParams* composite,
+                                           const NaturalLawOptions& options)
+    : n_(model.nq()),
+      l_(model.numParameters()),
+      theta_hat0_(theta_hat0),
+      gamma_(gamma),
+      step_(pseudoInertiaStepFunction(options.step)),
+      metric_every_(options.metric_every) {
+  if (metric_every_ < 1) throw std::invalid_argument("natural.metric_every: expected >= 1");
   naturalLayout(model, links_, extra_);
   if (gamma_.size() != links_ + extra_)
     throw std::invalid_argument("natural.gamma: expected " + std::to_string(links_ + extra_) +
@@ -125,6 +131,7 @@ void NaturalAdaptationLaw::initialState(double t0, const JointStart& start, Vect
     if (!start.known || tpf_->initialState(start.q0, start.qd0, xf) != Status::Ok) xf.setZero();
   }
   pe_.setZero();
+  refreshes_ = 0;
   if (metric_) metric_->reset(t0);
 }
 
@@ -180,7 +187,9 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
         } else {
           metric_->record(p.t, Yf_);
         }
-        plainMetric(x.head(l_));
+        // D_e at theta_hat on every metric_every_-th refresh (theta_hat moves O(h) a sample)
+        if (refreshes_ == 0) plainMetric(x.head(l_));
+        if (++refreshes_ == metric_every_) refreshes_ = 0;
         metric_->refresh(De_);
       }
       metric_->apply(gc_);
@@ -214,12 +223,13 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
 
 void NaturalAdaptationLaw::advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept {
   // each link by the exponential map of the log-det metric along the held rate
-  // (pseudo_inertia_step.hpp); its smallest eigenvalue, a logged signal, is computed in signals()
+  // (pseudo_inertia_step.hpp) or its retraction (pseudo_inertia_retraction.hpp, options.step);
+  // its smallest eigenvalue, a logged signal, is computed in signals()
   for (int i = 0; i < links_; ++i) {
     const Eigen::Matrix4d J = rbd::pseudoInertia(x.segment<10>(10 * i));
     const Eigen::Matrix4d Jd = rbd::pseudoInertia(xdot.segment<10>(10 * i));
     Eigen::Matrix4d Jp;
-    if (!pseudoInertiaStep(J, Jd, h, Jp)) {
+    if (!step_(J, Jd, h, Jp)) {
       // an estimate that is not consistent (only reachable from outside the law): Euler
       x.segment<10>(10 * i) += h * xdot.segment<10>(10 * i);
       stepped_[i] = 0;

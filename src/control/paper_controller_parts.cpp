@@ -78,7 +78,7 @@ std::unique_ptr<ParameterAdaptation> makeParameterAdaptation(const RobotModel& m
                              : naturalGammaFromGamma1(p.Gamma1, p.theta_hat0, links, extra);
     const bool comp = p.adaptation == AdaptationLaw::NaturalComposite;
     return std::make_unique<NaturalAdaptationLaw>(model, constraint, p.theta_hat0, gamma,
-                                                  comp ? &p.composite : nullptr);
+                                                  comp ? &p.composite : nullptr, p.natural);
   }
   return std::make_unique<GradientAdaptation>(p.theta_hat0, p.Gamma1);
 }

@@ -94,6 +94,13 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
       {"natural.gamma", "vector", "(from Gamma1)", "", "> 0",
        "natural: weight of each link's divergence, then of each extra parameter (L + E; a "
        "scalar: all); default Gamma1_mm theta_hat0_m^2 per link (its mass entry)."},
+      {"natural.step", "string", "exponential", "", "exponential, retraction",
+       "natural: each link's sampled step, the exponential map of the log-det metric or its "
+       "second-order retraction J/2 + K J^-1 K/2, K = J + h J_dot (positive definite at any "
+       "step, the exponential's to O(h^3); docs/tuning.md)."},
+      {"natural.metric_every", "integer", "1", "", "1..1000",
+       "natural_composite, least_squares: the plain law's metric D_e formed on every this many "
+       "refreshes of the composite metric (1: every refresh)."},
       {"theta_min", "vector", "", "", "", "Lower bounds of theta_hat (l), with theta_max."},
       {"theta_max", "vector", "", "", "", "Upper bounds of theta_hat (l), with theta_min."},
       {"inertia_floor", "number", defaultText(d.inertia_floor), "kg m^2", ">= 0",
@@ -187,6 +194,7 @@ std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) 
   noteRange(bad, "composite.normalisation", composite.normalisation);
   noteRange(bad, "composite.gate", composite.gate);
   noteRange(bad, "composite.settle_time", composite.settle_time);
+  noteRange(bad, "natural.metric_every", natural.metric_every);
   noteRange(bad, "inertia_floor", inertia_floor);
   if (theta_min.size() != 0 || theta_max.size() != 0) {
     if (theta_min.size() != l) note(bad, "theta_min", "expected " + std::to_string(l) + " entries");

@@ -36,6 +36,9 @@ void readNaturalGamma(const Reader& rd, const RobotModel& model, PaperController
     rd.fail(rd.has("controller.theta_hat0_scale") ? "controller.theta_hat0_scale"
                                                   : "controller.theta_hat0",
             bad);
+  p.natural.step =
+      parseNaturalStep(rd.choice("controller.natural.step", {"exponential", "retraction"}));
+  p.natural.metric_every = static_cast<int>(rd.integer("controller.natural.metric_every"));
   if (!rd.has("controller.natural.gamma")) return;
   const char* key = "controller.natural.gamma";
   if (rd.node(key).IsScalar())

@@ -15,6 +15,7 @@ add_executable(test_arm
   natural_adaptation.cpp
   natural_adaptation_law.cpp
   pseudo_inertia_step.cpp
+  pseudo_inertia_retraction.cpp
   tuning_auto.cpp
   joint_friction_model.cpp
   random_chain.cpp

@@ -85,7 +85,9 @@ TEST(ArmRealtime, NaturalAdaptationAndFrictionModelDoNotAllocate) {
 
 // 0: the plain composite term; 1: normalised per direction; 2: and its prediction error
 // normalised (prediction_normalisation.hpp); 3: with the record normalised too; 4: normalised per
-// direction and gated by the tracking error with a settle time (composite_gate.hpp)
+// direction and gated by the tracking error with a settle time (composite_gate.hpp); 5: normalised
+// per direction with the retraction step and D_e on every third refresh; 6: the plain term with
+// the retraction step (natural_law_options.hpp)
 class ArmRealtimeLaw : public ::testing::TestWithParam<int> {};
 
 // the natural law (composite form) with the plain and with the normalised composite term, whose
@@ -98,13 +100,16 @@ TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   const int n = a2.n, l = a2.l;
   CompositeAdaptationParams cp;
   cp.gain = 1.0;
-  cp.least_squares = GetParam() >= 1;
+  cp.least_squares = GetParam() >= 1 && GetParam() <= 5;
   cp.normalisation = GetParam() == 2 || GetParam() == 3 ? 0.1 : 0.0;
   cp.normalise_record = GetParam() == 3;
   cp.gate = GetParam() == 4 ? 0.05 : 0.0;
   cp.settle_time = GetParam() == 4 ? 0.5 : 0.0;
   const Vector theta0 = 0.8 * model.parameters();
-  NaturalAdaptationLaw law(model, plane, theta0, Vector::Ones(n), &cp);
+  NaturalLawOptions opt;
+  opt.step = GetParam() >= 5 ? NaturalStep::Retraction : NaturalStep::Exponential;
+  opt.metric_every = GetParam() == 5 ? 3 : 1;
+  NaturalAdaptationLaw law(model, plane, theta0, Vector::Ones(n), &cp, opt);
   Vector x(law.stateSize()), xdot(law.stateSize()), q = arm.q0, qd = Vector::Constant(n, 0.3);
   const Vector tau = Vector::Constant(n, 0.5), xb2 = Vector::Constant(n, 0.01);
   Matrix Y(n, l);
@@ -129,7 +134,7 @@ TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   EXPECT_TRUE(x.allFinite());
 }
 
-INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Values(0, 1, 2, 3, 4));
+INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Values(0, 1, 2, 3, 4, 5, 6));
 
 // the gradient composite law normalised per direction, its prediction error unnormalised (0) and
 // normalised (0.1)

@@ -17,7 +17,10 @@
 // equal to natural_adaptation.hpp's step for J_dot of the law (L^-1 J G J L^-T = L^T G L) and
 // positive definite at any step h (exponent clipped to +-10, eigenvalue ratio kept >= 1e-10):
 // each pseudo-inertia stays consistent, so M(theta_hat) stays positive definite without an
-// inertia floor. Works on the rate it is given, so a projector's change is followed too.
+// inertia floor. Works on the rate it is given, so a projector's change is followed too. With
+// options.step = retraction the step is the second-order retraction J/2 + K J^-1 K / 2, K = J + h
+// J_dot (pseudo_inertia_retraction.hpp: positive definite at any h, the exponential's step to
+// O(h^3)); options.metric_every > 1 forms D_e below on every metric_every-th refresh only.
 //
 // Composite term normalised per direction (composite->least_squares; composite_metric.hpp): the
 // prediction-error part of the rate is -lambda_f P Y_f^T e instead of -k_e (gamma metric)^-1 Y_f^T
@@ -40,6 +43,7 @@
 
 #include "apfc/control/composite_gate.hpp"
 #include "apfc/control/composite_metric.hpp"
+#include "apfc/control/natural_law_options.hpp"
 #include "apfc/control/parameter_adaptation.hpp"
 #include "apfc/control/prediction_normalisation.hpp"
 
@@ -67,7 +71,8 @@ class NaturalAdaptationLaw final : public ParameterAdaptation {
   // wrong size or sign, or a theta_hat0 that is not physically consistent.
   NaturalAdaptationLaw(const RobotModel& model, const HolonomicConstraint& constraint,
                        const Vector& theta_hat0, const Vector& gamma,
-                       const CompositeAdaptationParams* composite);
+                       const CompositeAdaptationParams* composite,
+                       const NaturalLawOptions& options = NaturalLawOptions());
 
   int numParameters() const override { return l_; }
   int stateSize() const override { return l_ + (tpf_ ? tpf_->stateSize() : 0); }
@@ -93,6 +98,8 @@ class NaturalAdaptationLaw final : public ParameterAdaptation {
   std::unique_ptr<PredictionNormalisation> norm_;  // e / m^2 (normalisation > 0)
   std::unique_ptr<CompositeGate> gate_;            // the tracking-error gate (gate > 0)
   Vector gc_;                                      // composite gradient, then its rate (l)
+  PseudoInertiaStepFn step_;                       // each link's step (options.step)
+  int metric_every_ = 1, refreshes_ = 0;           // D_e's grid: every metric_every_-th refresh
   // D_e at the parameters x (l)
   void plainMetric(const VectorCRef& x) noexcept;
   // the pseudo-inertias of the last step and which links it stepped (the others by Euler), for

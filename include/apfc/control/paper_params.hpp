@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "apfc/control/adaptation.hpp"
+#include "apfc/control/natural_law_options.hpp"
 #include "apfc/core/parameter.hpp"
 #include "apfc/core/types.hpp"
 #include "apfc/estimation/model_multiplier.hpp"
@@ -52,6 +53,8 @@ struct PaperControllerParams {
   // Natural law: weight gamma of each link's log-det divergence, then of each extra parameter
   // (L + E, > 0), or empty: from Gamma1 (naturalGammaFromGamma1, natural_adaptation_law.hpp).
   Vector natural_gamma;
+  // Natural law: its per-link step and D_e's grid (natural.step, natural.metric_every).
+  NaturalLawOptions natural;
   // Box for theta_hat (l each, theta_min <= theta_hat0 <= theta_max), or both empty: no bounds.
   // Bounds need a diagonal Gamma1 (the projection is coordinate-wise).
   Vector theta_min, theta_max;
