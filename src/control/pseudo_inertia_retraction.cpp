@@ -27,7 +27,13 @@ bool pseudoInertiaRetraction(const Eigen::Matrix4d& J, const Eigen::Matrix4d& Jd
   if (!detail::cholesky4(J, L, Li) || !Jd.allFinite()) return false;
   // |a| <= |A|_2 <= h |L^-1|_2^2 |J_dot|_2 <= h |L^-1|_F^2 |J_dot|_1
   const double li2 = Li.squaredNorm();
-  if (!(h * li2 * norm1(Jd) <= kMaxRate)) return pseudoInertiaStepByEigen(J, Jd, h, Jp);
+  if (!(h * li2 * norm1(Jd) <= kMaxRate)) {
+    // the exponential's clipped step (its floor's reconstruction symmetrised here too)
+    Eigen::Matrix4d out;
+    pseudoInertiaStepByEigen(J, Jd, h, out);
+    Jp = (0.5 * (out + out.transpose())).eval();
+    return true;
+  }
   // J+ = (J + W W^T) / 2, W = K L^-T, K = J + h J_dot (the header's form)
   const Eigen::Matrix4d K = J + h * Jd;
   Eigen::Matrix4d W, out;

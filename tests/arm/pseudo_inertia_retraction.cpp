@@ -59,7 +59,7 @@ TEST(PseudoInertiaRetraction, PositiveDefiniteAboveHalfOfJAtAnyStep) {
       EXPECT_EQ(Jp, Jp.transpose());
       const Eigen::Vector4d e = eigenvalues(Jp);
       EXPECT_GT(e(0), 0.0) << "h " << h;
-      EXPECT_GE(e(0), 1e-10 * e(3) * (1.0 - 1e-6));
+      EXPECT_GE(e(0), (1e-10 - 1e-13) * e(3));
       if (rateBound(J, Jd, h) <= 208.0) {
         ++own;
         // J+ - J / 2 = K J^-1 K / 2 >= 0 (to rounding of J+'s size)
@@ -120,7 +120,8 @@ TEST(PseudoInertiaRetraction, GrowthBeyondTheTrustRegionIsTheExponentialsClipped
   Eigen::Matrix4d r, e;
   ASSERT_TRUE(pseudoInertiaRetraction(J, Jd, 1.0, r));
   ASSERT_TRUE(pseudoInertiaStepByEigen(J, Jd, 1.0, e));
-  EXPECT_EQ(r, e);
+  EXPECT_EQ(r, (0.5 * (e + e.transpose())).eval());
+  EXPECT_EQ(r, r.transpose());
 }
 
 TEST(PseudoInertiaRetraction, ConditioningFloorHolds) {
@@ -136,7 +137,7 @@ TEST(PseudoInertiaRetraction, ConditioningFloorHolds) {
     ASSERT_TRUE(pseudoInertiaRetraction(J, Jd, 1.0, Jp));
     const Eigen::Vector4d e = eigenvalues(Jp);
     EXPECT_GT(e(0), 0.0);
-    EXPECT_GE(e(0), 1e-10 * e(3) * (1.0 - 1e-6)) << "step " << k;
+    EXPECT_GE(e(0), (1e-10 - 1e-13) * e(3)) << "step " << k;
     J = Jp;
   }
 }
