@@ -17,11 +17,12 @@
 // The exponential's guards become: (trust region) no step lowers J by more than a half,
 // J+ >= J / 2, where the exponential's clip allows e^-10; growth 1 + a + a^2 / 2 <= e^10 while
 // |a| <= 208, which holds when h |L^-1|_F^2 |J_dot|_1 <= 208 (|a| <= |A|_2); beyond that bound the
-// exponential's eigen route with its clip (pseudoInertiaStepByEigen, symmetrised), so no step grows J by more
-// than the exponential's e^10. (conditioning floor) J+^-1 <= 2 J^-1, so kappa_2(J+) <=
-// 2 |J+|_1 |L^-1|_F^2; when that bound exceeds 1e10, kappa_1(J+) = |J+|_1 |J+^-1|_1 (>= kappa_2),
-// and only when that does too the eigenvalues of J+ are raised to 1e-10 times its largest (an
-// eigen-solve of J+, as the exponential's floor). Symmetric output. No allocation, no exceptions.
+// exponential's eigen route with its clip (pseudoInertiaStepByEigen, symmetrised), so no step
+// grows J by more than the exponential's e^10. (conditioning floor) J+^-1 <= 2 J^-1, so
+// kappa_2(J+) <= 2 |J+|_1 |L^-1|_F^2; when that bound exceeds 1e10, kappa_1(J+) = |J+|_1
+// |J+^-1|_1 (>= kappa_2), and only when that does too the eigenvalues of J+ are raised to 1e-10
+// times its largest (an eigen-solve of J+, as the exponential's floor). Symmetric output. No
+// allocation, no exceptions.
 #pragma once
 
 #include <Eigen/Core>
