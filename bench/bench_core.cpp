@@ -74,11 +74,17 @@ BENCHMARK(BM_SampledUpdate_TwoLink)
 // Arg 2), at a state of the reference: the average over samples, the metric's refresh every tenth
 // included (BM_CompositeMetric below times it alone).
 void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
-  static const char* const kFile[4] = {
-      "/scenarios/iiwa14_table.yaml", "/scenarios/iiwa14_table_sensorless.yaml",
-      "/scenarios/iiwa14_table_sensorless_hand.yaml", "/scenarios/iiwa14_table_sensorless.yaml"};
+  static const char* const kFile[6] = {"/scenarios/iiwa14_table.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml",
+                                       "/scenarios/iiwa14_table_sensorless_hand.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml"};
   std::vector<std::string> sets;
   if (st.range(0) == 3) sets.push_back("controller.composite.metric=plain");
+  // Arg 4: Arg 1 with the retraction step; Arg 5: and D_e on every tenth refresh
+  if (st.range(0) >= 4) sets.push_back("controller.natural.step=retraction");
+  if (st.range(0) == 5) sets.push_back("controller.natural.metric_every=10");
   auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + kFile[st.range(0)], sets);
   auto c = sc->makeController();
   auto refgen = sc->makeReference();
@@ -108,12 +114,16 @@ void BM_SampledUpdate_Iiwa14(benchmark::State& st) {
     benchmark::DoNotOptimize(tau.data());
     t += dt;
   }
-  static const char* const kLabel[4] = {"paper law", "sensorless, natural composite, least squares",
-                                        "sensorless, composite (hand file)",
-                                        "sensorless, natural composite, plain"};
+  static const char* const kLabel[6] = {
+      "paper law",
+      "sensorless, natural composite, least squares",
+      "sensorless, composite (hand file)",
+      "sensorless, natural composite, plain",
+      "sensorless, natural composite, retraction",
+      "sensorless, natural composite, retraction, metric_every 10"};
   st.SetLabel(kLabel[st.range(0)]);
 }
-BENCHMARK(BM_SampledUpdate_Iiwa14)->DenseRange(0, 3)->ArgName("sensorless");
+BENCHMARK(BM_SampledUpdate_Iiwa14)->DenseRange(0, 5)->ArgName("sensorless");
 
 #endif
 
