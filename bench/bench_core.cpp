@@ -72,15 +72,22 @@ BENCHMARK(BM_SampledUpdate_TwoLink)
 // composite law of scenarios/iiwa14_table_sensorless.yaml with the plain composite term (Arg 3),
 // of scenarios/iiwa14_table_sensorless_hand.yaml (43 base parameters, hand gains, inertia floor;
 // Arg 2), at a state of the reference: the average over samples, the metric's refresh every tenth
-// included (BM_CompositeMetric below times it alone).
+// included (BM_CompositeMetric below times it alone); Args 4 and 5: Arg 1 with
+// controller.natural.step = retraction, and with natural.metric_every = 10.
 // law: the Arg above; decimation > 1: the composite filter at that many ms
 // (controller.composite.filter_period)
 void iiwaUpdates(benchmark::State& st, int law, int decimation) {
-  static const char* const kFile[4] = {
-      "/scenarios/iiwa14_table.yaml", "/scenarios/iiwa14_table_sensorless.yaml",
-      "/scenarios/iiwa14_table_sensorless_hand.yaml", "/scenarios/iiwa14_table_sensorless.yaml"};
+  static const char* const kFile[6] = {"/scenarios/iiwa14_table.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml",
+                                       "/scenarios/iiwa14_table_sensorless_hand.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml",
+                                       "/scenarios/iiwa14_table_sensorless.yaml"};
   std::vector<std::string> sets;
   if (law == 3) sets.push_back("controller.composite.metric=plain");
+  // Arg 4: Arg 1 with the retraction step; Arg 5: and D_e on every tenth refresh
+  if (law >= 4) sets.push_back("controller.natural.step=retraction");
+  if (law == 5) sets.push_back("controller.natural.metric_every=10");
   if (decimation > 1)
     sets.push_back("controller.composite.filter_period=" + std::to_string(decimation * 1e-3));
   auto sc = loadScenario(std::string(APFC_SOURCE_DIR) + kFile[law], sets);
@@ -112,14 +119,18 @@ void iiwaUpdates(benchmark::State& st, int law, int decimation) {
     benchmark::DoNotOptimize(tau.data());
     t += dt;
   }
-  static const char* const kLabel[4] = {"paper law", "sensorless, natural composite, least squares",
-                                        "sensorless, composite (hand file)",
-                                        "sensorless, natural composite, plain"};
+  static const char* const kLabel[6] = {
+      "paper law",
+      "sensorless, natural composite, least squares",
+      "sensorless, composite (hand file)",
+      "sensorless, natural composite, plain",
+      "sensorless, natural composite, retraction",
+      "sensorless, natural composite, retraction, metric_every 10"};
   st.SetLabel(kLabel[law]);
 }
 
 void BM_SampledUpdate_Iiwa14(benchmark::State& st) { iiwaUpdates(st, int(st.range(0)), 1); }
-BENCHMARK(BM_SampledUpdate_Iiwa14)->DenseRange(0, 3)->ArgName("sensorless");
+BENCHMARK(BM_SampledUpdate_Iiwa14)->DenseRange(0, 5)->ArgName("sensorless");
 
 // The composite laws (Args 1-3 above) with the tangent filter at k ms (docs/performance.md,
 // eleventh round): its kinematics and columns every k-th sample, its outputs held between.
