@@ -41,7 +41,7 @@ CompositeAdaptation::CompositeAdaptation(const RobotModel& model,
     if (prm_.normalisation > 0.0)
       norm_ = std::make_unique<PredictionNormalisation>(n_, l_, prm_.normalisation,
                                                         prm_.normalise_record);
-    if (prm_.gate > 0.0) gate_ = std::make_unique<CompositeGate>(prm_.gate);
+    if (prm_.gate > 0.0) gate_ = std::make_unique<CompositeGate>(prm_.gate, prm_.gate_time);
   }
 }
 
@@ -56,6 +56,7 @@ void CompositeAdaptation::initialState(double t0, const JointStart& start, Vecto
   id_sigma_min_ = id_rank_ = 0.0;
   pe_.setZero();
   if (metric_) metric_->reset(t0);
+  if (gate_) gate_->reset(t0);
 }
 
 Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
@@ -74,8 +75,8 @@ Status CompositeAdaptation::rate(const AdaptationPoint& p, const VectorCRef& x,
     // normalised (prediction_normalisation.hpp): the rate, and with normalise_record the record,
     // divided by m^2 = 1 + gamma_n tr(Y_f P Y_f^T) at the P before this sample's refresh
     const double m2 = norm_ ? norm_->update(*metric_, Yf_) : 1.0;
-    // gated by the tracking error (composite_gate.hpp, c1): the record's increment and the term
-    const double g = gate_ ? gate_->weight(p.xb2) : 1.0;
+    // gated by the tracking error (composite_gate.hpp, c1; d: within its window): the record's increment and the term
+    const double g = gate_ ? gate_->weight(p.xb2, p.t) : 1.0;
     if (metric_->due(p.t)) {
       if (norm_ && norm_->normalisesRecord()) {
         metric_->record(p.t, Yf_, g / m2);

@@ -106,7 +106,8 @@ NaturalAdaptationLaw::NaturalAdaptationLaw(const RobotModel& model,
       if (composite->normalisation > 0.0)
         norm_ = std::make_unique<PredictionNormalisation>(n_, l_, composite->normalisation,
                                                           composite->normalise_record);
-      if (composite->gate > 0.0) gate_ = std::make_unique<CompositeGate>(composite->gate);
+      if (composite->gate > 0.0)
+        gate_ = std::make_unique<CompositeGate>(composite->gate, composite->gate_time);
     }
   }
   gc_ = Vector::Zero(l_);
@@ -126,6 +127,7 @@ void NaturalAdaptationLaw::initialState(double t0, const JointStart& start, Vect
   }
   pe_.setZero();
   if (metric_) metric_->reset(t0);
+  if (gate_) gate_->reset(t0);
 }
 
 void NaturalAdaptationLaw::plainMetric(const VectorCRef& x) noexcept {
@@ -170,8 +172,8 @@ Status NaturalAdaptationLaw::rate(const AdaptationPoint& p, const VectorCRef& x,
       // normalised: m^2 = 1 + gamma_n tr(Y_f P Y_f^T) with the P in effect before this sample's
       // refresh (prediction_normalisation.hpp), the rate and (normalise_record) the record / m^2
       const double m2 = norm_ ? norm_->update(*metric_, Yf_) : 1.0;
-      // gated by the tracking error (composite_gate.hpp, c1): the record's increment and the term
-      const double g = gate_ ? gate_->weight(p.xb2) : 1.0;
+      // gated by the tracking error (composite_gate.hpp, c1; d: within its window): the record's increment and the term
+      const double g = gate_ ? gate_->weight(p.xb2, p.t) : 1.0;
       if (metric_->due(p.t)) {
         if (norm_ && norm_->normalisesRecord()) {
           metric_->record(p.t, Yf_, g / m2);

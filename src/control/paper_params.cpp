@@ -88,6 +88,9 @@ const std::vector<ParamSpec>& paperControllerParamSpecs() {
       {"composite.gate", "number", defaultText(d.composite.gate), "rad/s", "[0, 1e6]",
        "composite, least_squares: scale s_0 of the tracking-error gate 1 / (1 + (|x_b2| / "
        "s_0)^2) on the record and the term (0: off; docs/tuning.md)."},
+      {"composite.gate_time", "number", defaultText(d.composite.gate_time), "s", "[0, 1e6]",
+       "composite, gate > 0: the gate acts up to this time, tapers to 1 by twice it, then 1 "
+       "(0: the whole run; docs/tuning.md)."},
       {"composite.settle_time", "number", defaultText(d.composite.settle_time), "s", "[0, 1e6]",
        "composite, least_squares: the metric's start term forgotten over this time instead of "
        "1 / filter_bandwidth (0: off; docs/tuning.md)."},
@@ -187,6 +190,7 @@ std::vector<std::string> PaperControllerParams::violations(int n, int r, int l) 
   noteRange(bad, "composite.normalisation", composite.normalisation);
   noteRange(bad, "composite.gate", composite.gate);
   noteRange(bad, "composite.settle_time", composite.settle_time);
+  noteRange(bad, "composite.gate_time", composite.gate_time);
   noteRange(bad, "inertia_floor", inertia_floor);
   if (theta_min.size() != 0 || theta_max.size() != 0) {
     if (theta_min.size() != l) note(bad, "theta_min", "expected " + std::to_string(l) + " entries");

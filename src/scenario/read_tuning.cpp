@@ -185,6 +185,8 @@ void readGains(const Reader& rd, Scenario& sc, const LoadState& ls) {
     // the term held off during the start's transient (off unless named)
     if (rd.has("controller.composite.gate"))
       p.composite.gate = rd.unchecked("controller.composite.gate");
+    if (rd.has("controller.composite.gate_time"))
+      p.composite.gate_time = rd.unchecked("controller.composite.gate_time");
     if (rd.has("controller.composite.settle_time"))
       p.composite.settle_time = rd.unchecked("controller.composite.settle_time");
   }

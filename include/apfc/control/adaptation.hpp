@@ -80,10 +80,12 @@ struct CompositeAdaptationParams {
   // The least-squares term held off during the start's transient (composite_gate.hpp): gate
   // s_0 [rad/s] (finite, >= 0; 0: off) weights the record's increment and the term by
   // 1 / (1 + (|x_b2| / s_0)^2); settle_time T_s [s] (finite, >= 0; 0: off) forgets the metric's
-  // start term over T_s instead of 1 / lambda_f. Scenario keys composite.gate,
-  // composite.settle_time.
+  // start term over T_s instead of 1 / lambda_f. gate_time T_w [s] (finite, >= 0; 0: the whole
+  // run) confines the gate to the start: c1's weight up to T_w, a raised-cosine taper to 1 at
+  // 2 T_w, 1 after. Scenario keys composite.gate, composite.settle_time, composite.gate_time.
   double gate = 0.0;
   double settle_time = 0.0;
+  double gate_time = 0.0;
 };
 
 // The filtered tangent-space regressor Y_f and its filter state [Psi (n x l, column-major);
