@@ -2,7 +2,8 @@
 // (control/composite_gate.hpp): the gate's weight is 1 / (1 + (|x_b2| / s_0)^2); gate and settle
 // time off give the ungated law's bits; with a large tracking error the term and the record's
 // increment vanish, with a small one the law is the ungated one; and with a settle time the metric
-// starts at the plain law's and after a few settle times is the one without.
+// starts at the plain law's and after a few settle times is the one without. The gate confined to
+// the start (composite.gate_time T_w): the gate's weight up to T_w, 1 exactly from 2 T_w.
 #include "apfc/control/composite_gate.hpp"
 
 #include <gtest/gtest.h>
@@ -28,6 +29,37 @@ TEST(CompositeGate, WeightIsOneOverOnePlusTheSquaredRatio) {
   EXPECT_EQ(gate.last(), gate.weight(x));
   EXPECT_EQ(gate.weight(Vector::Zero(3)), 1.0);
   EXPECT_LT(gate.weight(Vector::Constant(3, 10.0)), 1e-5);
+}
+
+TEST(CompositeGate, WindowIsTheGateThenATaperThenOneExactly) {
+  const double T = 0.5;
+  CompositeGate c1(0.02), d(0.02, T);
+  d.reset(1.0);  // the window counts from t0 = 1 s
+  Vector x(3);
+  x << 0.01, -0.02, 0.0;
+  const double ge = c1.weight(x);
+  EXPECT_EQ(d.window(0.0), 1.0);
+  EXPECT_EQ(d.window(T), 1.0);
+  EXPECT_NEAR(d.window(1.5 * T), 0.5, 1e-15);
+  EXPECT_EQ(d.window(2.0 * T), 0.0);
+  EXPECT_EQ(c1.window(100.0), 1.0);  // T_w = 0: the whole run
+  // inside the window the gate's weight, bit for bit
+  for (double t : {1.0, 1.2, 1.0 + T}) EXPECT_EQ(d.weight(x, t), ge) << "t " << t;
+  // in the taper between the gate's and 1, rising
+  double last = ge;
+  for (double t = 1.0 + 1.05 * T; t < 1.0 + 2.0 * T; t += 0.05 * T) {
+    const double g = d.weight(x, t);
+    EXPECT_GT(g, last) << "t " << t;
+    EXPECT_LT(g, 1.0) << "t " << t;
+    last = g;
+  }
+  // after it 1 exactly, whatever the error
+  const Vector big = Vector::Constant(3, 1e3);
+  for (double t : {1.0 + 2.0 * T, 3.0, 100.0}) {
+    EXPECT_EQ(d.weight(big, t), 1.0) << "t " << t;
+    EXPECT_EQ(d.last(), 1.0);
+  }
+  EXPECT_LT(c1.weight(big, 100.0), 1e-9);  // c1 gates at any time
 }
 
 CompositeAdaptationParams leastSquares() {
@@ -109,6 +141,29 @@ TEST(CompositeGate, SmallTrackingErrorGivesTheUngatedLaw) {
                 EXPECT_GT(g, 1.0 - 1e-5);
                 EXPECT_LE((rb - ra).norm(), 1e-4 * ra.norm() + 1e-300) << "t " << t;
               });
+}
+
+TEST(CompositeGate, WindowedGateIsTheGateInsideAndReleasesTheTermAfter) {
+  // |x_b2| = 10 sqrt(n) rad/s against s_0 = 0.01 (g_e < 1e-6) on 0.3 s; the window T_w = 0.05 s:
+  // up to T_w the windowed law is c1's bit for bit; from 2 T_w its weight is 1 exactly and its
+  // rate the least-squares term's, which c1 keeps held off
+  CompositeAdaptationParams c1 = leastSquares(), d = leastSquares();
+  c1.gate = d.gate = 0.01;
+  d.gate_time = 0.05;
+  int inside = 0, after = 0;
+  compareLaws(c1, d, 10.0, [&](double t, const Vector& ra, const Vector& rb, double g) {
+    if (t <= 0.05) {
+      EXPECT_EQ(ra, rb) << "t " << t;
+      EXPECT_LT(g, 1e-6);
+      ++inside;
+    } else if (t >= 0.1) {
+      EXPECT_EQ(g, 1.0) << "t " << t;
+      EXPECT_GT(rb.norm(), 100.0 * ra.norm()) << "t " << t;
+      ++after;
+    }
+  });
+  EXPECT_GT(inside, 40);
+  EXPECT_GT(after, 150);
 }
 
 TEST(CompositeGate, RecordWithWeightZeroLeavesThePlainMetric) {

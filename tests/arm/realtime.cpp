@@ -85,7 +85,8 @@ TEST(ArmRealtime, NaturalAdaptationAndFrictionModelDoNotAllocate) {
 
 // 0: the plain composite term; 1: normalised per direction; 2: and its prediction error
 // normalised (prediction_normalisation.hpp); 3: with the record normalised too; 4: normalised per
-// direction and gated by the tracking error with a settle time (composite_gate.hpp)
+// direction and gated by the tracking error with a settle time (composite_gate.hpp); 5: the gate
+// confined to the start (window 0.05 s: the gate, its taper and 1 within the 0.2 s run)
 class ArmRealtimeLaw : public ::testing::TestWithParam<int> {};
 
 // the natural law (composite form) with the plain and with the normalised composite term, whose
@@ -103,6 +104,10 @@ TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   cp.normalise_record = GetParam() == 3;
   cp.gate = GetParam() == 4 ? 0.05 : 0.0;
   cp.settle_time = GetParam() == 4 ? 0.5 : 0.0;
+  if (GetParam() == 5) {
+    cp.gate = 0.05;
+    cp.gate_time = 0.05;
+  }
   const Vector theta0 = 0.8 * model.parameters();
   NaturalAdaptationLaw law(model, plane, theta0, Vector::Ones(n), &cp);
   Vector x(law.stateSize()), xdot(law.stateSize()), q = arm.q0, qd = Vector::Constant(n, 0.3);
@@ -129,7 +134,7 @@ TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   EXPECT_TRUE(x.allFinite());
 }
 
-INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Values(0, 1, 2, 3, 4));
+INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Values(0, 1, 2, 3, 4, 5));
 
 // the gradient composite law normalised per direction, its prediction error unnormalised (0) and
 // normalised (0.1)
