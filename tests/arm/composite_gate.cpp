@@ -47,7 +47,8 @@ TEST(CompositeGate, WindowIsTheGateThenATaperThenOneExactly) {
   for (double t : {1.0, 1.2, 1.0 + T}) EXPECT_EQ(d.weight(x, t), ge) << "t " << t;
   // in the taper between the gate's and 1, rising
   double last = ge;
-  for (double t = 1.0 + 1.05 * T; t < 1.0 + 2.0 * T; t += 0.05 * T) {
+  for (int k = 1; k < 20; ++k) {
+    const double t = 1.0 + T + 0.05 * k * T;
     const double g = d.weight(x, t);
     EXPECT_GT(g, last) << "t " << t;
     EXPECT_LT(g, 1.0) << "t " << t;
