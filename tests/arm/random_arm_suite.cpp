@@ -86,7 +86,9 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // critical runs, gamma_n 0.1 with a cutoff of 1e-4, fails 15 off, 32, 42, 48 on and diverges
 // 10 on), nor the term gated by the tracking error (docs/tuning.md, "Tenth round"; the best,
 // composite.gate 0.05 rad/s with a cutoff of 1e-4: off 49, on 46, but adds 12 and 48 on and
-// misses the iiwa table file's goal, 0.788 N), so the design keeps the constant cutoff and this list.
+// misses the iiwa table file's goal, 0.788 N), nor that gate confined to the start (docs/tuning.md,
+// "Eleventh round"; composite.gate_time 0.5 s passes 15 on too, and still adds 12 and 48 on and
+// gives the iiwa 0.788 N), so the design keeps the constant cutoff and this list.
 const std::set<std::pair<int, bool>> kKnownMisses = {
     {28, false}, {37, false}, {44, false}, {2, true},  {10, true},
     {15, true},  {16, true},  {28, true},  {37, true}, {47, true}};
