@@ -88,7 +88,8 @@ TEST(ArmRealtime, NaturalAdaptationAndFrictionModelDoNotAllocate) {
 // direction and gated by the tracking error with a settle time (composite_gate.hpp); 5: normalised
 // per direction with the filter at 5 ms (tangent_prediction_filter.hpp, decimated); 6: normalised
 // per direction with the retraction step and D_e on every third refresh; 7: the plain term with
-// the retraction step (natural_law_options.hpp)
+// the retraction step (natural_law_options.hpp); 8: the gate confined to the start (window 0.05 s:
+// the gate, its taper and 1 within the 0.2 s run)
 class ArmRealtimeLaw : public ::testing::TestWithParam<int> {};
 
 // the natural law (composite form) with the plain and with the normalised composite term, whose
@@ -101,12 +102,16 @@ TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   const int n = a2.n, l = a2.l;
   CompositeAdaptationParams cp;
   cp.gain = 1.0;
-  cp.least_squares = GetParam() >= 1 && GetParam() <= 6;
+  cp.least_squares = GetParam() >= 1 && GetParam() != 7;
   cp.normalisation = GetParam() == 2 || GetParam() == 3 ? 0.1 : 0.0;
   cp.normalise_record = GetParam() == 3;
   cp.gate = GetParam() == 4 ? 0.05 : 0.0;
   cp.settle_time = GetParam() == 4 ? 0.5 : 0.0;
   cp.filter_period = GetParam() == 5 ? 5e-3 : 0.0;
+  if (GetParam() == 8) {
+    cp.gate = 0.05;
+    cp.gate_time = 0.05;
+  }
   const Vector theta0 = 0.8 * model.parameters();
   NaturalLawOptions opt;
   opt.step = GetParam() >= 6 ? NaturalStep::Retraction : NaturalStep::Exponential;
@@ -136,7 +141,7 @@ TEST_P(ArmRealtimeLaw, NaturalAdaptationLawDoesNotAllocate) {
   EXPECT_TRUE(x.allFinite());
 }
 
-INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Values(0, 1, 2, 3, 4, 5, 6, 7));
+INSTANTIATE_TEST_SUITE_P(Metric, ArmRealtimeLaw, ::testing::Values(0, 1, 2, 3, 4, 5, 6, 7, 8));
 
 // the gradient composite law normalised per direction, its prediction error unnormalised (0) and
 // normalised (0.1)
