@@ -20,6 +20,7 @@ add_executable(test_arm
   random_chain.cpp
   tuning.cpp
   observability_floor.cpp
+  floor_excursion.cpp
   sampled_prediction.cpp
   composite_metric.cpp
   prediction_normalisation.cpp
