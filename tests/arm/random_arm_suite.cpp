@@ -76,8 +76,10 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
 // go stale. Their modes, measured with the metric's cutoff from 1e-5 to 1e-2 (docs/tuning.md, "The
 // ten misses"): slow weak directions, passed by a smaller cutoff (28 off, 16, 28, 37, 47 on); the
 // least-squares gain on the start's transient, worse with a smaller cutoff (44 off, 10, 15 on);
-// slower than the run (2 on: 0.098 N over the second half of 24 s); 37 off, whose floor takes
-// 0.107 of its 0.25 N. No single cutoff removes a miss without adding one (1e-4: arm 15 off), nor
+// slower than the run (2 on: 0.098 N over the second half of 24 s); 37 off, missed only at its
+// reference's acceleration burst (31 rad/s^2 for 50 ms a lap; docs/tuning.md, "Eleventh round":
+// 28 and 37 have the two largest peaks of the fifty, and 15 and 28 on are the start's excursions,
+// 28 on along the directions the floor counts unidentified). No single cutoff removes a miss without adding one (1e-4: arm 15 off), nor
 // does a start-up schedule of it (docs/tuning-history.md, "The cutoff's schedule"; the best,
 // 1e-3 -> 1e-4 over a quarter lap, passes 28 off, 16, 37, 47 on and fails 42 and 48 on), nor a
 // cutoff per direction from its recorded excitation (docs/tuning-history.md, "The cutoff per
