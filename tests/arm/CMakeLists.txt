@@ -21,6 +21,7 @@ add_executable(test_arm
   tuning.cpp
   observability_floor.cpp
   floor_excursion.cpp
+  reference_burst.cpp
   sampled_prediction.cpp
   composite_metric.cpp
   prediction_normalisation.cpp

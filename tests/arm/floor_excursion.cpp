@@ -10,34 +10,17 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 
 #include "apfc/estimation/observability_floor.hpp"
-#include "apfc/model/rbd/random_chain.hpp"
 #include "apfc/scenario/run.hpp"
 #include "apfc/scenario/tuning_problem.hpp"
+#include "suite_file.hpp"
 
 namespace apfc {
 namespace {
 
-// the suite's file of one arm (tests/arm/random_arm_suite.cpp)
-std::string suiteFile(std::uint64_t seed) {
-  const rbd::RandomArm arm = rbd::randomArm(seed);
-  const auto dir = std::filesystem::temp_directory_path() / "apfc_floor_excursion";
-  std::filesystem::create_directories(dir);
-  const std::string stem = "arm_" + std::to_string(seed);
-  std::ofstream(dir / (stem + ".urdf")) << arm.urdf;
-  const std::string file = (dir / (stem + ".yaml")).string();
-  std::ofstream(file) << arm.scenarioYaml(stem + ".urdf")
-                      << "  adaptation: natural_composite\n  theta_hat0_scale: 0.8\ninitial:\n  "
-                         "from_reference: true\nsimulation:\n  mode: sampled\n  control_rate: "
-                         "1000\n  duration: 8\n  output_dt: 0.002\nreport:\n  t_transient: 2.0\n";
-  return file;
-}
-
 TEST(FloorExcursion, StartTransientMovesTheUnidentifiedDirectionsOfArm28) {
-  const std::string file = suiteFile(28);
+  const std::string file = suiteFile(28, "apfc_floor_excursion");
   const std::vector<std::string> sets = {"robot.parameterization=full"};
   const auto sc = loadScenario(file, sets);
   // the floor as summary.json reports it (read_tuning.cpp: the 8 s reference every 10 ms)
