@@ -21,6 +21,8 @@ add_executable(test_arm
   random_chain.cpp
   tuning.cpp
   observability_floor.cpp
+  floor_excursion.cpp
+  reference_burst.cpp
   sampled_prediction.cpp
   decimated_filter.cpp
   composite_metric.cpp
