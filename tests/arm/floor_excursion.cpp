@@ -1,11 +1,11 @@
 // The observability floor (estimation/observability_floor.hpp) against the law's own excursions
-// (docs/tuning.md, "Eleventh round: the three runs that never passed"). The floor counts the force
-// of the part of the initial parameter error along the directions the motion cannot identify
-// within the run (singular values of the stacked tangent-space regressor below the noise cutoff),
-// on the premise that the law leaves that part where it started. On random arm 28 with gravity
-// (the suite's scenario, 20 % low, designed gains, sampled 1 kHz) the start's transient moves the
-// estimate along those very directions: evaluated with the estimate at 0.5 s and the same cutoff,
-// the same floor is many times its start value, so the run's excess over the floor is an
+// (docs/tuning-history.md, "Eleventh round: the three runs that never passed"). The floor counts
+// the force of the part of the initial parameter error along the directions the motion cannot
+// identify within the run (singular values of the stacked tangent-space regressor below the noise
+// cutoff), on the premise that the law leaves that part where it started. On random arm 28 with
+// gravity (the suite's scenario, 20 % low, designed gains, sampled 1 kHz) the start's transient
+// moves the estimate along those very directions: evaluated with the estimate at 0.5 s and the same
+// cutoff, the same floor is many times its start value, so the run's excess over the floor is an
 // excursion of the law, not a floor computed too low for the task.
 #include <gtest/gtest.h>
 

@@ -70,27 +70,27 @@ ArmRun runArm(std::uint64_t seed, bool gravity) {
   return r;
 }
 
-// The arms that miss a criterion with today's design, from the run in docs/tuning.md (seed,
-// gravity on): they must still stay stable with bounded tracking (0.1 rad), and an arm listed
-// here that meets every criterion fails the test, so the list (and the docs' pass count) cannot
-// go stale. Their modes, measured with the metric's cutoff from 1e-5 to 1e-2 (docs/tuning.md, "The
-// ten misses"): slow weak directions, passed by a smaller cutoff (28 off, 16, 28, 37, 47 on); the
+// The arms that miss a criterion with today's design, from the run in docs/tuning.md (seed, gravity
+// on): they must still stay stable with bounded tracking (0.1 rad), and an arm listed here that
+// meets every criterion fails the test, so the list (and the docs' pass count) cannot go stale.
+// Their modes, measured with the metric's cutoff from 1e-5 to 1e-2 (docs/tuning.md, "The ten
+// misses"): slow weak directions, passed by a smaller cutoff (28 off, 16, 28, 37, 47 on); the
 // least-squares gain on the start's transient, worse with a smaller cutoff (44 off, 10, 15 on);
 // slower than the run (2 on: 0.098 N over the second half of 24 s); 37 off, missed only at its
-// reference's acceleration burst (31 rad/s^2 for 50 ms a lap; docs/tuning.md, "Eleventh round":
-// 28 and 37 have the two largest peaks of the fifty, and 15 and 28 on are the start's excursions,
-// 28 on along the directions the floor counts unidentified). No single cutoff removes a miss without adding one (1e-4: arm 15 off), nor
-// does a start-up schedule of it (docs/tuning-history.md, "The cutoff's schedule"; the best,
-// 1e-3 -> 1e-4 over a quarter lap, passes 28 off, 16, 37, 47 on and fails 42 and 48 on), nor a
-// cutoff per direction from its recorded excitation (docs/tuning-history.md, "The cutoff per
-// direction"; the best, 1 -> 1e-4 at 1e-5, adds 9, 12, 24, 30, 36 on), nor a normalised
-// prediction error (docs/tuning-history.md, "The normalised prediction error"; the best on the fourteen
-// critical runs, gamma_n 0.1 with a cutoff of 1e-4, fails 15 off, 32, 42, 48 on and diverges
-// 10 on), nor the term gated by the tracking error (docs/tuning.md, "Tenth round"; the best,
-// composite.gate 0.05 rad/s with a cutoff of 1e-4: off 49, on 46, but adds 12 and 48 on and
-// misses the iiwa table file's goal, 0.788 N), nor that gate confined to the start (docs/tuning.md,
-// "Eleventh round"; composite.gate_time 0.5 s passes 15 on too, and still adds 12 and 48 on and
-// gives the iiwa 0.788 N), so the design keeps the constant cutoff and this list.
+// reference's acceleration burst (31 rad/s^2 for 50 ms a lap; docs/tuning.md, "Eleventh round": 28
+// and 37 have the two largest peaks of the fifty, and 15 and 28 on are the start's excursions, 28
+// on along the directions the floor counts unidentified). No single cutoff removes a miss without
+// adding one (1e-4: arm 15 off), nor does a start-up schedule of it (docs/tuning-history.md, "The
+// cutoff's schedule"; the best, 1e-3 -> 1e-4 over a quarter lap, passes 28 off, 16, 37, 47 on and
+// fails 42 and 48 on), nor a cutoff per direction from its recorded excitation
+// (docs/tuning-history.md, "The cutoff per direction"; the best, 1 -> 1e-4 at 1e-5, adds 9, 12, 24,
+// 30, 36 on), nor a normalised prediction error (docs/tuning-history.md, "The normalised prediction
+// error"; the best on the fourteen critical runs, gamma_n 0.1 with a cutoff of 1e-4, fails 15 off,
+// 32, 42, 48 on and diverges 10 on), nor the term gated by the tracking error (docs/tuning.md,
+// "Tenth round"; the best, composite.gate 0.05 rad/s with a cutoff of 1e-4: off 49, on 46, but adds
+// 12 and 48 on and misses the iiwa table file's goal, 0.788 N), nor that gate confined to the start
+// (docs/tuning.md, "Eleventh round"; composite.gate_time 0.5 s passes 15 on too, and still adds 12
+// and 48 on and gives the iiwa 0.788 N), so the design keeps the constant cutoff and this list.
 const std::set<std::pair<int, bool>> kKnownMisses = {
     {28, false}, {37, false}, {44, false}, {2, true},  {10, true},
     {15, true},  {16, true},  {28, true},  {37, true}, {47, true}};

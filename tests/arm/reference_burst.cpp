@@ -1,5 +1,5 @@
-// The random-arm suite's references (docs/tuning.md, "Eleventh round: the three runs that never
-// passed"): on a few arms the circle passes near a posture where the joint-space reference's
+// The random-arm suite's references (docs/tuning-history.md, "Eleventh round: the three runs that
+// never passed"): on a few arms the circle passes near a posture where the joint-space reference's
 // accelerations burst (about 50 ms a lap), and there the model's torque error, not the gains,
 // sets the force error (arm 37 without gravity misses both criteria only in that window). The
 // test measures the peak max_t |qdd_d(t)|_inf of every arm's reference over one 4 s lap, sampled
