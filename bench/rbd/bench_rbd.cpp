@@ -14,6 +14,7 @@
 #include "apfc/model/rbd/crba.hpp"
 #include "apfc/model/rbd/regressor.hpp"
 #include "apfc/model/rbd/rnea.hpp"
+#include "apfc/model/rbd/slotine_li_products.hpp"
 #include "apfc/urdf/urdf_loader.hpp"
 #include "bench_fixture.hpp"
 #include "regressor_previous.hpp"
@@ -150,6 +151,70 @@ void BM_apfc_iiwa_model_base_regressor(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_apfc_iiwa_model_base_regressor);
+
+// the gradient law's two products Y theta and Y^T s (slotine_li_products.hpp) against their
+// baseline, the regressor and the two gemvs, in the full layout (the kernel) and through the
+// RobotModel interface in the base parameterisation (the paper law's call; the baseline is
+// RobotModel's default route)
+void BM_apfc_iiwa_products_slotine_li(benchmark::State& state) {
+  Fixture& f = iiwa();
+  const int n = f.chain.nq();
+  Eigen::VectorXd Ypi(n), Yts(10 * n);
+  int s = 0;
+  for (auto _ : state) {
+    apfc::rbd::slotineLiProducts(f.chain, f.data, f.chain.inertialParameters(), f.q[s], f.qd[s],
+                                 f.qr_d[s], f.qdd[s], f.qd[s], f.gravity, Ypi, Yts);
+    benchmark::DoNotOptimize(Ypi.data());
+    benchmark::DoNotOptimize(Yts.data());
+    s = (s + 1) % kStates;
+  }
+}
+void BM_apfc_iiwa_products_regressor_and_gemvs_baseline(benchmark::State& state) {
+  Fixture& f = iiwa();
+  const int n = f.chain.nq();
+  Eigen::VectorXd Ypi(n), Yts(10 * n);
+  int s = 0;
+  for (auto _ : state) {
+    apfc::rbd::jointTorqueRegressor(f.chain, f.data, f.q[s], f.qd[s], f.qr_d[s], f.qdd[s],
+                                    f.gravity, f.Y);
+    Ypi.noalias() = f.Y * f.chain.inertialParameters();
+    Yts.noalias() = f.Y.transpose() * f.qd[s];
+    benchmark::DoNotOptimize(Ypi.data());
+    benchmark::DoNotOptimize(Yts.data());
+    s = (s + 1) % kStates;
+  }
+}
+void runModelBaseProducts(benchmark::State& state, bool regressor_route) {
+  Fixture& f = iiwa();
+  apfc::rbd::ChainRobotModelOptions options;
+  options.parameterisation = apfc::rbd::Parameterisation::Base;
+  const apfc::rbd::ChainRobotModel robot(std::make_shared<const Chain>(f.chain), f.gravity,
+                                         options);
+  auto data = robot.createData();
+  Eigen::MatrixXd Y(robot.nq(), robot.numParameters());
+  Eigen::VectorXd Yth(robot.nq()), Yts(robot.numParameters());
+  const apfc::Vector& theta = robot.parameters();
+  int s = 0;
+  for (auto _ : state) {
+    if (regressor_route)
+      robot.RobotModel::regressorProducts(f.q[s], f.qd[s], f.qr_d[s], f.qdd[s], theta, f.qd[s],
+                                          *data, Y, Yth, Yts);
+    else
+      robot.regressorProducts(f.q[s], f.qd[s], f.qr_d[s], f.qdd[s], theta, f.qd[s], *data, Y, Yth,
+                              Yts);
+    benchmark::DoNotOptimize(Yth.data());
+    benchmark::DoNotOptimize(Yts.data());
+    s = (s + 1) % kStates;
+  }
+}
+void BM_apfc_iiwa_model_base_products(benchmark::State& st) { runModelBaseProducts(st, false); }
+void BM_apfc_iiwa_model_base_products_regressor_baseline(benchmark::State& st) {
+  runModelBaseProducts(st, true);
+}
+BENCHMARK(BM_apfc_iiwa_products_slotine_li);
+BENCHMARK(BM_apfc_iiwa_products_regressor_and_gemvs_baseline);
+BENCHMARK(BM_apfc_iiwa_model_base_products);
+BENCHMARK(BM_apfc_iiwa_model_base_products_regressor_baseline);
 
 #ifdef APFC_BENCH_WITH_KDL
 // KDL on the same URDF and the same states

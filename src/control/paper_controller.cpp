@@ -41,8 +41,16 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
   n_adapt_signals_ = static_cast<int>(adaptation_->signalNames().size());
   for (const auto& p : projectors_)
     n_proj_signals_.push_back(static_cast<int>(p->signalNames().size()));
+  setRegressorFree(true);
   setFixedSize(true);
 }
+
+void PaperController::setRegressorFree(bool on) {
+  // Y itself unformed when no part reads it: the law reads Y^T xb2 only, and no projection
+  data_.products_only = on && !adaptation_->readsRegressor() && projectors_.empty();
+}
+
+bool PaperController::regressorFree() const { return data_.products_only; }
 
 PaperController::~PaperController() = default;
 
@@ -171,7 +179,8 @@ Status PaperController::evaluateParts(double t, const VectorCRef& q, const Vecto
     if (st != Status::Ok) return st;
 
     // theta_hat_dot (eq. 31 or composite), then each projection in turn
-    const AdaptationPoint ap{t, q, qd, data_.Y, data_.xb2, tau};
+    const AdaptationPoint ap{
+        t, q, qd, data_.Y, data_.xb2, tau, data_.products_only ? &data_.ytx : nullptr};
     st = adaptation_->rate(ap, xa, xa_dot);
     if (st != Status::Ok) return st;
     for (auto& p : projectors_) p->project(theta_hat, q, xa_dot.head(l));

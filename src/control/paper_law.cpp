@@ -60,6 +60,7 @@ PaperLawWork<MaxN, MaxR, MaxL, Exact>::PaperLawWork(const PaperLaw& law)
       tmp_n(VecN::Zero(law.n_)),
       du(VecN::Zero(law.n_)),
       Y(MatNL::Zero(law.n_, law.l_)),
+      ytx(Vector::Zero(law.l_)),
       J(MatRN::Zero(law.r_, law.n_)),
       Y2(MatNR::Zero(law.n_, law.r_)),
       Y2tY2(MatRR::Zero(law.r_, law.r_)),

@@ -53,9 +53,14 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   }
   d.xb2_norm = d.xb2.norm();  // |xb2| of eq. 32
 
-  // the regressor Y(q, qd, qr_d, qr_dd) (eq. 26) and J: the fixed sizes in one call
+  // the regressor Y(q, qd, qr_d, qr_dd) (eq. 26) and J: the fixed sizes in one call; with no part
+  // reading Y, its products -Y1 theta_hat = Y theta_hat and Y^T xb2 (eq. 26, 31) without it
   if constexpr (Work::kDynamic) {
-    model_.regressor(q, qd, d.qr_d, d.qr_dd, *d.rdata, d.Y);
+    if (d.products_only)
+      model_.regressorProducts(q, qd, d.qr_d, d.qr_dd, theta_hat, d.xb2, *d.rdata, d.Y, d.tmp_n,
+                               d.ytx);
+    else
+      model_.regressor(q, qd, d.qr_d, d.qr_dd, *d.rdata, d.Y);
     constraint_.jacobian(q, *d.cdata, d.J);
   } else {
     d.terms->evaluate(q, qd, d);
@@ -63,10 +68,12 @@ Status PaperLaw::update(const VectorCRef& q, const VectorCRef& qd, const Referen
   // -Y1 theta_hat = Y theta_hat (eq. 26); the dynamic sizes at the iiwa's n = 7 by the product of
   // gemv_order.hpp (the gemv kernel's sums in its order: the same bits, no dispatch)
   if constexpr (Work::kDynamic) {
-    if (n_ == 7)
-      detail::productPlain<7>(l_, d.Y.data(), theta_hat.data(), d.tmp_n.data());
-    else
-      d.tmp_n.noalias() = d.Y * theta_hat;
+    if (!d.products_only) {  // (else formed above)
+      if (n_ == 7)
+        detail::productPlain<7>(l_, d.Y.data(), theta_hat.data(), d.tmp_n.data());
+      else
+        d.tmp_n.noalias() = d.Y * theta_hat;
+    }
   } else {
     d.tmp_n.noalias() = d.Y * theta_hat;
   }

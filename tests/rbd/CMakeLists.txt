@@ -24,6 +24,7 @@ apfc_rbd_test(test_rbd
   crba.cpp
   coriolis.cpp
   regressor.cpp
+  slotine_li_products.cpp
   momentum_regressor.cpp
   base_parameters.cpp
   chain_robot_model.cpp

@@ -34,6 +34,7 @@ void apfcEigenAssertFailed() {
 #include "apfc/model/rbd/kinematics.hpp"
 #include "apfc/model/rbd/regressor.hpp"
 #include "apfc/model/rbd/rnea.hpp"
+#include "apfc/model/rbd/slotine_li_products.hpp"
 #include "rbd_test_support.hpp"
 
 // ---- counting allocation functions
@@ -162,6 +163,11 @@ TEST_P(NoAllocation, HotCallsAfterWarmUp) {
   EXPECT_EQ(allocationsOf([&] { jointTorqueRegressor(chain, data, q, qd, qr_d, qdd, g, Y); }), 0)
       << "jointTorqueRegressor";
   EXPECT_EQ(allocationsOf([&] { frictionRegressor(qd, qr_d, Yf); }), 0) << "frictionRegressor";
+  Eigen::VectorXd Ypi(n), Yts(10 * n);
+  EXPECT_EQ(
+      allocationsOf([&] { slotineLiProducts(chain, data, pi, q, qd, qr_d, qdd, qd, g, Ypi, Yts); }),
+      0)
+      << "slotineLiProducts";
 
   // the RobotModel interface in each parameterisation
   for (const auto parameterisation : {Parameterisation::Full, Parameterisation::Base}) {
@@ -184,6 +190,12 @@ TEST_P(NoAllocation, HotCallsAfterWarmUp) {
       EXPECT_EQ(allocationsOf([&] { robot.bias(theta, q, qd, *rd, tau); }), 0) << which << " bias";
       EXPECT_EQ(allocationsOf([&] { robot.regressor(q, qd, qr_d, qdd, *rd, Yr); }), 0)
           << which << " regressor";
+      Eigen::VectorXd Yth(n), Yts_r(robot.numParameters());
+      EXPECT_EQ(allocationsOf([&] {
+                  robot.regressorProducts(q, qd, qr_d, qdd, theta, qd, *rd, Yr, Yth, Yts_r);
+                }),
+                0)
+          << which << " regressorProducts";
     }
   }
 

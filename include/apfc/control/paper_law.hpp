@@ -68,13 +68,17 @@ struct PaperLawWork {
   VecN xb1, xb2;                                  // tracking errors (n, eq. 24)
   VecN qr_d, qr_dd;  // reference velocity and acceleration of eq. 26 (n)
   VecN tmp_n, du;    // scratch, robust term (n, eq. 32)
-  MatNL Y;           // regressor Y = -Y1 (n x l, eq. 26)
-  MatRN J;           // constraint Jacobian (r x n)
-  MatNR Y2;          // K_f J^T (n x r, eq. 27)
-  MatRR Y2tY2;       // its Gram (r x r)
-  VecR a;            // the estimate at zero torque (r), filled by the source
-  MatRN B_tau;       // its torque map (r x n), filled by a torque-dependent source
-  MatRR loop;        // I + B_tau Y2 (r x r)
+  MatNL Y;           // regressor Y = -Y1 (n x l, eq. 26); not formed when products_only
+  // the route of the dynamic sizes when no part reads Y (set by the owner): Y theta_hat and
+  // Y^T xb2 (ytx) by RobotModel::regressorProducts, Y not formed; the fixed sizes form Y
+  bool products_only = false;
+  Vector ytx;   // Y^T xb2 (l), filled when products_only
+  MatRN J;      // constraint Jacobian (r x n)
+  MatNR Y2;     // K_f J^T (n x r, eq. 27)
+  MatRR Y2tY2;  // its Gram (r x r)
+  VecR a;       // the estimate at zero torque (r), filled by the source
+  MatRN B_tau;  // its torque map (r x n), filled by a torque-dependent source
+  MatRR loop;   // I + B_tau Y2 (r x r)
   Eigen::PartialPivLU<MatRR> loop_lu;
   VecR dlambda;          // lambda_hat - a (r)
   Vector lambda_hat;     // the estimate eq. 30 used (r)

@@ -28,6 +28,9 @@ struct AdaptationPoint {
   const Matrix& Y;        // regressor Y = -Y1 (n x l, eq. 26)
   const Vector& xb2;      // velocity error (n, eq. 24)
   const VectorCRef& tau;  // the applied joint torque (n, eq. 30)
+  // Y^T xb2 (l) when the controller formed it without Y (model/robot_model.hpp,
+  // regressorProducts); Y is then not formed. Only for a law whose readsRegressor() is false.
+  const Vector* Ytxb2 = nullptr;
 };
 
 class ParameterAdaptation {
@@ -46,6 +49,11 @@ class ParameterAdaptation {
   virtual void advance(double h, const VectorCRef& xdot, VectorRef x) const noexcept {
     x.noalias() += h * xdot;
   }
+
+  // Whether rate() reads the matrix AdaptationPoint::Y. A law that needs only Y^T xb2 says false:
+  // with no other part reading Y, the controller then passes Y^T xb2 (AdaptationPoint::Ytxb2)
+  // formed without the regressor.
+  virtual bool readsRegressor() const { return true; }
 
   // Extra log columns and their values after rate().
   virtual std::vector<std::string> signalNames() const { return {}; }
@@ -84,6 +92,8 @@ class GradientAdaptation final : public ParameterAdaptation {
   int stateSize() const override { return numParameters(); }
   void initialState(double t0, const JointStart& start, VectorRef x) override;
   Status rate(const AdaptationPoint& p, const VectorCRef& x, VectorRef xdot) noexcept override;
+  // eq. 31 reads Y only through Y^T xb2
+  bool readsRegressor() const override { return false; }
   const Matrix& inverseGamma1() const { return Gamma1_inv_; }  // Gamma1^-1 (l x l)
   // whether Gamma1^-1 is diagonal (every off-diagonal entry exactly zero, as the inverse of a
   // scalar or diagonal Gamma1 is): rate() then multiplies entry by entry (gradientRateDiagonal)

@@ -53,6 +53,16 @@ class RobotModel {
   virtual void regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& qr_d,
                          const VectorCRef& qr_dd, RobotData& data, MatrixRef Y) const = 0;
 
+  // The two products of the Slotine-Li regressor Y = Y(q, qd, qr_d, qr_dd) at one state (the
+  // gradient law's, eq. 26 and 31): Ytheta (n) = Y theta and Yts (l) = Y^T s for s (n). Default:
+  // regressor() into Y (n x l, the caller's scratch), then the two products; a model that forms
+  // them without Y (ChainRobotModel, rbd/slotine_li_products.hpp) leaves Y unspecified. Real-time
+  // safe after createData().
+  virtual void regressorProducts(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& qr_d,
+                                 const VectorCRef& qr_dd, const VectorCRef& theta,
+                                 const VectorCRef& s, RobotData& data, MatrixRef Y,
+                                 VectorRef Ytheta, VectorRef Yts) const;
+
   // Bias h = C(q, qd) qd + G(q), n. Default: from coriolis() and gravity(); models may do better.
   virtual void bias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,
                     RobotData& data, VectorRef h) const;

@@ -9,6 +9,7 @@
 #include "apfc/model/rbd/momentum_regressor.hpp"
 #include "apfc/model/rbd/regressor.hpp"
 #include "apfc/model/rbd/rnea.hpp"
+#include "apfc/model/rbd/slotine_li_products.hpp"
 
 namespace apfc::rbd {
 
@@ -16,7 +17,8 @@ ChainRobotData::ChainRobotData(const Chain& chain_model, int num_full)
     : chain(chain_model),
       pi_full(Vector::Zero(num_full)),
       Y_full(Matrix::Zero(chain_model.nq(), num_full)),
-      Y_full2(Matrix::Zero(chain_model.nq(), num_full)) {
+      Y_full2(Matrix::Zero(chain_model.nq(), num_full)),
+      yts_full(Vector::Zero(num_full)) {
   C = Matrix::Zero(chain_model.nq(), chain_model.nq());
   g = Vector::Zero(chain_model.nq());
 }
@@ -104,6 +106,35 @@ void ChainRobotModel::regressor(const VectorCRef& q, const VectorCRef& qd, const
   jointTorqueRegressor(*chain_, d.chain, q, qd, qr_d, qr_dd, gravity_, Yf.leftCols(10 * n));
   if (options_.friction) frictionRegressor(qd, qr_d, Yf.rightCols(2 * n));
   if (!full) baseRegressor(base_, d.Y_full, Y);
+}
+
+void ChainRobotModel::regressorProducts(const VectorCRef& q, const VectorCRef& qd,
+                                        const VectorCRef& qr_d, const VectorCRef& qr_dd,
+                                        const VectorCRef& theta, const VectorCRef& s,
+                                        RobotData& data, MatrixRef /*Y*/, VectorRef Ytheta,
+                                        VectorRef Yts) const {
+  assert(Ytheta.size() == nq() && Yts.size() == numParameters() && s.size() == nq());
+  ChainRobotData& d = chainData(data);
+  const int n = chain_->nq();
+  const bool full = options_.parameterisation == Parameterisation::Full;
+  // the full vector's Y^T s into Yts itself, or into the workspace for the base selection
+  VectorRef ytsf = full ? Yts : VectorRef(d.yts_full);
+  slotineLiProducts(*chain_, d.chain, inertial(theta, d), q, qd, qr_d, qr_dd, s, gravity_, Ytheta,
+                    ytsf.head(10 * n));
+  if (options_.friction) {
+    // the friction columns of frictionRegressor(): tau_f,k = fv_k qr_d,k + fc_k sign(qd_k)
+    const double* phi = full ? theta.data() + 10 * n : d.pi_full.data() + 10 * n;
+    for (int k = 0; k < n; ++k) {
+      const double sign = static_cast<double>((qd(k) > 0.0) - (qd(k) < 0.0));
+      Ytheta(k) += phi[2 * k] * qr_d(k) + phi[2 * k + 1] * sign;
+      ytsf(10 * n + 2 * k) = qr_d(k) * s(k);
+      ytsf(10 * n + 2 * k + 1) = sign * s(k);
+    }
+  }
+  if (full) return;
+  // the base regressor's columns are Y_full's [b] (baseRegressor), so Y_b^T s = (Y_full^T s)[b]
+  const int* b = base_.independent.data();
+  for (int a = 0; a < base_.rank(); ++a) Yts(a) = d.yts_full(b[a]);
 }
 
 void ChainRobotModel::momentumRegressors(const VectorCRef& q, const VectorCRef& qd, RobotData& data,

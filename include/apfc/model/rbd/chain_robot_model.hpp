@@ -41,6 +41,7 @@ struct ChainRobotData : RobotData {
   Vector pi_full;   // full parameter vector (10 n or 12 n) mapped from a base theta
   Matrix Y_full;    // full regressor (n x 10 n or 12 n) before the base-column selection
   Matrix Y_full2;   // a second one (momentumRegressors)
+  Vector yts_full;  // Y_full^T s (10 n or 12 n) before the base-entry selection (regressorProducts)
 };
 
 class ChainRobotModel : public RobotModel {
@@ -68,6 +69,14 @@ class ChainRobotModel : public RobotModel {
   // Y (n x l) with Y theta = M qr_dd + C(q, qd) qr_d + G (+ friction, regressor.hpp).
   void regressor(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& qr_d,
                  const VectorCRef& qr_dd, RobotData& data, MatrixRef Y) const override;
+  // Y theta (n) and Y^T s (l) of regressor() without forming Y (slotine_li_products.hpp): one
+  // two-velocity Newton-Euler pass with the bodies' inertias from theta (a base theta through
+  // baseToFull) and one outward pass of s's carried axes; base entries (Y_full^T s)[b], friction
+  // columns those of regressor.hpp. Y is not touched. O(n), no allocation.
+  void regressorProducts(const VectorCRef& q, const VectorCRef& qd, const VectorCRef& qr_d,
+                         const VectorCRef& qr_dd, const VectorCRef& theta, const VectorCRef& s,
+                         RobotData& data, MatrixRef Y, VectorRef Ytheta,
+                         VectorRef Yts) const override;
   // The momentum and bias regressors of momentum_regressor.hpp in this parameterisation, Phi and Xi
   // (n x l), with the friction columns of the generic route of control/adaptation.cpp (regressor()
   // differences, Y_G = Y(q, qd, 0, 0)):
