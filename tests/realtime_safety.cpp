@@ -56,7 +56,8 @@ TEST(RealtimeSafety, CountingAllocatorSeesAllocations) {
 }
 
 TEST(RealtimeSafety, SampledPaperControllerUpdateDoesNotAllocate) {
-  for (const char* file : {"scenarios/paper_2link.yaml"}) {
+  // the two-link (fixed-size path) and the iiwa (the dynamic-size parts, regressor-free route)
+  for (const char* file : {"scenarios/paper_2link.yaml", "scenarios/iiwa14_table.yaml"}) {
     auto sc = loadScenario(test::sourcePath(file));
     auto controller = sc->makeController();
     auto reference = sc->makeReference();

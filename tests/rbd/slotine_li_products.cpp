@@ -130,7 +130,8 @@ TEST_P(SlotineLiProducts, ChainRobotModelEqualsTheRegressorRouteInEveryParameter
         Eigen::VectorXd theta = robot.parameters();
         if (trial % 2 == 0)
           for (int k = 0; k < l; ++k) theta(k) *= 1.0 + 0.5 * normal(rng);
-        const Eigen::VectorXd q = sample.position(), qd = sample.vector(2.0);
+        const Eigen::VectorXd q = sample.position();
+        Eigen::VectorXd qd = sample.vector(2.0);
         const Eigen::VectorXd qr_d = sample.vector(2.0), qr_dd = sample.vector(5.0);
         const Eigen::VectorXd s = sample.vector(1.0);
         if (trial == 3) qd(0) = 0.0;  // sign(0) = 0 in the Coulomb column

@@ -75,6 +75,23 @@ inline void bodyForce(const Blocks& A, const double* p, Force& f) {
   }
 }
 
+// A revolute joint about a coordinate axis, S = (sign e_j, 0) (every iiwa joint turns about its
+// z): j in 0..2, or -1 for any other axis or a prismatic joint.
+struct CoordinateAxis {
+  explicit CoordinateAxis(const JointKinematics& k) {
+    if (k.type != JointType::Revolute) return;
+    const Eigen::Vector3d& a = k.S.w;
+    for (int c = 0; c < 3; ++c) {
+      if ((a(c) == 1.0 || a(c) == -1.0) && a((c + 1) % 3) == 0.0 && a((c + 2) % 3) == 0.0) {
+        j = c;
+        sign = a(c);
+      }
+    }
+  }
+  int j = -1;
+  double sign = 1.0;
+};
+
 }  // namespace
 
 void slotineLiProducts(const Chain& model, ChainData& data, const VectorCRef& pi,
@@ -87,7 +104,7 @@ void slotineLiProducts(const Chain& model, ChainData& data, const VectorCRef& pi
   updateJointPlacements(model, data, q);
 
   // outward: the two-velocity pass of slotineLiRnea (rnea.hpp) on 3-vectors, the joint's
-  // subspace used through its type, and u_i = X_i u_{i-1} + S_i s_i; per body A_i's blocks, the
+  // subspace used through its type (and its coordinate axis), and u_i = X_i u_{i-1} + S_i s_i; per body A_i's blocks, the
   // force A_i pi_i and the entries A_i^T u_i. The parent's motions in locals.
   Eigen::Vector3d om_p = Eigen::Vector3d::Zero(), v_p = Eigen::Vector3d::Zero();
   Eigen::Vector3d ow_p = Eigen::Vector3d::Zero(), vw_p = Eigen::Vector3d::Zero();
@@ -110,7 +127,21 @@ void slotineLiProducts(const Chain& model, ChainData& data, const VectorCRef& pi
     uv.noalias() = X.R.transpose() * (uv_p + uw_p.cross(X.p));
     // plus the joint's own: v += S qd, w += S qr_d, a += S qr_dd + (v x S qr_d + w x S qd) / 2,
     // u += S s
-    if (k.type == JointType::Revolute) {
+    const CoordinateAxis e(k);
+    if (e.j >= 0) {
+      // S = (sign e_j, 0): the same sums with the axis's zeros left out; x x e_j has
+      // x_{j+2} at j+1 and -x_{j+1} at j+2
+      const int j = e.j, j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      const double c = e.sign * qd(i), cr = e.sign * qr_d(i);
+      om(j) += c;
+      ow(j) += cr;
+      al(j) += e.sign * qr_dd(i);
+      al(j1) += 0.5 * (om(j2) * cr + ow(j2) * c);
+      al(j2) -= 0.5 * (om(j1) * cr + ow(j1) * c);
+      a(j1) += 0.5 * (v(j2) * cr + vw(j2) * c);
+      a(j2) -= 0.5 * (v(j1) * cr + vw(j1) * c);
+      uw(j) += e.sign * s(i);
+    } else if (k.type == JointType::Revolute) {
       const Eigen::Vector3d vJ = k.S.w * qd(i);
       const Eigen::Vector3d wJ = k.S.w * qr_d(i);
       om += vJ;
@@ -129,9 +160,6 @@ void slotineLiProducts(const Chain& model, ChainData& data, const VectorCRef& pi
     formBlocks(om, v, ow, vw, al, a, A);
     bodyForce(A, pi.data() + 10 * i, data.f[ui]);
     contract(A, uw, uv, Yts.data() + 10 * i);
-    data.v[ui] = {om, v};
-    data.w[ui] = {ow, vw};
-    data.a[ui] = {al, a};
     om_p = om;
     v_p = v;
     ow_p = ow;

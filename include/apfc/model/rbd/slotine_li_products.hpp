@@ -14,7 +14,7 @@
 //    i's 10 entries are A_i^T u_i with u_i = sum_{k <= i} X_{i<-k} S_k s_k, the motion carried
 //    outward with the velocities: u_i = X_i u_{i-1} + S_i s_i (u_{-1} = 0).
 // O(n) against the regressor's O(n^2) and the two O(n l) products; equal to them to rounding
-// (the sums run in another order). No allocation; fills data.X, data.v, data.w, data.a, data.f.
+// (the sums run in another order). No allocation; fills data.X and data.f (the bodies' forces).
 #pragma once
 
 #include "apfc/model/rbd/chain.hpp"
