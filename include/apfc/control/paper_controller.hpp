@@ -93,8 +93,9 @@ class PaperController final : public Controller {
   void setFixedSize(bool on);
   bool fixedSize() const { return fixed_on_; }
   // The dynamic-size parts' route when no part reads Y (the parameter law's readsRegressor() false,
-  // no projection): Y theta_hat and Y^T xb2 without forming Y (RobotModel::regressorProducts); on
-  // by default where allowed. false: the regressor route (the baseline). Configuration time.
+  // no projection) and the model forms the products without Y (a rbd::ChainRobotModel): Y
+  // theta_hat and Y^T xb2 by RobotModel::regressorProducts, Y not formed; on by default where
+  // allowed. false: the regressor route (the baseline). Configuration time.
   void setRegressorFree(bool on);
   bool regressorFree() const;
   // Identifiability of theta on the constrained motion so far (composite law's record; rank 0
