@@ -6,7 +6,6 @@
 #include "apfc/control/paper_controller_failure.hpp"
 #include "apfc/core/finite_sum.hpp"
 #include "apfc/estimation/taylor_source.hpp"
-#include "apfc/model/rbd/chain_robot_model.hpp"
 #include "paper_fixed_path.hpp"
 
 namespace apfc {
@@ -48,10 +47,10 @@ PaperController::PaperController(const RobotModel& model, const HolonomicConstra
 
 void PaperController::setRegressorFree(bool on) {
   // Y itself unformed when no part reads it (the law reads Y^T xb2 only, no projection) and the
-  // model forms the products without it (ChainRobotModel); another model's default route is the
-  // regressor and two gemvs, the regressor route's work with a call more (the two-link's)
-  const bool products = dynamic_cast<const rbd::ChainRobotModel*>(&model_) != nullptr;
-  data_.products_only = on && products && !adaptation_->readsRegressor() && projectors_.empty();
+  // model forms the products without it (RobotModel::productsWithoutRegressor); another model's
+  // default route is the regressor and two gemvs, the regressor route's work with a call more
+  data_.products_only = on && model_.productsWithoutRegressor() && !adaptation_->readsRegressor() &&
+                        projectors_.empty();
 }
 
 bool PaperController::regressorFree() const { return data_.products_only; }

@@ -93,7 +93,7 @@ class PaperController final : public Controller {
   void setFixedSize(bool on);
   bool fixedSize() const { return fixed_on_; }
   // The dynamic-size parts' route when no part reads Y (the parameter law's readsRegressor() false,
-  // no projection) and the model forms the products without Y (a rbd::ChainRobotModel): Y
+  // no projection) and the model forms the products without Y (productsWithoutRegressor()): Y
   // theta_hat and Y^T xb2 by RobotModel::regressorProducts, Y not formed; on by default where
   // allowed. false: the regressor route (the baseline). Configuration time.
   void setRegressorFree(bool on);

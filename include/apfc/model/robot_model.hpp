@@ -62,6 +62,9 @@ class RobotModel {
                                  const VectorCRef& qr_dd, const VectorCRef& theta,
                                  const VectorCRef& s, RobotData& data, MatrixRef Y,
                                  VectorRef Ytheta, VectorRef Yts) const;
+  // Whether regressorProducts() forms the products without Y (then cheaper than the regressor);
+  // false for the default route.
+  virtual bool productsWithoutRegressor() const { return false; }
 
   // Bias h = C(q, qd) qd + G(q), n. Default: from coriolis() and gravity(); models may do better.
   virtual void bias(const VectorCRef& theta, const VectorCRef& q, const VectorCRef& qd,

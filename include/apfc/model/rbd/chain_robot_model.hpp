@@ -77,6 +77,7 @@ class ChainRobotModel : public RobotModel {
                          const VectorCRef& qr_dd, const VectorCRef& theta, const VectorCRef& s,
                          RobotData& data, MatrixRef Y, VectorRef Ytheta,
                          VectorRef Yts) const override;
+  bool productsWithoutRegressor() const override { return true; }
   // The momentum and bias regressors of momentum_regressor.hpp in this parameterisation, Phi and Xi
   // (n x l), with the friction columns of the generic route of control/adaptation.cpp (regressor()
   // differences, Y_G = Y(q, qd, 0, 0)):
